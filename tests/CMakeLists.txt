@@ -1,0 +1,11 @@
+include(GoogleTest)
+function(fb_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main fb_warnings)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "FB_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
+endfunction()
+
+fb_test(test_collision fb_collision)
+fb_test(test_map fb_world)
+fb_test(test_robots fb_world)
+fb_test(test_env fb_world)

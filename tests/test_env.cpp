@@ -1,0 +1,257 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "world/formation_env.hpp"
+#include "world/map_generator.hpp"
+
+namespace fb {
+namespace {
+
+/// A 10 x 10 m open map with a far-away marker box; goal at (6, 2), no gates.
+Map openMap() {
+  Map m;
+  m.name = "open";
+  m.bounds_min = {0, 0};
+  m.bounds_max = {10, 10};
+  m.obstacles = {{{9.5, 9.5}, {0.2, 0.2}, 0.0}};
+  m.goal = {{6.0, 2.0}, 0.3};
+  m.start.x = {1, 3};
+  m.start.y = {1, 3};
+  return m;
+}
+
+TEST(Env, HandComputedRewardOfOneStraightStep) {
+  FormationEnv env;
+  env.reset(openMap(), {2, 2, 0}, {1.1, 2, 0});
+  const StepResult r = env.step({0.5, 0.0});
+  EXPECT_NEAR(env.leader().x, 2.1, 1e-12);
+  // The follower sees the initial leader pose (delay 4 decisions): its target is where it is.
+  EXPECT_NEAR(env.follower().x, 1.1, 1e-12);
+  EXPECT_NEAR(r.terms.progress, 0.5, 1e-9);   // clip(5 * 0.1)
+  EXPECT_NEAR(r.terms.orient, 0.1, 1e-12);
+  EXPECT_NEAR(r.terms.velocity, 0.1, 1e-12);  // 0.2 * 0.5 * cos 0
+  EXPECT_NEAR(r.terms.smooth, 0.0, 1e-12);
+  EXPECT_NEAR(r.terms.formation, -0.3 * 0.1, 1e-9);  // d_pair = 1.0
+  EXPECT_NEAR(r.terms.align, 0.0, 1e-12);
+  EXPECT_NEAR(r.terms.lidar, 0.0, 1e-12);
+  EXPECT_NEAR(r.terms.follower_safety, 0.0, 1e-12);
+  EXPECT_NEAR(r.terms.pair, 0.0, 1e-12);
+  EXPECT_NEAR(r.reward, 0.67, 1e-9);
+  EXPECT_FALSE(r.terminated);
+  EXPECT_FALSE(r.truncated);
+  EXPECT_EQ(r.outcome, Outcome::kRunning);
+  // Observation: waypoint (goal) 3.9 m ahead; previous action recorded.
+  EXPECT_NEAR(r.observation[0], 3.9 / 8.0, 1e-6);
+  EXPECT_NEAR(r.observation[1], 0.0, 1e-6);
+  EXPECT_NEAR(r.observation[3], 1.0 / 2.0, 1e-6);
+  EXPECT_NEAR(r.observation[11], 1.0, 1e-6);
+  EXPECT_NEAR(r.observation[14], -1.0, 1e-6);  // follower straight behind: cos(alpha) = -1
+  for (int i = 15; i < 36; ++i) EXPECT_NEAR(r.observation[i], 1.0, 1e-6);
+}
+
+TEST(Env, SmoothAlignAndLidarTerms) {
+  Map m = openMap();
+  m.obstacles.push_back({{3.5, 2.0}, {1.0, 4.0}, 0.0});  // face at x = 3.0
+  FormationEnv env;
+  env.reset(m, {2, 2, 0}, {1.1, 2, 0.2});
+  const StepResult r = env.step({0.0, 0.5});
+  // Turning in place for 0.2 s at 0.5 rad/s: theta_L = 0.1, the follower does not move.
+  EXPECT_NEAR(r.terms.smooth, -0.15 * 0.5, 1e-12);
+  EXPECT_NEAR(r.terms.align, -0.1 * std::abs(0.1 - 0.2), 1e-9);
+  // The nearest LiDAR return: the ray at -0.1 rad relative to the heading is straight along +x.
+  double lmin = 1.0;
+  for (double d : env.lidar()) lmin = std::min(lmin, d / 3.0);
+  // The ray nearest to +x is at -6 degrees relative to the heading 0.1 rad.
+  EXPECT_NEAR(lmin, 1.0 / std::cos(0.1 - M_PI / 30) / 3.0, 1e-9);
+  EXPECT_NEAR(r.terms.lidar, -0.5 * std::pow(1.0 - lmin, 4.0), 1e-12);
+}
+
+TEST(Env, FollowerSafetyAndPairPenalties) {
+  Map m = openMap();
+  m.obstacles.push_back({{1.0, 1.15}, {2.0, 0.3}, 0.0});  // top face at y = 1.3
+  EnvSettings s;
+  FormationEnv env(s);
+  env.reset(m, {2.0, 1.6, 0}, {1.4, 1.6, 0});  // follower centre 0.3 m above the block, pair 0.6
+  const StepResult r = env.step({0.0, 0.0});
+  EXPECT_NEAR(env.followerObstacleDistance(), 0.3, 1e-9);
+  EXPECT_DOUBLE_EQ(r.terms.follower_safety, -0.5);
+  EXPECT_DOUBLE_EQ(r.terms.pair, -0.3);
+  s.reward.follower_safety = false;
+  FormationEnv ablated(s);
+  ablated.reset(m, {2.0, 1.6, 0}, {1.4, 1.6, 0});
+  EXPECT_DOUBLE_EQ(ablated.step({0.0, 0.0}).terms.follower_safety, 0.0);
+}
+
+TEST(Env, LeaderCollisionTerminates) {
+  Map m = openMap();
+  m.obstacles.push_back({{2.5, 2.0}, {0.2, 2.0}, 0.0});  // face at x = 2.4
+  FormationEnv env;
+  env.reset(m, {2.2, 2.0, 0}, {1.3, 2.0, 0});
+  StepResult r;
+  int n = 0;
+  do r = env.step({0.5, 0.0}); while (r.outcome == Outcome::kRunning && ++n < 10);
+  EXPECT_EQ(r.outcome, Outcome::kLeaderCollision);
+  EXPECT_TRUE(r.terminated);
+  EXPECT_FALSE(r.truncated);
+  EXPECT_DOUBLE_EQ(r.terms.terminal, -10.0);
+  EXPECT_EQ(env.decision(), 1);  // 0.05 m of gap: hit within the first decision
+  EXPECT_THROW(env.step({0, 0}), std::logic_error);
+}
+
+TEST(Env, PairCollisionAndFollowerCollision) {
+  FormationEnv env;
+  env.reset(openMap(), {2.0, 2.0, 0}, {1.45, 2.0, 0});  // 0.55 apart: penalised, not collided
+  const StepResult r = env.step({-0.5, 0.0});            // reversing into the follower
+  EXPECT_EQ(r.outcome, Outcome::kPairCollision);
+  EXPECT_TRUE(r.terminated);
+
+  Map m = openMap();
+  m.obstacles.push_back({{1.0, 2.0}, {0.2, 2.0}, 0.0});  // right face at x = 1.1
+  FormationEnv env2;
+  env2.reset(m, {2.2, 2.0, 0}, {1.3, 2.0, M_PI});  // follower faces the wall, 0.05 m of clearance
+  env2.setFollowerDelay(0);
+  env2.reset(m, {2.2, 2.0, 0}, {1.3, 2.0, M_PI});
+  StepResult f;
+  int n = 0;
+  do f = env2.step({-0.5, 0.0}); while (f.outcome == Outcome::kRunning && ++n < 20);
+  EXPECT_EQ(f.outcome, Outcome::kFollowerCollision);
+}
+
+TEST(Env, SuccessAndTimeout) {
+  FormationEnv env;
+  env.reset(openMap(), {5.6, 2.0, 0}, {4.7, 2.0, 0});  // 0.4 m from the goal
+  const StepResult r = env.step({0.5, 0.0});           // 0.1 m closer: within 0.3
+  EXPECT_EQ(r.outcome, Outcome::kSuccess);
+  EXPECT_TRUE(r.terminated);
+  EXPECT_DOUBLE_EQ(r.terms.terminal, 50.0);
+
+  EnvSettings s;
+  s.max_decisions = 3;
+  FormationEnv short_env(s);
+  short_env.reset(openMap(), {2, 2, 0}, {1.1, 2, 0});
+  StepResult t;
+  for (int i = 0; i < 3; ++i) t = short_env.step({0.0, 0.0});
+  EXPECT_EQ(t.outcome, Outcome::kTimeout);
+  EXPECT_TRUE(t.truncated);
+  EXPECT_FALSE(t.terminated);
+  EXPECT_DOUBLE_EQ(t.terms.terminal, -5.0);
+}
+
+TEST(Env, GatesInOrderDriveWaypointIndicatorsAndBonus) {
+  Map m = openMap();
+  m.gates = {{"first", {2.05, 1.0}, {2.05, 3.0}, 10.0}, {"second", {2.5, 1.0}, {2.5, 3.0}, 20.0}};
+  FormationEnv env;
+  env.reset(m, {2.0, 2.0, 0}, {1.1, 2.0, 0});
+  EXPECT_NEAR((env.waypoint() - Vec2(2.05, 2.0)).norm(), 0, 1e-12);
+  StepResult r = env.step({0.5, 0.0});  // to x = 2.1: crosses the first gate
+  EXPECT_DOUBLE_EQ(r.terms.gate_bonus, 10.0);
+  EXPECT_EQ(r.observation[9], 1.0f);
+  EXPECT_EQ(r.observation[10], 0.0f);
+  EXPECT_NEAR((env.waypoint() - Vec2(2.5, 2.0)).norm(), 0, 1e-12);
+  // progress is measured toward the waypoint in force when the decision started: 0.05 closer
+  // then 0.05 beyond: net 0 change of distance to (2.05, 2).
+  EXPECT_NEAR(r.terms.progress, 0.0, 1e-9);
+  for (int i = 0; i < 5; ++i) r = env.step({0.5, 0.0});
+  EXPECT_EQ(env.nextGate(), 2);
+  EXPECT_EQ(r.observation[10], 1.0f);
+  EXPECT_NEAR((env.waypoint() - Vec2(6.0, 2.0)).norm(), 0, 1e-12);
+}
+
+TEST(Env, DelayedFollowerSeesThePoseOfTauDecisionsAgo) {
+  EnvSettings s;
+  s.follower.delay_decisions = 2;
+  FormationEnv env(s);
+  const Pose2 L0{2, 2, 0.3}, F0{1.2, 1.8, 0.1};
+  env.reset(openMap(), L0, F0);
+  // Reference: the same loop written out, with an explicit history of leader poses.
+  std::vector<Pose2> history{L0};
+  Pose2 L = L0, F = F0;
+  PdFollower pd(s.follower);
+  for (int d = 0; d < 6; ++d) {
+    const Command cmd{0.3, 0.4 * std::sin(d)};
+    env.step(cmd);
+    for (int k = 0; k < 4; ++k) {
+      const int now = static_cast<int>(history.size()) - 1;
+      const Pose2 seen = history[std::max(0, now - 2 * 4)];
+      const Command fc = pd.command(F, seen, 0.05);
+      L = integrateUnicycle(L, cmd.v, cmd.w, 0.05);
+      F = integrateUnicycle(F, fc.v, fc.w, 0.05);
+      history.push_back(L);
+    }
+  }
+  EXPECT_NEAR(env.leader().x, L.x, 1e-12);
+  EXPECT_NEAR(env.follower().x, F.x, 1e-12);
+  EXPECT_NEAR(env.follower().y, F.y, 1e-12);
+  EXPECT_NEAR(env.follower().theta, F.theta, 1e-12);
+}
+
+TEST(Env, SeededStartsAreReproducibleAndFollowTheSpec) {
+  const Map hard = buildRoom(fixedRoom("hard"));
+  FormationEnv a, b;
+  for (uint64_t seed = 0; seed < 200; ++seed) {
+    a.reset(hard, seed);
+    b.reset(hard, seed);
+    ASSERT_EQ(a.leader().x, b.leader().x);
+    ASSERT_EQ(a.follower().theta, b.follower().theta);
+    const Pose2 L = a.leader(), F = a.follower();
+    ASSERT_GE(L.x, 1.0); ASSERT_LE(L.x, 7.0);
+    ASSERT_GE(L.y, 1.0); ASSERT_LE(L.y, 2.0);
+    ASSERT_GE(L.theta, M_PI / 4 - 1e-12); ASSERT_LE(L.theta, 3 * M_PI / 4 + 1e-12);
+    const double d = a.pairDistance();
+    ASSERT_GE(d, 0.65 - 1e-12); ASSERT_LE(d, 0.8 + 1e-12);
+    const Vec2 rel = F.position() - L.position();
+    ASSERT_LE(rel.x() * std::cos(L.theta) + rel.y() * std::sin(L.theta), 1e-9);  // behind
+    ASSERT_LE(std::abs(wrapAngle(F.theta - L.theta)), 0.5 + 1e-12);
+  }
+  a.reset(hard, 1);
+  const double x1 = a.leader().x;
+  a.reset(hard, 2);
+  EXPECT_NE(x1, a.leader().x);
+}
+
+TEST(Env, BackendsGiveTheSameEpisode) {
+  const Map hard = buildRoom(fixedRoom("hard"));
+  EnvSettings sb, sf;
+  sf.collision_backend = "fcl";
+  FormationEnv b(sb), f(sf);
+  b.reset(hard, 9);
+  f.reset(hard, 9);
+  for (int i = 0; i < 60; ++i) {
+    const Command c{0.4, 0.6 * std::sin(0.2 * i)};
+    const StepResult rb = b.step(c), rf = f.step(c);
+    ASSERT_NEAR(rb.reward, rf.reward, 1e-6);
+    ASSERT_EQ(rb.outcome, rf.outcome);
+    if (rb.outcome != Outcome::kRunning) break;
+  }
+}
+
+TEST(EnvSettings, ValidationNamesTheSetting) {
+  EnvSettings s;
+  s.physics_dt_s = -1;
+  try {
+    validate(s);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("physics_dt_s"), std::string::npos);
+  }
+  EnvSettings t;
+  t.collision_backend = "ode";
+  EXPECT_THROW(FormationEnv{t}, std::invalid_argument);
+  EnvSettings u;
+  u.reward.goal_reward = std::nan("");
+  EXPECT_THROW(validate(u), std::invalid_argument);
+  FormationEnv env;
+  env.reset(openMap(), {2, 2, 0}, {1.1, 2, 0});
+  EXPECT_THROW(env.step({std::nan(""), 0.0}), std::invalid_argument);
+}
+
+TEST(Env, CommandsAreSaturatedByTheWorld) {
+  FormationEnv env;
+  env.reset(openMap(), {2, 2, 0}, {1.1, 2, 0});
+  env.step({3.0, 0.0});
+  EXPECT_NEAR(env.leader().x, 2.1, 1e-12);  // 0.5 m/s for 0.2 s
+}
+
+}  // namespace
+}  // namespace fb

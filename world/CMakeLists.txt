@@ -1,0 +1,8 @@
+add_library(fb_world
+  map.cpp
+  map_generator.cpp
+  robots.cpp
+  formation_env.cpp
+  controller.cpp)
+target_include_directories(fb_world PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(fb_world PUBLIC fb_collision yaml-cpp PRIVATE fb_warnings)

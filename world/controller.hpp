@@ -1,0 +1,40 @@
+#pragma once
+// The one interface every leader controller implements (SPEC section 5, after Nav2's controller
+// plugins): reset with the map and the episode's start, then a command at every decision from what
+// the leader knows. The world saturates commands and runs the follower; controllers do neither.
+#include <cstdint>
+#include <map>
+#include <string>
+
+#include "world/formation_env.hpp"
+
+namespace fb {
+
+/// Expected failures a controller can report instead of hanging (the episode goes on; the
+/// evaluator records the first reported failure as the episode's failure reason).
+enum class ControlStatus { kOk, kStuck, kOscillating, kNoPlan };
+const char* controlStatusName(ControlStatus s);
+
+struct ControlOutput {
+  Command command;
+  ControlStatus status = ControlStatus::kOk;
+};
+
+/// Per-episode figures a controller may report (planning time for planners).
+struct ControllerStats {
+  double planning_time_s = 0.0;
+  int plans = 0;
+};
+
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  /// Starts an episode: the map, the leader's start pose and the episode's seed (for any
+  /// randomness of the controller, so an episode is reproducible).
+  virtual void reset(const Map& map, const Pose2& leader_start, uint64_t seed) = 0;
+  /// The command for this decision.
+  virtual ControlOutput command(const LeaderView& view) = 0;
+  virtual ControllerStats stats() const { return {}; }
+};
+
+}  // namespace fb

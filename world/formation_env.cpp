@@ -1,0 +1,283 @@
+#include "world/formation_env.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace fb {
+
+const char* outcomeName(Outcome o) {
+  switch (o) {
+    case Outcome::kRunning: return "running";
+    case Outcome::kSuccess: return "success";
+    case Outcome::kLeaderCollision: return "leader_collision";
+    case Outcome::kFollowerCollision: return "follower_collision";
+    case Outcome::kPairCollision: return "pair_collision";
+    case Outcome::kTimeout: return "timeout";
+  }
+  return "?";
+}
+
+namespace {
+
+void need(bool ok, const char* name, const char* what) {
+  if (!ok) throw std::invalid_argument(std::string("setting ") + name + " " + what);
+}
+#define FB_POSITIVE(x) need(std::isfinite(x) && (x) > 0, #x, "must be finite and positive")
+#define FB_NONNEG(x) need(std::isfinite(x) && (x) >= 0, #x, "must be finite and non-negative")
+
+bool sameBoxes(const std::vector<Box>& a, const std::vector<Box>& b) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i < a.size(); ++i)
+    if (a[i].center != b[i].center || a[i].size != b[i].size || a[i].yaw_rad != b[i].yaw_rad)
+      return false;
+  return true;
+}
+
+}  // namespace
+
+void validate(const EnvSettings& s) {
+  FB_POSITIVE(s.physics_dt_s);
+  need(s.substeps >= 1, "substeps", "must be at least 1");
+  need(s.max_decisions >= 1, "max_decisions", "must be at least 1");
+  FB_POSITIVE(s.robot_radius_m);
+  FB_POSITIVE(s.d_collision_m);
+  FB_POSITIVE(s.d_safe_m);
+  need(s.lidar_rays == 21, "lidar_rays", "must be 21 (the observation has 21 LiDAR features)");
+  FB_POSITIVE(s.lidar_fov_rad);
+  FB_POSITIVE(s.lidar_range_m);
+  need(std::isfinite(s.v_min_mps) && s.v_min_mps <= 0, "v_min_mps", "must be finite and <= 0");
+  FB_POSITIVE(s.v_max_mps);
+  FB_POSITIVE(s.w_max_radps);
+  FB_POSITIVE(s.position_scale_m);
+  FB_POSITIVE(s.pair_scale_m);
+  FB_POSITIVE(s.clearance_cap_m);
+  FB_POSITIVE(s.follower.d_des_m);
+  FB_NONNEG(s.follower.kv_p);
+  FB_NONNEG(s.follower.kv_d);
+  FB_NONNEG(s.follower.kw_p);
+  FB_NONNEG(s.follower.kw_d);
+  FB_POSITIVE(s.follower.v_max_mps);
+  FB_POSITIVE(s.follower.w_max_radps);
+  need(s.follower.delay_decisions >= 0 && s.follower.delay_decisions <= 1000,
+       "follower.delay_decisions", "must be in [0, 1000]");
+  const RewardSettings& r = s.reward;
+  for (double w : {r.progress_gain, r.progress_clip, r.orient_weight, r.velocity_weight,
+                   r.smooth_weight, r.formation_weight, r.formation_cap_m, r.align_weight,
+                   r.lidar_weight, r.lidar_power, r.follower_safety_penalty, r.follower_buffer_m,
+                   r.pair_penalty, r.goal_reward, r.collision_penalty, r.timeout_penalty})
+    need(std::isfinite(w) && w >= 0, "reward.*", "weights must be finite and non-negative");
+  const auto names = collisionBackends();
+  need(std::find(names.begin(), names.end(), s.collision_backend) != names.end(),
+       "collision_backend", "must be one of: bullet, fcl");
+}
+
+FormationEnv::FormationEnv(EnvSettings settings) : s_(std::move(settings)), pd_(s_.follower) {
+  validate(s_);
+  lidar_m_.assign(s_.lidar_rays, s_.lidar_range_m);
+  lidar_angles_.resize(s_.lidar_rays);
+  for (int i = 0; i < s_.lidar_rays; ++i)
+    lidar_angles_[i] = s_.lidar_rays == 1 ? 0.0
+                                          : -0.5 * s_.lidar_fov_rad +
+                                                s_.lidar_fov_rad * i / (s_.lidar_rays - 1);
+}
+
+void FormationEnv::setPairCollisionDistance(double d) {
+  if (!std::isfinite(d) || d <= 0) throw std::invalid_argument("pair collision distance must be positive");
+  s_.d_collision_m = d;
+}
+
+void FormationEnv::setFollowerDelay(int decisions) {
+  if (decisions < 0 || decisions > 1000) throw std::invalid_argument("delay must be in [0, 1000] decisions");
+  s_.follower.delay_decisions = decisions;
+  pd_ = PdFollower(s_.follower);
+}
+
+void FormationEnv::setMap(const Map& map) {
+  if (!world_ || !sameBoxes(map.obstacles, map_.obstacles))
+    world_ = makeCollisionWorld(s_.collision_backend, map.obstacles);
+  map_ = map;
+}
+
+bool FormationEnv::inBounds(const Vec2& p) const {
+  const double r = s_.robot_radius_m;
+  return p.x() - r >= map_.bounds_min.x() && p.x() + r <= map_.bounds_max.x() &&
+         p.y() - r >= map_.bounds_min.y() && p.y() + r <= map_.bounds_max.y();
+}
+
+std::pair<Pose2, Pose2> FormationEnv::sampleStart(const Map& map, std::mt19937_64& rng) {
+  setMap(map);
+  auto u = [&](double lo, double hi) {
+    return lo == hi ? lo : std::uniform_real_distribution<double>(lo, hi)(rng);
+  };
+  const double r = s_.robot_radius_m;
+  for (int attempt = 0; attempt < 1000; ++attempt) {
+    Pose2 L{u(map.start.x[0], map.start.x[1]), u(map.start.y[0], map.start.y[1]),
+            u(map.start.yaw[0], map.start.yaw[1])};
+    if (!inBounds(L.position()) || world_->clearance({L.position(), r}, 0.1) <= 0.0) continue;
+    for (int k = 0; k < 50; ++k) {
+      const double dmax = std::max(map.start.follower_max_distance_m, s_.d_safe_m);
+      const double d = u(std::min(s_.d_safe_m, dmax), dmax);
+      const double bearing = L.theta + M_PI + u(-M_PI / 2, M_PI / 2);
+      Pose2 F{L.x + d * std::cos(bearing), L.y + d * std::sin(bearing),
+              wrapAngle(L.theta + u(-0.5, 0.5))};
+      if (inBounds(F.position()) && world_->clearance({F.position(), r}, 0.1) > 0.0) return {L, F};
+    }
+  }
+  throw std::runtime_error("map '" + map.name + "': no collision-free start found in the start region");
+}
+
+Observation FormationEnv::reset(const Map& map, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  auto [L, F] = sampleStart(map, rng);
+  return reset(map, L, F);
+}
+
+Observation FormationEnv::reset(const Map& map, const Pose2& leader, const Pose2& follower) {
+  setMap(map);
+  leader_ = leader;
+  follower_ = follower;
+  last_cmd_ = {};
+  decision_ = 0;
+  next_gate_ = 0;
+  outcome_ = Outcome::kRunning;
+  pd_.reset();
+  delay_line_.reset(leader_, s_.follower.delay_decisions * s_.substeps);
+  leader_clear_m_ = world_->clearance({leader_.position(), s_.robot_radius_m}, s_.clearance_cap_m);
+  follower_clear_m_ = world_->clearance({follower_.position(), s_.robot_radius_m}, s_.clearance_cap_m);
+  return observe();
+}
+
+Vec2 FormationEnv::waypoint() const {
+  if (next_gate_ < static_cast<int>(map_.gates.size())) return map_.gates[next_gate_].midpoint();
+  return map_.goal.position;
+}
+
+Observation FormationEnv::observe() {
+  world_->scan(leader_.position(), leader_.theta, lidar_angles_, s_.lidar_range_m, lidar_m_);
+  follower_obs_m_ = world_->clearance({follower_.position(), 0.0}, s_.clearance_cap_m);
+
+  Observation o{};
+  const double c = std::cos(leader_.theta), sn = std::sin(leader_.theta);
+  auto toLeader = [&](const Vec2& p) {
+    const Vec2 d = p - leader_.position();
+    return Vec2{c * d.x() + sn * d.y(), -sn * d.x() + c * d.y()};
+  };
+  const Vec2 e = toLeader(waypoint());
+  const Vec2 f = toLeader(follower_.position());
+  const double ps = s_.position_scale_m;
+  o[0] = static_cast<float>(e.x() / ps);
+  o[1] = static_cast<float>(e.y() / ps);
+  o[2] = static_cast<float>((map_.goal.position - leader_.position()).norm() / ps);
+  o[3] = static_cast<float>(pairDistance() / s_.pair_scale_m);
+  o[4] = static_cast<float>(std::sin(leader_.theta));
+  o[5] = static_cast<float>(std::cos(leader_.theta));
+  const double rel = wrapAngle(follower_.theta - leader_.theta);
+  o[6] = static_cast<float>(std::sin(rel));
+  o[7] = static_cast<float>(std::cos(rel));
+  o[8] = static_cast<float>(std::atan2(e.y(), e.x()) / M_PI);
+  o[9] = next_gate_ >= 1 ? 1.0f : 0.0f;
+  o[10] = next_gate_ >= 2 ? 1.0f : 0.0f;
+  o[11] = static_cast<float>(last_cmd_.v / s_.v_max_mps);
+  o[12] = static_cast<float>(last_cmd_.w / s_.w_max_radps);
+  const double alpha = std::atan2(f.y(), f.x());
+  o[13] = static_cast<float>(std::sin(alpha));
+  o[14] = static_cast<float>(std::cos(alpha));
+  for (int i = 0; i < 21 && i < s_.lidar_rays; ++i)
+    o[15 + i] = static_cast<float>(lidar_m_[i] / s_.lidar_range_m);
+  obs_ = o;
+  return o;
+}
+
+StepResult FormationEnv::step(Command cmd) {
+  if (outcome_ != Outcome::kRunning) throw std::logic_error("step() after the episode ended; call reset()");
+  if (!std::isfinite(cmd.v) || !std::isfinite(cmd.w))
+    throw std::invalid_argument("non-finite leader command");
+  cmd.v = std::clamp(cmd.v, s_.v_min_mps, s_.v_max_mps);
+  cmd.w = std::clamp(cmd.w, -s_.w_max_radps, s_.w_max_radps);
+
+  StepResult out;
+  RewardTerms& t = out.terms;
+  const RewardSettings& rw = s_.reward;
+  const Vec2 wp_before = waypoint();
+  const double d_wp_before = (leader_.position() - wp_before).norm();
+  const double r = s_.robot_radius_m;
+  leader_clear_m_ = follower_clear_m_ = s_.clearance_cap_m;
+
+  for (int k = 0; k < s_.substeps && outcome_ == Outcome::kRunning; ++k) {
+    const Command fc = pd_.command(follower_, delay_line_.delayed(), s_.physics_dt_s);
+    const Pose2 next = integrateUnicycle(leader_, cmd.v, cmd.w, s_.physics_dt_s);
+    if (next_gate_ < static_cast<int>(map_.gates.size())) {
+      const Gate& g = map_.gates[next_gate_];
+      if (segmentsIntersect(leader_.position(), next.position(), g.from, g.to)) {
+        t.gate_bonus += g.bonus;
+        ++next_gate_;
+      }
+    }
+    leader_ = next;
+    follower_ = integrateUnicycle(follower_, fc.v, fc.w, s_.physics_dt_s);
+    delay_line_.push(leader_);
+
+    const double cl = world_->clearance({leader_.position(), r}, s_.clearance_cap_m);
+    const double cf = world_->clearance({follower_.position(), r}, s_.clearance_cap_m);
+    leader_clear_m_ = std::min(leader_clear_m_, cl);
+    follower_clear_m_ = std::min(follower_clear_m_, cf);
+    if (cl <= 0.0 || !inBounds(leader_.position())) {
+      outcome_ = Outcome::kLeaderCollision;
+    } else if (cf <= 0.0 || !inBounds(follower_.position())) {
+      outcome_ = Outcome::kFollowerCollision;
+    } else if (pairDistance() < s_.d_collision_m) {
+      outcome_ = Outcome::kPairCollision;
+    } else if ((leader_.position() - map_.goal.position).norm() <= map_.goal.tolerance_m) {
+      outcome_ = Outcome::kSuccess;
+    }
+  }
+  ++decision_;
+  const double prev_w = last_cmd_.w;
+  last_cmd_ = cmd;
+  out.observation = observe();
+  const double d_wp_after = (leader_.position() - wp_before).norm();
+  t.progress = std::clamp(rw.progress_gain * (d_wp_before - d_wp_after), -rw.progress_clip, rw.progress_clip);
+  const Vec2 to_wp = waypoint() - leader_.position();
+  const double psi = wrapAngle(std::atan2(to_wp.y(), to_wp.x()) - leader_.theta);
+  t.orient = rw.orient_weight * std::cos(psi);
+  t.velocity = rw.velocity_weight * cmd.v * std::cos(psi);
+  t.smooth = -rw.smooth_weight * std::abs(cmd.w - prev_w);
+  t.formation = -rw.formation_weight * std::min(std::abs(pairDistance() - s_.follower.d_des_m), rw.formation_cap_m);
+  t.align = -rw.align_weight * std::abs(wrapAngle(leader_.theta - follower_.theta));
+  const double lmin = *std::min_element(lidar_m_.begin(), lidar_m_.end()) / s_.lidar_range_m;
+  t.lidar = -rw.lidar_weight * std::pow(1.0 - lmin, rw.lidar_power);
+  if (rw.follower_safety && follower_obs_m_ < rw.follower_buffer_m) t.follower_safety = -rw.follower_safety_penalty;
+  if (pairDistance() < s_.d_safe_m) t.pair = -rw.pair_penalty;
+
+  if (outcome_ == Outcome::kSuccess) {
+    t.terminal = rw.goal_reward;
+  } else if (outcome_ != Outcome::kRunning) {
+    t.terminal = -rw.collision_penalty;
+  } else if (decision_ >= s_.max_decisions) {
+    outcome_ = Outcome::kTimeout;
+    t.terminal = -rw.timeout_penalty;
+    out.truncated = true;
+  }
+  out.terminated = outcome_ != Outcome::kRunning && outcome_ != Outcome::kTimeout;
+  out.outcome = outcome_;
+  out.reward = t.total();
+  return out;
+}
+
+LeaderView FormationEnv::view() const {
+  LeaderView v;
+  v.map = &map_;
+  v.pose = leader_;
+  v.features = obs_;
+  v.lidar_m = lidar_m_;
+  v.lidar_angles_rad = lidar_angles_;
+  v.next_gate = next_gate_;
+  v.waypoint = waypoint();
+  v.last_command = last_cmd_;
+  v.decision = decision_;
+  v.time_s = decision_ * s_.substeps * s_.physics_dt_s;
+  return v;
+}
+
+}  // namespace fb

@@ -1,0 +1,165 @@
+#pragma once
+// FormationEnv: the leader-follower world of SPEC sections 1, 3 and 4. reset(map, seed) draws
+// the starts; step(command) holds the leader's command for 4 physics steps while the delayed PD
+// follower tracks it, then returns the 36-feature observation, the reward of eq. 8 term by term,
+// and the outcome.
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "collision/collision_world.hpp"
+#include "world/map.hpp"
+#include "world/robots.hpp"
+
+namespace fb {
+
+enum class Outcome { kRunning, kSuccess, kLeaderCollision, kFollowerCollision, kPairCollision, kTimeout };
+const char* outcomeName(Outcome o);
+inline constexpr std::array<Outcome, 5> kOutcomes{Outcome::kSuccess, Outcome::kLeaderCollision,
+                                                  Outcome::kFollowerCollision,
+                                                  Outcome::kPairCollision, Outcome::kTimeout};
+
+/// Weights of the reward of eq. 8 (paper 4.1.4) and the spec's additions.
+struct RewardSettings {
+  double progress_gain = 5.0;        ///< r_prog = clip(gain * delta d_waypoint, -clip, clip)
+  double progress_clip = 1.0;
+  double orient_weight = 0.1;        ///< r_orient = w cos(psi)
+  double velocity_weight = 0.2;      ///< r_vel = w v cos(psi)
+  double smooth_weight = 0.15;       ///< r_smooth = w |w_t - w_{t-1}|
+  double formation_weight = 0.3;     ///< r_form = w min(|d_pair - d_des|, cap)
+  double formation_cap_m = 1.0;
+  double align_weight = 0.1;         ///< r_align = w |theta_L - theta_F|
+  double lidar_weight = 0.5;         ///< r_lidar = w (1 - min l_i)^power
+  double lidar_power = 4.0;
+  double follower_safety_penalty = 0.5;  ///< applied while d_F,obs < follower_buffer_m
+  double follower_buffer_m = 0.40;   ///< follower centre distance to the map
+  bool follower_safety = true;       ///< false for the no-follower-safety ablation
+  double pair_penalty = 0.3;         ///< applied while d_pair < d_safe
+  double goal_reward = 50.0;
+  double collision_penalty = 10.0;   ///< subtracted on any collision
+  double timeout_penalty = 5.0;      ///< subtracted on timeout
+};
+
+/// Every geometric, timing and sensing setting of the world, with the spec's defaults.
+struct EnvSettings {
+  double physics_dt_s = 0.05;        ///< integration step
+  int substeps = 4;                  ///< physics steps per leader decision
+  int max_decisions = 400;           ///< time limit (80 s)
+  double robot_radius_m = 0.15;
+  double d_collision_m = 0.50;       ///< robots closer than this have collided
+  double d_safe_m = 0.65;            ///< robots closer than this are penalised
+  int lidar_rays = 21;
+  double lidar_fov_rad = 2.0 * M_PI / 3.0;  ///< [-60, +60] degrees
+  double lidar_range_m = 3.0;
+  double v_min_mps = -0.5;           ///< the world saturates every leader command to these
+  double v_max_mps = 0.5;
+  double w_max_radps = 1.0;
+  double position_scale_m = 8.0;     ///< e_x, e_y and d_goal are divided by this
+  double pair_scale_m = 2.0;         ///< d_pair is divided by this
+  double clearance_cap_m = 1.0;      ///< clearances are tracked up to this value
+  std::string collision_backend = "bullet";
+  FollowerSettings follower;
+  RewardSettings reward;
+};
+
+/// Throws std::invalid_argument naming the first setting that is non-finite or out of range.
+void validate(const EnvSettings& s);
+
+inline constexpr int kObservationSize = 36;
+using Observation = std::array<float, kObservationSize>;
+
+/// Eq. 8 term by term, each with the sign it enters the reward with.
+struct RewardTerms {
+  double progress = 0, orient = 0, velocity = 0, smooth = 0, formation = 0, align = 0, lidar = 0,
+         follower_safety = 0, pair = 0, gate_bonus = 0, terminal = 0;
+  double total() const {
+    return progress + orient + velocity + smooth + formation + align + lidar + follower_safety +
+           pair + gate_bonus + terminal;
+  }
+};
+
+struct StepResult {
+  Observation observation{};
+  double reward = 0.0;
+  RewardTerms terms;
+  bool terminated = false;  ///< success or collision: no bootstrapping
+  bool truncated = false;   ///< time limit: bootstrap
+  Outcome outcome = Outcome::kRunning;
+};
+
+/// What a leader controller knows at a decision (SPEC section 5): its own pose, its sensors, the
+/// map and its progress through the gates.
+struct LeaderView {
+  const Map* map = nullptr;
+  Pose2 pose;
+  Observation features{};
+  std::vector<double> lidar_m;          ///< ranges [m], one per ray
+  std::vector<double> lidar_angles_rad; ///< ray angles relative to the heading
+  int next_gate = 0;                    ///< index of the next gate to cross (== gates.size() after the last)
+  Vec2 waypoint{0, 0};                  ///< midpoint of the next gate, or the goal
+  Command last_command;
+  int decision = 0;
+  double time_s = 0.0;
+};
+
+class FormationEnv {
+ public:
+  explicit FormationEnv(EnvSettings settings = {});
+
+  /// Starts an episode on `map` with starts drawn from `seed` (SPEC section 1).
+  Observation reset(const Map& map, uint64_t seed);
+  /// Starts an episode from given poses.
+  Observation reset(const Map& map, const Pose2& leader, const Pose2& follower);
+  /// Applies one leader decision (saturated by the world). Throws on a non-finite command.
+  StepResult step(Command command);
+
+  const EnvSettings& settings() const { return s_; }
+  /// Curriculum hook: the inter-robot collision distance (phase 1 relaxes it).
+  void setPairCollisionDistance(double d_m);
+  /// Delay sweep hook: the follower's delay in decisions.
+  void setFollowerDelay(int decisions);
+
+  const Map& map() const { return map_; }
+  const Pose2& leader() const { return leader_; }
+  const Pose2& follower() const { return follower_; }
+  int decision() const { return decision_; }
+  int nextGate() const { return next_gate_; }
+  Vec2 waypoint() const;
+  double pairDistance() const { return (leader_.position() - follower_.position()).norm(); }
+  /// Centre distance of the follower to the map, capped at clearance_cap_m.
+  double followerObstacleDistance() const { return follower_obs_m_; }
+  /// Smallest rim clearance of each robot over the decision just taken (capped).
+  double leaderClearance() const { return leader_clear_m_; }
+  double followerClearance() const { return follower_clear_m_; }
+  const std::vector<double>& lidar() const { return lidar_m_; }
+  const std::vector<double>& lidarAngles() const { return lidar_angles_; }
+  LeaderView view() const;
+  const CollisionWorld& collisionWorld() const { return *world_; }
+  Outcome outcome() const { return outcome_; }
+
+  /// Draws a start (leader in the map's start region, follower behind it) clear of the map.
+  std::pair<Pose2, Pose2> sampleStart(const Map& map, std::mt19937_64& rng);
+
+ private:
+  void setMap(const Map& map);
+  Observation observe();
+  bool inBounds(const Vec2& p) const;
+
+  EnvSettings s_;
+  Map map_;
+  std::unique_ptr<CollisionWorld> world_;
+  PdFollower pd_;
+  PoseDelayLine delay_line_;
+  Pose2 leader_, follower_;
+  Command last_cmd_;
+  Observation obs_{};
+  int decision_ = 0, next_gate_ = 0;
+  Outcome outcome_ = Outcome::kRunning;
+  double follower_obs_m_ = 0, leader_clear_m_ = 0, follower_clear_m_ = 0;
+  std::vector<double> lidar_m_, lidar_angles_;
+};
+
+}  // namespace fb
