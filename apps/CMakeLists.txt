@@ -1,2 +1,6 @@
 add_executable(make_maps make_maps.cpp)
 target_link_libraries(make_maps PRIVATE fb_world Boost::program_options fb_warnings)
+add_executable(train_leader train_leader.cpp)
+target_link_libraries(train_leader PRIVATE fb_learning Boost::program_options fb_warnings)
+add_executable(compare compare.cpp)
+target_link_libraries(compare PRIVATE fb_eval Boost::program_options fb_warnings)

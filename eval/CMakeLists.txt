@@ -1,1 +1,3 @@
-
+add_library(fb_eval registry.cpp builtin_controllers.cpp evaluator.cpp statistics.cpp report.cpp figures.cpp)
+target_include_directories(fb_eval PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(fb_eval PUBLIC fb_world fb_learning fb_baselines fb_planners PRIVATE PkgConfig::CAIRO fb_warnings)

@@ -1,0 +1,77 @@
+// Learning benchmarks: one DQN update of the paper's network at batch 128 (forward, backward,
+// Adam, Polyak), one batch-1 greedy decision, and prioritized replay sample + priority update.
+#include <benchmark/benchmark.h>
+
+#include <random>
+
+#include "learning/dqn_agent.hpp"
+#include "learning/runtime.hpp"
+
+namespace {
+
+std::unique_ptr<fb::ReplayBuffer> filledReplay(bool prioritized, int64_t n = 100000) {
+  std::unique_ptr<fb::ReplayBuffer> r;
+  if (prioritized) r = std::make_unique<fb::PrioritizedReplay>(n, 108, 0.6);
+  else r = std::make_unique<fb::UniformReplay>(n, 108);
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<float> u(-1, 1);
+  std::vector<float> o(108), p(108);
+  for (int64_t i = 0; i < n; ++i) {
+    for (auto& v : o) v = u(rng);
+    for (auto& v : p) v = u(rng);
+    r->add(o.data(), static_cast<int>(i % 40), u(rng), p.data(), i % 50 == 0);
+  }
+  return r;
+}
+
+void BM_DqnUpdate(benchmark::State& state) {
+  fb::DqnAgent agent(fb::QNetworkOptions{}, fb::AgentSettings{});
+  auto replay = filledReplay(true, 20000);
+  std::mt19937_64 rng(2);
+  for (auto _ : state) {
+    fb::ReplayBatch b = replay->sample(128, rng, 0.4);
+    fb::UpdateStats st = agent.update(b);
+    replay->updatePriorities(b.indices, st.td_abs);
+    benchmark::DoNotOptimize(st.loss);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_DqnUpdate)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+
+void BM_DqnAct(benchmark::State& state) {
+  fb::QNetwork net(fb::QNetworkOptions{});
+  torch::Tensor x = torch::rand({1, 108});
+  for (auto _ : state) benchmark::DoNotOptimize(fb::greedyActions(net, x));
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_DqnAct)->Unit(benchmark::kMicrosecond);
+
+void BM_DqnAct12(benchmark::State& state) {
+  fb::QNetwork net(fb::QNetworkOptions{});
+  torch::Tensor x = torch::rand({12, 108});
+  for (auto _ : state) benchmark::DoNotOptimize(fb::greedyActions(net, x));
+  state.SetItemsProcessed(state.iterations() * 12);
+}
+BENCHMARK(BM_DqnAct12)->Unit(benchmark::kMicrosecond);
+
+void BM_ReplaySampleAndUpdate(benchmark::State& state) {
+  auto replay = filledReplay(state.range(0) == 1);
+  std::mt19937_64 rng(3);
+  std::vector<float> td(128, 0.5f);
+  for (auto _ : state) {
+    fb::ReplayBatch b = replay->sample(128, rng, 0.4);
+    replay->updatePriorities(b.indices, td);
+    benchmark::DoNotOptimize(b.obs.data_ptr());
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_ReplaySampleAndUpdate)->Arg(1)->Arg(0)->ArgName("prioritized")->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  fb::configureTorchRuntime();
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  return 0;
+}

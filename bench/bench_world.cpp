@@ -1,0 +1,63 @@
+// World benchmarks: one leader decision of FormationEnv on the hard map (4 physics steps, the
+// follower, collision checks, the 21-ray scan, the reward), and the raw queries per backend.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <random>
+
+#include "world/formation_env.hpp"
+#include "world/map_generator.hpp"
+
+namespace {
+
+void BM_EnvStep(benchmark::State& state, const char* backend) {
+  fb::EnvSettings s;
+  s.collision_backend = backend;
+  fb::FormationEnv env(s);
+  const fb::Map hard = fb::buildRoom(fb::fixedRoom("hard"));
+  uint64_t seed = 1;
+  env.reset(hard, seed);
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> w(-1.0, 1.0);
+  for (auto _ : state) {
+    const fb::StepResult r = env.step({0.3, w(rng)});
+    benchmark::DoNotOptimize(r.reward);
+    if (r.terminated || r.truncated) env.reset(hard, ++seed);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK_CAPTURE(BM_EnvStep, bullet, "bullet");
+BENCHMARK_CAPTURE(BM_EnvStep, fcl, "fcl");
+
+void BM_Scan21(benchmark::State& state, const char* backend) {
+  const fb::Map hard = fb::buildRoom(fb::fixedRoom("hard"));
+  auto world = fb::makeCollisionWorld(backend, hard.obstacles);
+  std::vector<double> angles(21), out(21);
+  for (int i = 0; i < 21; ++i) angles[i] = -M_PI / 3 + i * (2 * M_PI / 3) / 20;
+  std::mt19937_64 rng(1);
+  std::uniform_real_distribution<double> u(0.3, 7.7), a(-M_PI, M_PI);
+  for (auto _ : state) {
+    world->scan({u(rng), u(rng)}, a(rng), angles, 3.0, out);
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK_CAPTURE(BM_Scan21, bullet, "bullet");
+BENCHMARK_CAPTURE(BM_Scan21, fcl, "fcl");
+
+void BM_Clearance(benchmark::State& state, const char* backend) {
+  const fb::Map hard = fb::buildRoom(fb::fixedRoom("hard"));
+  auto world = fb::makeCollisionWorld(backend, hard.obstacles);
+  std::mt19937_64 rng(1);
+  std::uniform_real_distribution<double> u(0.3, 7.7);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(world->clearance({{u(rng), u(rng)}, 0.15}, 1.0));
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK_CAPTURE(BM_Clearance, bullet, "bullet");
+BENCHMARK_CAPTURE(BM_Clearance, fcl, "fcl");
+
+}  // namespace
+
+BENCHMARK_MAIN();

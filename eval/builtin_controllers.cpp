@@ -1,0 +1,63 @@
+// The controllers `compare` knows. To add one: write a class implementing fb::Controller, then
+// add one entry below (name, description, parameters with defaults, factory).
+#include "baselines/apf_controller.hpp"
+#include "eval/registry.hpp"
+#include "learning/dqn_controller.hpp"
+#include "planners/ompl_controller.hpp"
+
+namespace fb {
+
+ControllerRegistry builtinControllers() {
+  ControllerRegistry r;
+  r.add({"dqn", "the trained Dueling DQN leader (greedy), model from --model", {},
+         [](const Params&, const ControllerContext& ctx) -> std::unique_ptr<Controller> {
+           return std::make_unique<DqnController>(ctx.model_path);
+         }});
+  r.add({"apf", "Artificial Potential Field: pull to the goal, push from LiDAR returns and clearance",
+         {{"waypoints", {"0", "1: pull toward the next gate instead of the goal"}},
+          {"k_att", {"1.0", "attractive gain"}},
+          {"k_rep", {"0.02", "LiDAR repulsion gain"}},
+          {"k_map", {"0.05", "clearance repulsion gain"}},
+          {"influence", {"0.8", "repulsion range [m]"}},
+          {"v_max", {"0.4", "cruise speed [m/s]"}}},
+         [](const Params& p, const ControllerContext&) -> std::unique_ptr<Controller> {
+           ApfSettings s;
+           s.waypoints = paramBool(p, "apf", "waypoints");
+           s.k_att = paramDouble(p, "apf", "k_att", 1e-6, 1e6);
+           s.k_rep = paramDouble(p, "apf", "k_rep", 0, 1e6);
+           s.k_map = paramDouble(p, "apf", "k_map", 0, 1e6);
+           s.influence_m = paramDouble(p, "apf", "influence", 0.05, 3.0);
+           s.v_max_mps = paramDouble(p, "apf", "v_max", 0.01, 0.5);
+           return std::make_unique<ApfController>(s);
+         }});
+  r.add({"ompl", "OMPL Reeds-Shepp plan (turning radius 0.5 m) tracked by pure pursuit",
+         {{"planner", {"RRTstar", "any OMPL geometric planner (RRTstar, BITstar, PRMstar, RRTConnect, ...)"}},
+          {"time", {"2.0", "wall-clock cap per plan [s]"}},
+          {"iterations", {"1500", "planner-loop budget per plan (deterministic)"}},
+          {"radius", {"0.5", "turning radius [m]"}},
+          {"margin", {"0.05", "clearance the leader keeps beyond its radius [m]"}},
+          {"follower_aware", {"0", "1: the follower's virtual target must keep clearance too"}},
+          {"follower_clearance", {"0.25", "centre clearance of the virtual target [m]"}},
+          {"simplify", {"1", "OMPL path simplification"}},
+          {"lookahead", {"0.35", "pure-pursuit lookahead [m]"}},
+          {"speed", {"0.4", "cruise speed [m/s]"}},
+          {"replan", {"0.3", "replan when this far off the path [m]"}}},
+         [](const Params& p, const ControllerContext&) -> std::unique_ptr<Controller> {
+           OmplSettings s;
+           s.planner.planner = p.at("planner");
+           s.planner.time_s = paramDouble(p, "ompl", "time", 1e-3, 600);
+           s.planner.iterations = paramInt(p, "ompl", "iterations", 1, 100000000);
+           s.planner.turning_radius_m = paramDouble(p, "ompl", "radius", 0.01, 10);
+           s.planner.margin_m = paramDouble(p, "ompl", "margin", 0, 1);
+           s.planner.follower_aware = paramBool(p, "ompl", "follower_aware");
+           s.planner.follower_clearance_m = paramDouble(p, "ompl", "follower_clearance", 0, 2);
+           s.planner.simplify = paramBool(p, "ompl", "simplify");
+           s.tracker.lookahead_m = paramDouble(p, "ompl", "lookahead", 0.05, 3);
+           s.tracker.v_nominal_mps = paramDouble(p, "ompl", "speed", 0.05, 0.5);
+           s.replan_deviation_m = paramDouble(p, "ompl", "replan", 0.05, 10);
+           return std::make_unique<OmplController>(s);
+         }});
+  return r;
+}
+
+}  // namespace fb

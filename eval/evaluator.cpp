@@ -1,0 +1,187 @@
+#include "eval/evaluator.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <map>
+#include <mutex>
+#include <thread>
+#include <unistd.h>
+
+#include "learning/trainer.hpp"
+#include "world/map_generator.hpp"
+
+namespace fb {
+
+std::filesystem::path findDataDir(const char* argv0) {
+  namespace fs = std::filesystem;
+  if (const char* env = std::getenv("FB_DATA_DIR")) return env;
+  if (fs::is_directory("data/maps")) return "data";
+  std::error_code ec;
+  fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (ec && argv0) exe = fs::absolute(argv0);
+  for (fs::path d = exe.parent_path(); !d.empty() && d != d.root_path(); d = d.parent_path())
+    if (fs::is_directory(d / "data" / "maps")) return d / "data";
+  return "data";
+}
+
+MapSet resolveMapSet(const std::string& spec, const std::filesystem::path& data_dir) {
+  namespace fs = std::filesystem;
+  MapSet set;
+  set.name = spec;
+  if (spec == "easy" || spec == "medium" || spec == "hard") {
+    const fs::path file = data_dir / "maps" / (spec + ".yaml");
+    auto map = std::make_shared<const Map>(fs::exists(file) ? loadMap(file) : buildRoom(fixedRoom(spec)));
+    set.map_for = [map](int, uint64_t) { return *map; };
+  } else if (spec == "generalization") {
+    set.map_for = [](int, uint64_t seed) { return generalizationMap(splitmix64(seed ^ 0x6E6Full)); };
+  } else if (fs::is_directory(spec)) {
+    std::vector<fs::path> files;
+    for (const auto& e : fs::directory_iterator(spec))
+      if (e.path().extension() == ".yaml" || e.path().extension() == ".yml") files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    if (files.empty()) throw MapError(spec + ": no *.yaml map files in this folder");
+    auto maps = std::make_shared<std::vector<Map>>();
+    for (const auto& f : files) maps->push_back(loadMap(f));
+    set.map_for = [maps](int i, uint64_t) { return (*maps)[i % maps->size()]; };
+  } else if (fs::exists(spec)) {
+    auto map = std::make_shared<const Map>(loadMap(spec));
+    set.map_for = [map](int, uint64_t) { return *map; };
+  } else {
+    throw MapError(spec + ": no such map (give easy, medium, hard, generalization, a map file or a folder of maps)");
+  }
+  return set;
+}
+
+uint64_t episodeSeed(uint64_t seed, int i) { return splitmix64(splitmix64(seed) + static_cast<uint64_t>(i)); }
+
+namespace {
+
+EpisodeResult runOne(Controller& ctrl, FormationEnv& env, const Map& map, int index, uint64_t seed,
+                     const EvalOptions& o) {
+  using Clock = std::chrono::steady_clock;
+  EpisodeResult r;
+  r.index = index;
+  r.seed = seed;
+  r.map_name = map.name;
+  env.reset(map, seed);
+  const bool record = index < o.record_trajectories;
+  ctrl.reset(map, env.leader(), seed);
+  const double d_des = env.settings().follower.d_des_m;
+  const double decision_s = env.settings().substeps * env.settings().physics_dt_s;
+  double err_sum = 0.0, us_sum = 0.0;
+  r.leader_min_clear_m = env.leaderClearance();
+  r.follower_min_clear_m = env.followerClearance();
+  if (record) r.leader_traj.push_back(env.leader()), r.follower_traj.push_back(env.follower());
+  StepResult step;
+  do {
+    const LeaderView view = env.view();
+    const auto t0 = Clock::now();
+    const ControlOutput out = ctrl.command(view);
+    const double us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
+    us_sum += us;
+    r.decision_us_max = std::max(r.decision_us_max, us);
+    if (out.status != ControlStatus::kOk && r.failure.empty()) r.failure = controlStatusName(out.status);
+    const Vec2 lp = env.leader().position(), fp = env.follower().position();
+    step = env.step(out.command);
+    ++r.decisions;
+    r.leader_path_m += (env.leader().position() - lp).norm();
+    r.follower_path_m += (env.follower().position() - fp).norm();
+    const double err = std::abs(env.pairDistance() - d_des);
+    err_sum += err;
+    r.formation_err_max_m = std::max(r.formation_err_max_m, err);
+    r.leader_min_clear_m = std::min(r.leader_min_clear_m, env.leaderClearance());
+    r.follower_min_clear_m = std::min(r.follower_min_clear_m, env.followerClearance());
+    if (env.followerObstacleDistance() < env.settings().reward.follower_buffer_m) r.follower_buffer_s += decision_s;
+    if (record) r.leader_traj.push_back(env.leader()), r.follower_traj.push_back(env.follower());
+    if (o.record_formation_series) r.formation_err_series.push_back(static_cast<float>(err));
+  } while (!step.terminated && !step.truncated);
+  r.outcome = step.outcome;
+  r.time_s = r.decisions * decision_s;
+  r.final_dist_m = (env.leader().position() - map.goal.position).norm();
+  r.formation_err_mean_m = err_sum / r.decisions;
+  r.decision_us_mean = us_sum / r.decisions;
+  const ControllerStats st = ctrl.stats();
+  r.planning_s = st.planning_time_s;
+  r.plans = st.plans;
+  return r;
+}
+
+}  // namespace
+
+std::vector<EpisodeResult> runEpisodes(const ControllerRegistry& registry, const ControllerSpec& spec,
+                                       const ControllerContext& ctx, const MapSet& maps, const EvalOptions& o) {
+  std::vector<EpisodeResult> results(o.episodes);
+  std::atomic<int> next{0}, done{0};
+  std::exception_ptr error;
+  std::mutex m;
+  auto worker = [&] {
+    try {
+      auto ctrl = registry.create(spec, ctx);
+      FormationEnv env(o.env);
+      env.setFollowerDelay(o.delay);
+      for (int i = next++; i < o.episodes; i = next++) {
+        {
+          std::lock_guard<std::mutex> l(m);
+          if (error) return;
+        }
+        const uint64_t seed = episodeSeed(o.seed, i);
+        results[i] = runOne(*ctrl, env, maps.map_for(i, seed), i, seed, o);
+        const int d = ++done;
+        if (o.progress) o.progress(d, o.episodes);
+      }
+    } catch (...) {
+      std::lock_guard<std::mutex> l(m);
+      if (!error) error = std::current_exception();
+      next = o.episodes;
+    }
+  };
+  const int n = std::max(1, std::min(o.threads, o.episodes));
+  std::vector<std::thread> pool;
+  for (int t = 1; t < n; ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+  return results;
+}
+
+RunSummary summarize(const std::vector<EpisodeResult>& results) {
+  RunSummary s;
+  s.episodes = static_cast<int>(results.size());
+  std::vector<double> time, fd, fe, fem, lp, fp, lc, fc, fb_s, us, plan;
+  std::map<std::string, int> failures;
+  for (const auto& r : results) {
+    for (int k = 0; k < 5; ++k)
+      if (r.outcome == kOutcomes[k]) ++s.counts[k];
+    if (r.outcome == Outcome::kSuccess) time.push_back(r.time_s);
+    fd.push_back(r.final_dist_m);
+    fe.push_back(r.formation_err_mean_m);
+    fem.push_back(r.formation_err_max_m);
+    lp.push_back(r.leader_path_m);
+    fp.push_back(r.follower_path_m);
+    lc.push_back(r.leader_min_clear_m);
+    fc.push_back(r.follower_min_clear_m);
+    fb_s.push_back(r.follower_buffer_s);
+    us.push_back(r.decision_us_mean);
+    plan.push_back(r.planning_s);
+    s.decision_us_max = std::max(s.decision_us_max, r.decision_us_max);
+    if (!r.failure.empty()) ++failures[r.failure];
+  }
+  for (int k = 0; k < 5; ++k) s.intervals[k] = wilsonInterval(s.counts[k], s.episodes);
+  s.time_s = meanStd(time);
+  s.final_dist_m = meanStd(fd);
+  s.formation_err_m = meanStd(fe);
+  s.formation_err_max_m = meanStd(fem);
+  s.leader_path_m = meanStd(lp);
+  s.follower_path_m = meanStd(fp);
+  s.leader_min_clear_m = meanStd(lc);
+  s.follower_min_clear_m = meanStd(fc);
+  s.follower_buffer_s = meanStd(fb_s);
+  s.decision_us = meanStd(us);
+  s.planning_s = meanStd(plan);
+  s.failures.assign(failures.begin(), failures.end());
+  return s;
+}
+
+}  // namespace fb

@@ -1,0 +1,95 @@
+#pragma once
+// The shared evaluator (SPEC section 6): every controller runs the same episodes, defined by
+// (map, seed), with the same follower, delay and time limit. Episodes run in parallel; each
+// episode's result depends only on its index, never on the thread that ran it.
+#include <array>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "eval/registry.hpp"
+#include "eval/statistics.hpp"
+#include "world/formation_env.hpp"
+
+namespace fb {
+
+/// A named source of episode maps.
+struct MapSet {
+  std::string name;  ///< easy, medium, hard, generalization, or the file/folder given
+  std::function<Map(int episode, uint64_t episode_seed)> map_for;
+};
+
+/// easy|medium|hard (data/maps), generalization (one seeded map per episode), a map FILE, or a
+/// DIR of *.yaml maps (episode i uses file i mod n, sorted by name). Throws MapError or
+/// std::invalid_argument on a missing or malformed map.
+MapSet resolveMapSet(const std::string& spec, const std::filesystem::path& data_dir);
+
+/// The folder holding maps/ and models/: $FB_DATA_DIR, ./data, or next to the executable.
+std::filesystem::path findDataDir(const char* argv0);
+
+/// The seed of episode i of a run with seed `seed` (SplitMix64 of both).
+uint64_t episodeSeed(uint64_t seed, int i);
+
+struct EpisodeResult {
+  int index = 0;
+  uint64_t seed = 0;
+  std::string map_name;
+  Outcome outcome = Outcome::kRunning;
+  std::string failure;            ///< the first failure a controller reported (stuck, ...)
+  int decisions = 0;
+  double time_s = 0.0;            ///< simulated time of the episode
+  double final_dist_m = 0.0;      ///< leader to goal at the end
+  double leader_path_m = 0.0, follower_path_m = 0.0;
+  double formation_err_mean_m = 0.0, formation_err_max_m = 0.0;  ///< |d_pair - d_des|
+  double leader_min_clear_m = 0.0, follower_min_clear_m = 0.0;
+  double follower_buffer_s = 0.0;  ///< time the follower's centre spends within the 0.40 m buffer
+  double decision_us_mean = 0.0, decision_us_max = 0.0;
+  double planning_s = 0.0;
+  int plans = 0;
+  std::vector<Pose2> leader_traj, follower_traj;  ///< when recorded
+  std::vector<float> formation_err_series;        ///< per decision, when recorded
+};
+
+struct EvalOptions {
+  int episodes = 500;
+  uint64_t seed = 1;
+  int delay = 4;                 ///< follower delay in decisions
+  int threads = 2;
+  int record_trajectories = 1;   ///< episodes (from index 0) whose trajectories are kept
+  bool record_formation_series = false;
+  EnvSettings env;
+  std::function<void(int done, int total)> progress;  ///< called from worker threads
+};
+
+/// Runs `options.episodes` episodes of one controller.
+std::vector<EpisodeResult> runEpisodes(const ControllerRegistry& registry, const ControllerSpec& spec,
+                                       const ControllerContext& ctx, const MapSet& maps,
+                                       const EvalOptions& options);
+
+/// One controller on one map set at one delay.
+struct RunSummary {
+  std::string label;        ///< as given on the command line
+  std::string controller;   ///< registry name
+  Params params;            ///< in effect
+  std::string model, model_hash;
+  std::vector<std::string> ablations;
+  bool learned = false;
+  std::string maps;
+  int episodes = 0;
+  uint64_t seed = 0;
+  int delay = 0;
+  std::array<int, 5> counts{};  ///< by kOutcomes order
+  std::array<Interval, 5> intervals{};
+  MeanStd time_s, final_dist_m, formation_err_m, formation_err_max_m, leader_path_m, follower_path_m,
+      leader_min_clear_m, follower_min_clear_m, follower_buffer_s, decision_us, planning_s;
+  double decision_us_max = 0.0;
+  std::vector<std::pair<std::string, int>> failures;  ///< reason -> episodes
+  std::string command;
+  double rate(int k) const { return episodes ? double(counts[k]) / episodes : 0.0; }
+};
+
+RunSummary summarize(const std::vector<EpisodeResult>& results);
+
+}  // namespace fb

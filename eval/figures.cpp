@@ -1,0 +1,193 @@
+#include "eval/figures.hpp"
+
+#include <cairo-svg.h>
+#include <cairo.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <stdexcept>
+
+namespace fb {
+namespace {
+
+using Draw = std::function<void(cairo_t*)>;
+
+void render(const std::filesystem::path& stem, int w, int h, const Draw& draw) {
+  const std::string png = stem.string() + ".png", svg = stem.string() + ".svg";
+  const std::string png_tmp = png + ".tmp", svg_tmp = svg + ".tmp";
+  {
+    cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h);
+    cairo_t* cr = cairo_create(s);
+    draw(cr);
+    cairo_destroy(cr);
+    const cairo_status_t st = cairo_surface_write_to_png(s, png_tmp.c_str());
+    cairo_surface_destroy(s);
+    if (st != CAIRO_STATUS_SUCCESS) throw std::runtime_error(png + ": cannot write the figure");
+  }
+  {
+    cairo_surface_t* s = cairo_svg_surface_create(svg_tmp.c_str(), w, h);
+    cairo_t* cr = cairo_create(s);
+    draw(cr);
+    cairo_destroy(cr);
+    cairo_surface_finish(s);
+    const cairo_status_t st = cairo_surface_status(s);
+    cairo_surface_destroy(s);
+    if (st != CAIRO_STATUS_SUCCESS) throw std::runtime_error(svg + ": cannot write the figure");
+  }
+  std::filesystem::rename(png_tmp, png);
+  std::filesystem::rename(svg_tmp, svg);
+}
+
+void text(cairo_t* cr, double x, double y, const std::string& s, double size = 12, bool bold = false) {
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, size);
+  cairo_move_to(cr, x, y);
+  cairo_show_text(cr, s.c_str());
+}
+
+const double kPalette[][3] = {{0.12, 0.47, 0.71}, {1.0, 0.5, 0.05}, {0.17, 0.63, 0.17}, {0.84, 0.15, 0.16},
+                              {0.58, 0.4, 0.74}, {0.55, 0.34, 0.29}, {0.89, 0.47, 0.76}, {0.5, 0.5, 0.5}};
+
+}  // namespace
+
+void writeTrajectoryFigure(const std::vector<TrajectoryPanel>& panels, const std::filesystem::path& stem) {
+  if (panels.empty()) return;
+  const int cols = std::min<int>(4, panels.size()), rows = (panels.size() + cols - 1) / cols;
+  const double pw = 340, ph = 330, margin = 20, title_h = 24;
+  render(stem, static_cast<int>(cols * pw), static_cast<int>(rows * ph + 30), [&](cairo_t* cr) {
+    cairo_set_source_rgb(cr, 1, 1, 1);
+    cairo_paint(cr);
+    for (size_t k = 0; k < panels.size(); ++k) {
+      const TrajectoryPanel& p = panels[k];
+      const double ox = (k % cols) * pw, oy = (k / cols) * ph;
+      const Vec2 lo = p.map.bounds_min - Vec2(0.2, 0.2), hi = p.map.bounds_max + Vec2(0.2, 0.2);
+      const double scale = std::min((pw - 2 * margin) / (hi.x() - lo.x()), (ph - 2 * margin - title_h) / (hi.y() - lo.y()));
+      auto X = [&](double x) { return ox + margin + (x - lo.x()) * scale; };
+      auto Y = [&](double y) { return oy + title_h + margin + (hi.y() - y) * scale; };
+      cairo_set_source_rgb(cr, 0, 0, 0);
+      text(cr, ox + margin, oy + 18, p.title, 13, true);
+      // map: bounds, obstacles, gates, goal
+      cairo_set_source_rgb(cr, 0.85, 0.85, 0.85);
+      cairo_set_line_width(cr, 1);
+      cairo_rectangle(cr, X(p.map.bounds_min.x()), Y(p.map.bounds_max.y()), (p.map.bounds_max.x() - p.map.bounds_min.x()) * scale,
+                      (p.map.bounds_max.y() - p.map.bounds_min.y()) * scale);
+      cairo_stroke(cr);
+      cairo_set_source_rgb(cr, 0.25, 0.25, 0.25);
+      for (const Box& b : p.map.obstacles) {
+        const double c = std::cos(b.yaw_rad), s = std::sin(b.yaw_rad);
+        const double hx = b.size.x() / 2, hy = b.size.y() / 2;
+        const double cx[4] = {-hx, hx, hx, -hx}, cy[4] = {-hy, -hy, hy, hy};
+        for (int i = 0; i < 4; ++i) {
+          const double x = b.center.x() + c * cx[i] - s * cy[i], y = b.center.y() + s * cx[i] + c * cy[i];
+          if (i == 0) cairo_move_to(cr, X(x), Y(y));
+          else cairo_line_to(cr, X(x), Y(y));
+        }
+        cairo_close_path(cr);
+        cairo_fill(cr);
+      }
+      const double dash_gate[] = {3, 3};
+      cairo_set_source_rgb(cr, 0.6, 0.8, 0.6);
+      cairo_set_dash(cr, dash_gate, 2, 0);
+      for (const Gate& g : p.map.gates) {
+        cairo_move_to(cr, X(g.from.x()), Y(g.from.y()));
+        cairo_line_to(cr, X(g.to.x()), Y(g.to.y()));
+        cairo_stroke(cr);
+      }
+      cairo_set_dash(cr, nullptr, 0, 0);
+      cairo_set_source_rgb(cr, 0.1, 0.6, 0.1);
+      cairo_arc(cr, X(p.map.goal.position.x()), Y(p.map.goal.position.y()), p.map.goal.tolerance_m * scale, 0, 2 * M_PI);
+      cairo_stroke(cr);
+      // trajectories: leader solid, follower dashed; one colour per episode
+      for (size_t e = 0; e < p.leader.size(); ++e) {
+        const double* col = kPalette[e % 8];
+        auto polyline = [&](const std::vector<Pose2>& t) {
+          for (size_t i = 0; i < t.size(); ++i) {
+            if (i == 0) cairo_move_to(cr, X(t[i].x), Y(t[i].y));
+            else cairo_line_to(cr, X(t[i].x), Y(t[i].y));
+          }
+          cairo_stroke(cr);
+        };
+        cairo_set_line_width(cr, 1.8);
+        cairo_set_source_rgb(cr, col[0], col[1], col[2]);
+        polyline(p.leader[e]);
+        const double dash[] = {5, 3};
+        cairo_set_dash(cr, dash, 2, 0);
+        cairo_set_source_rgba(cr, col[0], col[1], col[2], 0.75);
+        cairo_set_line_width(cr, 1.4);
+        polyline(p.follower[e]);
+        cairo_set_dash(cr, nullptr, 0, 0);
+        if (!p.leader[e].empty()) {
+          cairo_set_source_rgb(cr, col[0], col[1], col[2]);
+          cairo_arc(cr, X(p.leader[e][0].x), Y(p.leader[e][0].y), 3, 0, 2 * M_PI);
+          cairo_fill(cr);
+        }
+      }
+      cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
+      std::string outcomes;
+      for (const auto& o : p.outcomes) outcomes += (outcomes.empty() ? "" : ", ") + o;
+      text(cr, ox + margin, oy + ph - 4, outcomes.substr(0, 60), 10);
+    }
+    cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
+    text(cr, 10, rows * ph + 20, "leader solid, follower dashed; dot = start, green circle = goal, dashed green = gates", 11);
+  });
+}
+
+void writeFormationErrorFigure(const std::vector<ErrorPanel>& panels, const std::filesystem::path& stem) {
+  if (panels.empty()) return;
+  const int cols = std::min<int>(3, panels.size()), rows = (panels.size() + cols - 1) / cols;
+  const double pw = 420, ph = 300;
+  render(stem, static_cast<int>(cols * pw), static_cast<int>(rows * ph), [&](cairo_t* cr) {
+    cairo_set_source_rgb(cr, 1, 1, 1);
+    cairo_paint(cr);
+    for (size_t k = 0; k < panels.size(); ++k) {
+      const ErrorPanel& p = panels[k];
+      const double ox = (k % cols) * pw, oy = (k / cols) * ph;
+      const double l = ox + 55, r = ox + pw - 15, t = oy + 30, b = oy + ph - 40;
+      double tmax = 1.0, emax = 0.1;
+      for (const auto& s : p.series) {
+        if (!s.t_s.empty()) tmax = std::max(tmax, s.t_s.back());
+        for (double v : s.mean) if (std::isfinite(v)) emax = std::max(emax, v);
+      }
+      emax *= 1.1;
+      auto X = [&](double x) { return l + (r - l) * x / tmax; };
+      auto Y = [&](double y) { return b - (b - t) * y / emax; };
+      cairo_set_source_rgb(cr, 0, 0, 0);
+      text(cr, l, oy + 20, p.title, 13, true);
+      cairo_set_line_width(cr, 1);
+      cairo_move_to(cr, l, t);
+      cairo_line_to(cr, l, b);
+      cairo_line_to(cr, r, b);
+      cairo_stroke(cr);
+      for (int i = 0; i <= 4; ++i) {
+        const double yv = emax * i / 4, xv = tmax * i / 4;
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.2f", yv);
+        text(cr, ox + 8, Y(yv) + 4, buf, 10);
+        std::snprintf(buf, sizeof buf, "%.0f", xv);
+        text(cr, X(xv) - 6, b + 14, buf, 10);
+      }
+      text(cr, (l + r) / 2 - 20, b + 30, "time (s)", 11);
+      text(cr, ox + 8, t - 6, "|d_pair - d_des| (m)", 10);
+      for (size_t s = 0; s < p.series.size(); ++s) {
+        const auto& se = p.series[s];
+        const double* col = kPalette[s % 8];
+        cairo_set_source_rgb(cr, col[0], col[1], col[2]);
+        cairo_set_line_width(cr, 1.6);
+        bool started = false;
+        for (size_t i = 0; i < se.t_s.size(); ++i) {
+          if (!std::isfinite(se.mean[i])) continue;
+          if (!started) cairo_move_to(cr, X(se.t_s[i]), Y(se.mean[i])), started = true;
+          else cairo_line_to(cr, X(se.t_s[i]), Y(se.mean[i]));
+        }
+        cairo_stroke(cr);
+        cairo_rectangle(cr, r - 90, t + 4 + 15 * s, 12, 3);
+        cairo_fill(cr);
+        cairo_set_source_rgb(cr, 0, 0, 0);
+        text(cr, r - 74, t + 9 + 15 * s, se.label, 10);
+      }
+    }
+  });
+}
+
+}  // namespace fb

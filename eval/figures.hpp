@@ -1,0 +1,36 @@
+#pragma once
+// Figures with Cairo, each written as PNG and SVG: the trajectory figure (map, leader solid,
+// follower dashed, one panel per run, like the paper's Figure 4) and the formation error over
+// time for several delays (like Figure 5).
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "world/map.hpp"
+#include "world/robots.hpp"
+
+namespace fb {
+
+struct TrajectoryPanel {
+  std::string title;
+  Map map;
+  std::vector<std::vector<Pose2>> leader, follower;  ///< one polyline per episode
+  std::vector<std::string> outcomes;                 ///< per episode
+};
+
+/// Writes `stem`.png and `stem`.svg (each through a temporary name and a rename).
+void writeTrajectoryFigure(const std::vector<TrajectoryPanel>& panels, const std::filesystem::path& stem);
+
+struct ErrorSeries {
+  std::string label;         ///< e.g. "delay 4"
+  std::vector<double> t_s;   ///< time
+  std::vector<double> mean;  ///< mean |d_pair - d_des| over the episodes still running
+};
+struct ErrorPanel {
+  std::string title;
+  std::vector<ErrorSeries> series;
+};
+
+void writeFormationErrorFigure(const std::vector<ErrorPanel>& panels, const std::filesystem::path& stem);
+
+}  // namespace fb

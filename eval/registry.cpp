@@ -1,0 +1,127 @@
+#include "eval/registry.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace fb {
+
+ControllerSpec parseControllerSpec(const std::string& text) {
+  ControllerSpec s;
+  s.text = text;
+  const auto colon = text.find(':');
+  s.name = text.substr(0, colon);
+  if (s.name.empty()) throw std::invalid_argument("empty controller name in '" + text + "'");
+  if (colon == std::string::npos) return s;
+  std::stringstream ss(text.substr(colon + 1));
+  for (std::string kv; std::getline(ss, kv, ',');) {
+    if (kv.empty()) continue;
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw std::invalid_argument("controller parameter '" + kv + "' in '" + text + "' is not key=value");
+    s.params[kv.substr(0, eq)] = kv.substr(eq + 1);
+  }
+  return s;
+}
+
+std::vector<ControllerSpec> parseControllerList(const std::string& list) {
+  std::vector<std::string> items;
+  std::stringstream ss(list);
+  for (std::string tok; std::getline(ss, tok, ',');) {
+    if (tok.empty()) continue;
+    if (tok.find(':') == std::string::npos && tok.find('=') != std::string::npos && !items.empty())
+      items.back() += "," + tok;
+    else
+      items.push_back(tok);
+  }
+  if (items.empty()) throw std::invalid_argument("--controllers is empty");
+  std::vector<ControllerSpec> out;
+  for (const auto& i : items) out.push_back(parseControllerSpec(i));
+  return out;
+}
+
+void ControllerRegistry::add(ControllerEntry e) { entries_.push_back(std::move(e)); }
+
+std::vector<std::string> ControllerRegistry::names() const {
+  std::vector<std::string> n;
+  for (const auto& e : entries_) n.push_back(e.name);
+  return n;
+}
+
+const ControllerEntry& ControllerRegistry::find(const std::string& name) const {
+  for (const auto& e : entries_)
+    if (e.name == name) return e;
+  std::string known;
+  for (const auto& n : names()) known += (known.empty() ? "" : ", ") + n;
+  throw std::invalid_argument("unknown controller '" + name + "' (known: " + known + ")");
+}
+
+Params ControllerRegistry::effectiveParams(const ControllerSpec& spec) const {
+  const ControllerEntry& e = find(spec.name);
+  Params p;
+  for (const auto& [k, d] : e.params) p[k] = d.default_value;
+  for (const auto& [k, v] : spec.params) {
+    if (!e.params.count(k)) {
+      std::string known;
+      for (const auto& [n, d] : e.params) known += (known.empty() ? "" : ", ") + n;
+      throw std::invalid_argument("controller '" + spec.name + "' has no parameter '" + k + "' (known: " +
+                                  (known.empty() ? "none" : known) + ")");
+    }
+    p[k] = v;
+  }
+  return p;
+}
+
+std::unique_ptr<Controller> ControllerRegistry::create(const ControllerSpec& spec, const ControllerContext& ctx) const {
+  return find(spec.name).make(effectiveParams(spec), ctx);
+}
+
+std::string ControllerRegistry::describe() const {
+  std::ostringstream os;
+  for (const auto& e : entries_) {
+    os << "  " << e.name << ": " << e.description << "\n";
+    for (const auto& [k, d] : e.params) os << "      " << k << "=" << d.default_value << "  " << d.doc << "\n";
+  }
+  return os.str();
+}
+
+double paramDouble(const Params& p, const std::string& c, const std::string& key, double lo, double hi) {
+  const std::string& v = p.at(key);
+  size_t used = 0;
+  double x = 0;
+  try {
+    x = std::stod(v, &used);
+  } catch (...) {
+    used = 0;
+  }
+  if (used != v.size() || !std::isfinite(x) || x < lo || x > hi) {
+    std::ostringstream os;
+    os << c << ": parameter " << key << "=" << v << " must be a finite number in [" << lo << ", " << hi << "]";
+    throw std::invalid_argument(os.str());
+  }
+  return x;
+}
+
+int64_t paramInt(const Params& p, const std::string& c, const std::string& key, int64_t lo, int64_t hi) {
+  const std::string& v = p.at(key);
+  size_t used = 0;
+  long long x = 0;
+  try {
+    x = std::stoll(v, &used);
+  } catch (...) {
+    used = 0;
+  }
+  if (used != v.size() || x < lo || x > hi)
+    throw std::invalid_argument(c + ": parameter " + key + "=" + v + " must be an integer in [" +
+                                std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  return x;
+}
+
+bool paramBool(const Params& p, const std::string& c, const std::string& key) {
+  const std::string& v = p.at(key);
+  if (v == "1" || v == "true") return true;
+  if (v == "0" || v == "false") return false;
+  throw std::invalid_argument(c + ": parameter " + key + "=" + v + " must be 0 or 1");
+}
+
+}  // namespace fb

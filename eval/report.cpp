@@ -1,0 +1,160 @@
+#include "eval/report.hpp"
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+namespace fb {
+
+std::string jsonString(const std::string& s) {
+  std::ostringstream os;
+  os << '"';
+  for (unsigned char c : s) {
+    switch (c) {
+      case '"': os << "\\\""; break;
+      case '\\': os << "\\\\"; break;
+      case '\n': os << "\\n"; break;
+      case '\t': os << "\\t"; break;
+      default:
+        if (c < 0x20) os << "\\u" << std::hex << std::setw(4) << std::setfill('0') << int(c) << std::dec;
+        else os << c;
+    }
+  }
+  os << '"';
+  return os.str();
+}
+
+namespace {
+
+std::string num(double v, int precision = 6) {
+  if (!std::isfinite(v)) return "null";
+  std::ostringstream os;
+  os << std::setprecision(precision) << v;
+  return os.str();
+}
+
+std::string pct(double v) {
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(1) << 100.0 * v;
+  return os.str();
+}
+
+std::string pm(const MeanStd& m, int prec) {
+  if (m.n == 0) return "-";
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(prec) << m.mean << " +- " << m.std;
+  return os.str();
+}
+
+}  // namespace
+
+std::string formatTable(const std::vector<RunSummary>& runs) {
+  std::ostringstream os;
+  auto row = [&](const std::vector<std::string>& cells, const std::vector<int>& widths) {
+    for (size_t i = 0; i < cells.size(); ++i) os << std::left << std::setw(widths[i]) << cells[i];
+    os << "\n";
+  };
+  const std::vector<int> w{26, 15, 22, 15, 21, 10, 15, 16, 12};
+  row({"Controller", "Maps (delay)", "Success % [95% CI]", "Collisions %", "leader/follow/pair", "Timeout %",
+       "Avg Time (s)", "Final Dist (m)", "Decide (us)"}, w);
+  for (const auto& r : runs) {
+    const double coll = r.rate(1) + r.rate(2) + r.rate(3);
+    std::ostringstream ci, split, maps, us;
+    ci << pct(r.rate(0)) << " [" << pct(r.intervals[0].lo) << "," << pct(r.intervals[0].hi) << "]";
+    split << pct(r.rate(1)) << "/" << pct(r.rate(2)) << "/" << pct(r.rate(3));
+    maps << r.maps << " (" << r.delay << ")";
+    us << std::fixed << std::setprecision(0) << r.decision_us.mean;
+    row({r.label, maps.str(), ci.str(), pct(coll), split.str(), pct(r.rate(4)), pm(r.time_s, 1),
+         pm(r.final_dist_m, 2), us.str()}, w);
+  }
+  return os.str();
+}
+
+std::string summaryJson(const std::vector<RunSummary>& runs) {
+  std::ostringstream os;
+  os << "{\"format\": " << jsonString(kSummaryFormat) << ",\n \"runs\": [";
+  for (size_t i = 0; i < runs.size(); ++i) {
+    const RunSummary& r = runs[i];
+    os << (i ? ",\n  " : "\n  ") << "{\"controller\": " << jsonString(r.controller) << ", \"label\": " << jsonString(r.label)
+       << ", \"params\": {";
+    bool first = true;
+    for (const auto& [k, v] : r.params) os << (first ? "" : ", ") << jsonString(k) << ": " << jsonString(v), first = false;
+    os << "}, \"model\": ";
+    if (r.learned) os << "{\"path\": " << jsonString(r.model) << ", \"hash\": " << jsonString(r.model_hash) << "}";
+    else os << "null";
+    os << ", \"ablation\": ";
+    if (r.learned) {
+      os << "[";
+      for (size_t k = 0; k < r.ablations.size(); ++k) os << (k ? ", " : "") << jsonString(r.ablations[k]);
+      os << "]";
+    } else {
+      os << "null";
+    }
+    os << ",\n   \"maps\": " << jsonString(r.maps) << ", \"episodes\": " << r.episodes << ", \"seed\": " << r.seed
+       << ", \"delay\": " << r.delay;
+    const char* names[5] = {"success_rate", "leader_collision_rate", "follower_collision_rate", "pair_collision_rate", "timeout_rate"};
+    for (int k = 0; k < 5; ++k) {
+      os << ",\n   \"" << names[k] << "\": " << num(r.rate(k)) << ", \"" << names[k] << "_ci95\": [" << num(r.intervals[k].lo)
+         << ", " << num(r.intervals[k].hi) << "]";
+    }
+    os << ",\n   \"collision_rate\": " << num(r.rate(1) + r.rate(2) + r.rate(3));
+    os << ",\n  ";
+    os << " \"time_mean_s\": " << num(r.time_s.mean) << ", \"time_std_s\": " << num(r.time_s.std);
+    os << ", \"final_dist_mean_m\": " << num(r.final_dist_m.mean) << ", \"final_dist_std_m\": " << num(r.final_dist_m.std);
+    os << ",\n   \"formation_error_mean_m\": " << num(r.formation_err_m.mean) << ", \"formation_error_std_m\": " << num(r.formation_err_m.std);
+    os << ", \"formation_error_max_mean_m\": " << num(r.formation_err_max_m.mean);
+    os << ",\n   \"leader_path_mean_m\": " << num(r.leader_path_m.mean) << ", \"follower_path_mean_m\": " << num(r.follower_path_m.mean);
+    os << ", \"leader_min_clearance_mean_m\": " << num(r.leader_min_clear_m.mean)
+       << ", \"follower_min_clearance_mean_m\": " << num(r.follower_min_clear_m.mean);
+    os << ",\n   \"follower_buffer_time_mean_s\": " << num(r.follower_buffer_s.mean);
+    os << ", \"decision_time_mean_us\": " << num(r.decision_us.mean) << ", \"decision_time_std_us\": " << num(r.decision_us.std)
+       << ", \"decision_time_max_us\": " << num(r.decision_us_max);
+    os << ", \"planning_time_mean_s\": " << num(r.planning_s.mean);
+    os << ",\n   \"failures\": {";
+    for (size_t k = 0; k < r.failures.size(); ++k)
+      os << (k ? ", " : "") << jsonString(r.failures[k].first) << ": " << r.failures[k].second;
+    os << "},\n   \"command\": " << jsonString(r.command) << "}";
+  }
+  os << "\n ]}\n";
+  return os.str();
+}
+
+std::string episodesCsv(const std::vector<RunSummary>& runs, const std::vector<std::vector<EpisodeResult>>& results) {
+  std::ostringstream os;
+  os << "controller,label,maps,delay,episode,seed,map,outcome,failure,decisions,time_s,final_dist_m,leader_path_m,"
+        "follower_path_m,formation_err_mean_m,formation_err_max_m,leader_min_clear_m,follower_min_clear_m,"
+        "follower_buffer_s,decision_us_mean,decision_us_max,planning_s,plans\n";
+  auto quote = [](const std::string& s) {
+    if (s.find_first_of(",\"") == std::string::npos) return s;
+    std::string q = "\"";
+    for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return q + "\"";
+  };
+  for (size_t i = 0; i < runs.size(); ++i) {
+    for (const auto& e : results[i]) {
+      os << runs[i].controller << "," << quote(runs[i].label) << "," << quote(runs[i].maps) << "," << runs[i].delay << ","
+         << e.index << "," << e.seed << "," << quote(e.map_name) << "," << outcomeName(e.outcome) << "," << e.failure << ","
+         << e.decisions << "," << num(e.time_s) << "," << num(e.final_dist_m) << "," << num(e.leader_path_m) << ","
+         << num(e.follower_path_m) << "," << num(e.formation_err_mean_m) << "," << num(e.formation_err_max_m) << ","
+         << num(e.leader_min_clear_m) << "," << num(e.follower_min_clear_m) << "," << num(e.follower_buffer_s) << ","
+         << num(e.decision_us_mean) << "," << num(e.decision_us_max) << "," << num(e.planning_s) << "," << e.plans << "\n";
+    }
+  }
+  return os.str();
+}
+
+PairedComparison pairedComparison(const std::vector<EpisodeResult>& a, const std::vector<EpisodeResult>& b) {
+  PairedComparison p;
+  const size_t n = std::min(a.size(), b.size());
+  for (size_t i = 0; i < n; ++i) {
+    const bool sa = a[i].outcome == Outcome::kSuccess, sb = b[i].outcome == Outcome::kSuccess;
+    if (sa && sb) ++p.both;
+    else if (sa) ++p.a_only;
+    else if (sb) ++p.b_only;
+    else ++p.neither;
+  }
+  p.p_value = mcnemarExactP(p.a_only, p.b_only);
+  return p;
+}
+
+}  // namespace fb

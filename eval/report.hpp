@@ -1,0 +1,30 @@
+#pragma once
+// What `compare` prints and writes: the Table-2-like text table, summary.json
+// (formation-bench-summary/1), episodes.csv.
+#include <string>
+#include <vector>
+
+#include "eval/evaluator.hpp"
+
+namespace fb {
+
+inline constexpr const char* kSummaryFormat = "formation-bench-summary/1";
+
+/// The text table, one row per run, in the paper's columns plus intervals and outcome split.
+std::string formatTable(const std::vector<RunSummary>& runs);
+/// summary.json text.
+std::string summaryJson(const std::vector<RunSummary>& runs);
+/// episodes.csv text (header and one row per episode of every run).
+std::string episodesCsv(const std::vector<RunSummary>& runs, const std::vector<std::vector<EpisodeResult>>& results);
+/// Paired comparison of two runs over the same episodes: counts of episodes only one succeeded,
+/// and McNemar's exact p-value.
+struct PairedComparison {
+  int a_only = 0, b_only = 0, both = 0, neither = 0;
+  double p_value = 1.0;
+};
+PairedComparison pairedComparison(const std::vector<EpisodeResult>& a, const std::vector<EpisodeResult>& b);
+
+/// JSON string literal.
+std::string jsonString(const std::string& s);
+
+}  // namespace fb

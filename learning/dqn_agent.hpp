@@ -1,0 +1,49 @@
+#pragma once
+// The learner: online and target Q-networks, Adam, the Huber TD loss weighted by importance
+// weights (paper eq. 6-7), gradient-norm clipping and Polyak target updates. Terminations cut
+// the bootstrap; time-limit truncations keep it (stored as non-terminal transitions).
+#include <torch/torch.h>
+
+#include <vector>
+
+#include "learning/q_network.hpp"
+#include "learning/replay.hpp"
+
+namespace fb {
+
+struct AgentSettings {
+  double gamma = 0.99;        ///< discount factor
+  double lr = 5e-4;           ///< Adam learning rate
+  double grad_clip = 10.0;    ///< max gradient norm
+  double tau = 0.005;         ///< Polyak rate of the target network
+  bool double_dqn = false;    ///< argmax by the online network (not in the paper)
+};
+
+struct UpdateStats {
+  double loss = 0.0;
+  double mean_q = 0.0;
+  std::vector<float> td_abs;  ///< |TD error| per sample, for the priorities
+};
+
+class DqnAgent {
+ public:
+  DqnAgent(const QNetworkOptions& net, const AgentSettings& s);
+  /// One gradient step on a batch; returns the TD errors.
+  UpdateStats update(const ReplayBatch& batch);
+  /// Greedy actions for a batch of stacked observations [n, inputs].
+  std::vector<int> greedy(const torch::Tensor& obs);
+  QNetwork& online() { return online_; }
+  QNetwork& target() { return target_; }
+  torch::optim::Adam& optimizer() { return optim_; }
+  const AgentSettings& settings() const { return s_; }
+
+ private:
+  AgentSettings s_;
+  QNetwork online_, target_;
+  torch::optim::Adam optim_;
+};
+
+/// Greedy action of one network for a batch [n, inputs] (no gradient).
+std::vector<int> greedyActions(QNetwork& net, const torch::Tensor& obs);
+
+}  // namespace fb

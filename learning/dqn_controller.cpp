@@ -1,0 +1,29 @@
+#include "learning/dqn_controller.hpp"
+
+namespace fb {
+
+DqnController::DqnController(const std::filesystem::path& path) : DqnController(loadModel(path)) {}
+
+DqnController::DqnController(const LoadedModel& m) : info_(m.info), net_(m.info.arch), stack_(m.info.stack) {
+  QNetwork src = m.net;
+  copyWeights(src, net_);
+  net_->eval();
+  input_ = torch::empty({1, info_.arch.inputs});
+}
+
+void DqnController::reset(const Map&, const Pose2&, uint64_t) { fresh_ = true; }
+
+ControlOutput DqnController::command(const LeaderView& view) {
+  if (fresh_) {
+    stack_.reset(view.features);
+    fresh_ = false;
+  } else {
+    stack_.push(view.features);
+  }
+  torch::NoGradGuard g;
+  std::copy(stack_.values().begin(), stack_.values().end(), input_.data_ptr<float>());
+  const int64_t a = net_->forward(input_).argmax(1).item<int64_t>();
+  return {info_.actions.actions[a], ControlStatus::kOk};
+}
+
+}  // namespace fb

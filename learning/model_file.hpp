@@ -1,0 +1,47 @@
+#pragma once
+// The leader model file: a magic line, a YAML header (format tag, observation size, stack depth,
+// action table, architecture, ablations, training settings, an example input with its expected
+// output, the weights' size and checksum), then the weights as a LibTorch archive. Loading checks
+// every part, so a truncated, foreign or mismatched file is refused with one clear line.
+#include <filesystem>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "learning/action_table.hpp"
+#include "learning/q_network.hpp"
+
+namespace fb {
+
+inline constexpr const char* kModelFormat = "formation-bench-model/1";
+
+class ModelError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct ModelInfo {
+  QNetworkOptions arch;
+  int observation_size = 36;
+  int stack = 3;
+  ActionTable actions;
+  std::vector<std::string> ablations;
+  std::map<std::string, std::string> settings;  ///< the training settings, as text
+  std::string hash;                             ///< "fnv1a64:<hex>" of the whole file
+};
+
+struct LoadedModel {
+  ModelInfo info;
+  QNetwork net{nullptr};
+};
+
+/// Writes the model atomically; the example input is a fixed pseudo-random vector.
+void saveModel(const std::filesystem::path& path, QNetwork& net, const ModelInfo& info);
+/// Loads and verifies a model; throws ModelError naming the file and the problem.
+LoadedModel loadModel(const std::filesystem::path& path);
+
+/// 64-bit FNV-1a of a byte string, as 16 hex digits.
+std::string fnv1a64(const std::string& bytes);
+
+}  // namespace fb

@@ -1,0 +1,125 @@
+#pragma once
+// train_leader's engine. The loop reads top to bottom in Trainer::run (after CleanRL's dqn.py):
+// N environments are stepped on the calling thread with epsilon-greedy actions from a copy of the
+// online network while a worker thread runs the gradient updates; the two meet once per vector
+// step, when the new transitions enter the replay buffer and the actor's copy is refreshed.
+// Every hyperparameter lives in TrainSettings; checkpoints hold everything needed to resume.
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "learning/action_table.hpp"
+#include "learning/curriculum.hpp"
+#include "learning/dqn_agent.hpp"
+#include "world/formation_env.hpp"
+
+namespace fb {
+
+/// The five switches of the paper's Table 2.
+inline const std::vector<std::string> kAblations{"no-dueling", "no-per", "no-stacking",
+                                                 "no-golden-ratio", "no-follower-safety"};
+/// Parses "a,b" into known ablation names; throws std::invalid_argument listing the known ones.
+std::vector<std::string> parseAblations(const std::string& csv);
+
+struct TrainSettings {
+  int64_t episodes = 40000;        ///< training episodes (paper: 40,000)
+  int64_t envs = 12;               ///< parallel environments (paper: 12)
+  int64_t seed = 1;                ///< seeds network init, exploration, replay and starts
+  bool curriculum = false;         ///< three-phase curriculum (else train on --maps)
+  std::string maps = "hard";       ///< map without curriculum: easy|medium|hard|FILE
+  std::string ablation;            ///< comma-separated Table 2 switches
+  std::string backend = "bullet";  ///< collision backend of the training world
+  double gamma = 0.99;             ///< discount factor
+  double lr = 5e-4;                ///< Adam learning rate
+  double grad_clip = 10.0;         ///< gradient-norm clip
+  double tau = 0.005;              ///< Polyak rate of the target network
+  bool double_dqn = true;          ///< double-DQN target (van Hasselt 2016), as the dueling paper used; 0: eq. 6's max
+  int64_t buffer = 100000;         ///< replay capacity
+  int64_t batch = 128;             ///< minibatch size
+  double per_alpha = 0.6;          ///< PER prioritisation exponent
+  double per_beta_start = 0.4;     ///< PER importance correction at the start
+  double per_beta_end = 1.0;       ///< ... annealed linearly to this at the end
+  double per_eps = 1e-6;           ///< added to |TD| before prioritising
+  double per_td_clip = 1.0;        ///< |TD| is capped at this before prioritising (the Huber threshold)
+  double eps_start = 1.0;          ///< initial exploration
+  double eps_min = 0.02;           ///< minimum exploration
+  double eps_decay = 0.9997;       ///< epsilon multiplier per episode
+  int64_t learning_starts = 2000;  ///< transitions collected before the first update
+  int64_t updates_per_step = 1;    ///< gradient updates per vector step (one step of every env)
+  int64_t hidden = 256;            ///< trunk width
+  int64_t head = 128;              ///< head width
+  double phase1_end = 0.25;        ///< curriculum: end of phase 1 (fraction of episodes)
+  double phase2_end = 0.75;        ///< curriculum: end of phase 2 (fraction of episodes)
+  double phase1_pair_collision = 0.35;  ///< curriculum: pair-collision distance in phase 1 [m]
+  int64_t validate_every = 1000;   ///< greedy validation every this many episodes
+  int64_t validation_episodes = 50;  ///< per validation map set (hard, generalization)
+  double checkpoint_minutes = 5.0; ///< checkpoint interval
+  double max_minutes = 0.0;        ///< stop cleanly (with a checkpoint) after this long; 0 = no limit
+  int64_t max_decisions = 400;     ///< episode time limit in decisions
+};
+
+/// One named, documented field of TrainSettings, for flags and for the saved settings.
+struct SettingField {
+  std::string name;
+  std::string doc;
+  std::variant<int64_t*, double*, bool*, std::string*> value;
+};
+std::vector<SettingField> settingFields(TrainSettings& s);
+std::map<std::string, std::string> settingsAsText(const TrainSettings& s);
+/// Throws std::invalid_argument naming the first bad setting.
+void validate(const TrainSettings& s);
+
+/// What the ablations turn into.
+struct AgentDesign {
+  QNetworkOptions net;
+  int stack = 3;
+  bool prioritized = true;
+  ActionTable actions;
+  bool follower_safety = true;
+};
+AgentDesign designFor(const TrainSettings& s);
+
+/// Greedy episodes of a network; returns the number of successes. `map_for(i)` and `seed_for(i)`
+/// define episode i. Safe to call from several threads with separate networks.
+int greedySuccesses(QNetwork& net, int stack, const ActionTable& actions, const EnvSettings& env,
+                    const std::function<Map(int)>& map_for, const std::function<uint64_t(int)>& seed_for,
+                    int episodes);
+
+/// Exploration of an episode: max(eps_min, eps_start * eps_decay^episode).
+double epsilonForEpisode(const TrainSettings& s, int64_t episode);
+/// PER's beta after `fraction` of the episodes: linear from per_beta_start to per_beta_end.
+double perBeta(const TrainSettings& s, double fraction);
+
+/// SplitMix64: the seed mixer used for every per-episode seed.
+uint64_t splitmix64(uint64_t x);
+/// Seeds of the validation episodes (a stream of its own, disjoint from compare's).
+uint64_t validationSeed(int i);
+
+struct TrainSummary {
+  int64_t episodes_done = 0;
+  bool finished = false;       ///< all episodes done (else stopped by --max-minutes or a signal)
+  double best_score = -1.0;    ///< best mean validation success
+  int64_t best_episode = -1;
+  double last_score = -1.0;
+  double wall_s = 0.0;         ///< training time over all sessions
+};
+
+class Trainer {
+ public:
+  Trainer(TrainSettings s, std::filesystem::path out, bool resume);
+  /// Trains until done, the time limit, or a stop request; writes checkpoints, CSVs and models.
+  TrainSummary run();
+  /// Asks run() to checkpoint and return at the next vector step (signal-safe).
+  static void requestStop();
+
+ private:
+  TrainSettings s_;
+  std::filesystem::path out_;
+  bool resume_;
+};
+
+}  // namespace fb

@@ -1,0 +1,232 @@
+#include "planners/reeds_shepp_planner.hpp"
+
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/spaces/ReedsSheppStateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/PathSimplifier.h>
+#include <ompl/geometric/planners/est/BiEST.h>
+#include <ompl/geometric/planners/est/EST.h>
+#include <ompl/geometric/planners/fmt/BFMT.h>
+#include <ompl/geometric/planners/fmt/FMT.h>
+#include <ompl/geometric/planners/informedtrees/ABITstar.h>
+#include <ompl/geometric/planners/informedtrees/AITstar.h>
+#include <ompl/geometric/planners/informedtrees/BITstar.h>
+#include <ompl/geometric/planners/kpiece/BKPIECE1.h>
+#include <ompl/geometric/planners/kpiece/KPIECE1.h>
+#include <ompl/geometric/planners/kpiece/LBKPIECE1.h>
+#include <ompl/geometric/planners/pdst/PDST.h>
+#include <ompl/geometric/planners/prm/LazyPRM.h>
+#include <ompl/geometric/planners/prm/LazyPRMstar.h>
+#include <ompl/geometric/planners/prm/PRM.h>
+#include <ompl/geometric/planners/prm/PRMstar.h>
+#include <ompl/geometric/planners/rrt/BiTRRT.h>
+#include <ompl/geometric/planners/rrt/InformedRRTstar.h>
+#include <ompl/geometric/planners/rrt/LBTRRT.h>
+#include <ompl/geometric/planners/rrt/RRT.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/geometric/planners/rrt/RRTXstatic.h>
+#include <ompl/geometric/planners/rrt/RRTsharp.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/geometric/planners/rrt/SORRTstar.h>
+#include <ompl/geometric/planners/rrt/TRRT.h>
+#include <ompl/geometric/planners/sbl/SBL.h>
+#include <ompl/geometric/planners/sst/SST.h>
+#include <ompl/geometric/planners/stride/STRIDE.h>
+#include <ompl/util/Console.h>
+
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <random>
+#include <stdexcept>
+
+namespace fb {
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace {
+
+/// Uniform SE(2) sampling from a generator seeded per plan, so that a plan does not depend on how
+/// many OMPL random generators other threads created before it.
+class SeededSe2Sampler final : public ob::StateSampler {
+ public:
+  SeededSe2Sampler(const ob::StateSpace* space, const Vec2& lo, const Vec2& hi, uint64_t seed)
+      : ob::StateSampler(space), lo_(lo), hi_(hi), rng_(seed) {}
+  void sampleUniform(ob::State* s) override {
+    auto* st = s->as<ob::SE2StateSpace::StateType>();
+    st->setXY(u(lo_.x(), hi_.x()), u(lo_.y(), hi_.y()));
+    st->setYaw(u(-M_PI, M_PI));
+  }
+  void sampleUniformNear(ob::State* s, const ob::State* near, double d) override {
+    const auto* n = near->as<ob::SE2StateSpace::StateType>();
+    auto* st = s->as<ob::SE2StateSpace::StateType>();
+    st->setXY(std::clamp(n->getX() + u(-d, d), lo_.x(), hi_.x()), std::clamp(n->getY() + u(-d, d), lo_.y(), hi_.y()));
+    st->setYaw(wrapAngle(n->getYaw() + u(-d, d)));
+  }
+  void sampleGaussian(ob::State* s, const ob::State* mean, double sd) override {
+    const auto* m = mean->as<ob::SE2StateSpace::StateType>();
+    auto* st = s->as<ob::SE2StateSpace::StateType>();
+    std::normal_distribution<double> g(0.0, sd);
+    st->setXY(std::clamp(m->getX() + g(rng_), lo_.x(), hi_.x()), std::clamp(m->getY() + g(rng_), lo_.y(), hi_.y()));
+    st->setYaw(wrapAngle(m->getYaw() + g(rng_)));
+  }
+
+ private:
+  double u(double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng_); }
+  Vec2 lo_, hi_;
+  std::mt19937_64 rng_;
+};
+
+/// OMPL planners keep their own generator in a protected member; this seeds it.
+template <class P>
+class Seeded : public P {
+ public:
+  Seeded(const ob::SpaceInformationPtr& si, uint32_t seed) : P(si) { this->rng_.setLocalSeed(seed); }
+};
+
+class SeededSimplifier : public og::PathSimplifier {
+ public:
+  SeededSimplifier(const ob::SpaceInformationPtr& si, uint32_t seed) : og::PathSimplifier(si) { rng_.setLocalSeed(seed); }
+};
+
+using Alloc = std::function<ob::PlannerPtr(const ob::SpaceInformationPtr&, uint32_t)>;
+
+const std::map<std::string, Alloc>& planners() {
+#define SEEDED(NAME, CLASS) {NAME, [](const ob::SpaceInformationPtr& si, uint32_t s) { return std::make_shared<Seeded<CLASS>>(si, s); }}
+#define PLAIN(NAME, CLASS) {NAME, [](const ob::SpaceInformationPtr& si, uint32_t) { return std::make_shared<CLASS>(si); }}
+  static const std::map<std::string, Alloc> m{
+      SEEDED("RRTstar", og::RRTstar), SEEDED("RRT", og::RRT), SEEDED("RRTConnect", og::RRTConnect),
+      SEEDED("PRM", og::PRM), SEEDED("KPIECE1", og::KPIECE1), SEEDED("BKPIECE1", og::BKPIECE1),
+      SEEDED("LBKPIECE1", og::LBKPIECE1), SEEDED("EST", og::EST), SEEDED("BiEST", og::BiEST),
+      SEEDED("SBL", og::SBL), SEEDED("SST", og::SST), SEEDED("TRRT", og::TRRT),
+      SEEDED("LBTRRT", og::LBTRRT), SEEDED("PDST", og::PDST), SEEDED("STRIDE", og::STRIDE),
+      SEEDED("RRTXstatic", og::RRTXstatic),
+      PLAIN("PRMstar", og::PRMstar), PLAIN("LazyPRM", og::LazyPRM), PLAIN("LazyPRMstar", og::LazyPRMstar),
+      PLAIN("InformedRRTstar", og::InformedRRTstar), PLAIN("SORRTstar", og::SORRTstar),
+      PLAIN("RRTsharp", og::RRTsharp), PLAIN("BiTRRT", og::BiTRRT), PLAIN("BITstar", og::BITstar),
+      PLAIN("ABITstar", og::ABITstar), PLAIN("AITstar", og::AITstar), PLAIN("FMT", og::FMT),
+      PLAIN("BFMT", og::BFMT),
+  };
+#undef SEEDED
+#undef PLAIN
+  return m;
+}
+
+}  // namespace
+
+std::vector<std::string> omplPlannerNames() {
+  std::vector<std::string> names;
+  for (const auto& [k, v] : planners()) names.push_back(k);
+  return names;
+}
+
+ReedsSheppPlanner::ReedsSheppPlanner(const Map& map, PlannerSettings s) : map_(map), s_(std::move(s)) {
+  if (!planners().count(s_.planner)) {
+    std::string known;
+    for (const auto& n : omplPlannerNames()) known += (known.empty() ? "" : ", ") + n;
+    throw std::invalid_argument("unknown OMPL planner '" + s_.planner + "' (known: " + known + ")");
+  }
+  for (double v : {s_.time_s, s_.turning_radius_m, s_.robot_radius_m, s_.resolution_m})
+    if (!std::isfinite(v) || v <= 0) throw std::invalid_argument("ompl: time, turning radius, radius and resolution must be positive");
+  for (double v : {s_.margin_m, s_.follower_offset_m, s_.follower_clearance_m, s_.follower_exempt_m})
+    if (!std::isfinite(v) || v < 0) throw std::invalid_argument("ompl: margins and follower distances must be non-negative");
+  if (s_.iterations < 1) throw std::invalid_argument("ompl: iterations must be at least 1");
+  ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+  world_ = makeCollisionWorld(s_.backend, map_.obstacles);
+}
+
+ReedsSheppPlanner::~ReedsSheppPlanner() = default;
+
+Pose2 ReedsSheppPlanner::goalPose() const {
+  const Vec2 g = map_.goal.position;
+  Vec2 from = map_.gates.empty() ? g - Vec2(1.0, 0.0) : map_.gates.back().midpoint();
+  if ((g - from).norm() < 1e-6) from = g - Vec2(1.0, 0.0);
+  const Vec2 d = g - from;
+  return {g.x(), g.y(), std::atan2(d.y(), d.x())};
+}
+
+bool ReedsSheppPlanner::isValid(const Pose2& q, const Vec2& start) const {
+  const double r = s_.robot_radius_m + s_.margin_m;
+  auto inBounds = [&](const Vec2& p, double rad) {
+    return p.x() - rad >= map_.bounds_min.x() && p.x() + rad <= map_.bounds_max.x() &&
+           p.y() - rad >= map_.bounds_min.y() && p.y() + rad <= map_.bounds_max.y();
+  };
+  const Vec2 p = q.position();
+  if (!inBounds(p, s_.robot_radius_m)) return false;
+  if (world_->clearance({p, r}, 0.01) < 0.0) return false;
+  if (s_.follower_aware && (p - start).norm() > s_.follower_exempt_m) {
+    const Vec2 f = virtualTarget(q, s_.follower_offset_m);
+    if (!inBounds(f, s_.robot_radius_m)) return false;
+    if (world_->clearance({f, 0.0}, s_.follower_clearance_m + 0.01) < s_.follower_clearance_m) return false;
+  }
+  return true;
+}
+
+PlanResult ReedsSheppPlanner::plan(const Pose2& start, uint32_t seed) {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto space = std::make_shared<ob::ReedsSheppStateSpace>(s_.turning_radius_m);
+  ob::RealVectorBounds bounds(2);
+  bounds.setLow(0, map_.bounds_min.x());
+  bounds.setLow(1, map_.bounds_min.y());
+  bounds.setHigh(0, map_.bounds_max.x());
+  bounds.setHigh(1, map_.bounds_max.y());
+  space->setBounds(bounds);
+  const Vec2 lo = map_.bounds_min, hi = map_.bounds_max;
+  uint64_t sampler_seed = seed;
+  space->setStateSamplerAllocator([lo, hi, &sampler_seed](const ob::StateSpace* sp) {
+    return std::make_shared<SeededSe2Sampler>(sp, lo, hi, sampler_seed++);
+  });
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  const Vec2 start_p = start.position();
+  si->setStateValidityChecker([this, start_p](const ob::State* s) {
+    const auto* st = s->as<ob::SE2StateSpace::StateType>();
+    return isValid({st->getX(), st->getY(), st->getYaw()}, start_p);
+  });
+  si->setStateValidityCheckingResolution(s_.resolution_m / space->getMaximumExtent());
+  si->setup();
+
+  ob::ScopedState<ob::SE2StateSpace> from(space), to(space);
+  from->setXY(start.x, start.y);
+  from->setYaw(start.theta);
+  const Pose2 g = goalPose();
+  to->setXY(g.x, g.y);
+  to->setYaw(g.theta);
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  pdef->setStartAndGoalStates(from, to, 0.1);
+  pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
+
+  ob::PlannerPtr planner = planners().at(s_.planner)(si, seed);
+  planner->setProblemDefinition(pdef);
+  planner->setup();
+  int64_t count = 0;
+  const double cap = s_.time_s;
+  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  ob::PlannerTerminationCondition ptc([&] { return ++count > s_.iterations || elapsed() > cap; });
+  const ob::PlannerStatus st = planner->solve(ptc);
+
+  PlanResult r;
+  r.status = st.asString();
+  r.solved = st == ob::PlannerStatus::EXACT_SOLUTION;
+  if (r.solved) {
+    og::PathGeometric path(*pdef->getSolutionPath()->as<og::PathGeometric>());
+    if (s_.simplify) {
+      SeededSimplifier simplifier(si, seed ^ 0x5eedu);
+      int64_t k = 0;
+      ob::PlannerTerminationCondition sptc([&] { return ++k > 200 || elapsed() > 2 * cap; });
+      simplifier.simplify(path, sptc);
+    }
+    r.length_m = path.length();
+    path.interpolate(std::max<unsigned>(2, static_cast<unsigned>(std::ceil(path.length() / s_.path_spacing_m))));
+    for (const ob::State* s : path.getStates()) {
+      const auto* q = s->as<ob::SE2StateSpace::StateType>();
+      r.path.push_back({q->getX(), q->getY(), q->getYaw()});
+    }
+  }
+  r.planning_time_s = elapsed();
+  return r;
+}
+
+}  // namespace fb

@@ -1,0 +1,64 @@
+#pragma once
+// Reeds-Shepp planning with OMPL (Reeds & Shepp 1990; Sucan et al. 2012): a plan from the
+// leader's start to the goal in SE(2) with a minimum turning radius, forward and reverse motion,
+// over a validity checker that asks the CollisionWorld for the robot's clearance. Optionally
+// follower-aware: the follower's virtual target (0.90 m behind the leader) must keep its own
+// clearance too, so the plan leaves room for the follower's wider path.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "collision/collision_world.hpp"
+#include "world/map.hpp"
+#include "world/robots.hpp"
+
+namespace fb {
+
+struct PlannerSettings {
+  std::string planner = "RRTstar";   ///< any name of omplPlannerNames()
+  double time_s = 2.0;               ///< wall-clock cap on one planning call
+  int64_t iterations = 1500;         ///< planner-loop budget (deterministic; binds before time_s)
+  double turning_radius_m = 0.5;
+  double robot_radius_m = 0.15;
+  double margin_m = 0.05;            ///< extra clearance the leader's disc must keep
+  bool follower_aware = false;
+  double follower_offset_m = 0.90;   ///< distance of the follower's virtual target behind the leader
+  double follower_clearance_m = 0.25;  ///< centre clearance the virtual target must keep
+  double follower_exempt_m = 1.0;    ///< near the start (where the follower starts) the check is off
+  bool simplify = true;              ///< OMPL path simplification (shortcutting, smoothing)
+  double resolution_m = 0.05;        ///< motion-validation step (below the wall thickness plus the disc)
+  double path_spacing_m = 0.02;      ///< spacing of the poses handed to the tracker
+  std::string backend = "fcl";       ///< collision backend of the validity checker
+};
+
+struct PlanResult {
+  bool solved = false;      ///< an exact path to the goal was found
+  std::vector<Pose2> path;  ///< dense poses, start to goal
+  double length_m = 0.0;
+  double planning_time_s = 0.0;
+  std::string status;       ///< OMPL's PlannerStatus as text
+};
+
+/// The OMPL geometric planners that can be chosen by name.
+std::vector<std::string> omplPlannerNames();
+
+class ReedsSheppPlanner {
+ public:
+  /// Throws std::invalid_argument for an unknown planner or bad settings.
+  ReedsSheppPlanner(const Map& map, PlannerSettings s);
+  ~ReedsSheppPlanner();
+  /// Plans from `start` to the map's goal; `seed` fixes every random draw of the planner.
+  PlanResult plan(const Pose2& start, uint32_t seed);
+  /// Whether a leader pose passes the validity checker (for tests).
+  bool isValid(const Pose2& pose, const Vec2& start) const;
+  /// The goal pose: the goal position, heading from the last gate's midpoint toward it.
+  Pose2 goalPose() const;
+
+ private:
+  Map map_;
+  PlannerSettings s_;
+  std::unique_ptr<CollisionWorld> world_;
+};
+
+}  // namespace fb

@@ -1,0 +1,476 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "learning/action_table.hpp"
+#include "learning/curriculum.hpp"
+#include "learning/dqn_agent.hpp"
+#include "learning/dqn_controller.hpp"
+#include "learning/frame_stack.hpp"
+#include "learning/model_file.hpp"
+#include "learning/q_network.hpp"
+#include "learning/replay.hpp"
+#include "learning/runtime.hpp"
+#include "learning/trainer.hpp"
+
+namespace fb {
+namespace {
+
+std::filesystem::path tempDir(const std::string& name) {
+  auto p = std::filesystem::temp_directory_path() / ("fb_test_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(p);
+  std::filesystem::create_directories(p);
+  return p;
+}
+
+TEST(SumTree, TotalsFindAndMin) {
+  SumTree t(5);
+  const double v[5] = {1.0, 2.0, 3.0, 4.0, 0.5};
+  for (int i = 0; i < 5; ++i) t.set(i, v[i]);
+  EXPECT_DOUBLE_EQ(t.total(), 10.5);
+  EXPECT_DOUBLE_EQ(t.min(), 0.5);
+  EXPECT_EQ(t.find(0.0), 0);
+  EXPECT_EQ(t.find(0.999), 0);
+  EXPECT_EQ(t.find(1.0), 1);
+  EXPECT_EQ(t.find(2.999), 1);
+  EXPECT_EQ(t.find(3.0), 2);
+  EXPECT_EQ(t.find(9.999), 3);
+  EXPECT_EQ(t.find(10.2), 4);
+  t.set(4, 6.0);
+  EXPECT_DOUBLE_EQ(t.total(), 16.0);
+  EXPECT_DOUBLE_EQ(t.min(), 1.0);
+}
+
+TEST(PrioritizedReplay, SamplingFrequenciesFollowPriorities) {
+  PrioritizedReplay r(8, 2, 0.6, 1e-6, 100.0);
+  const float o[2] = {0, 0};
+  for (int i = 0; i < 8; ++i) r.add(o, i, 0.0f, o, false);
+  std::vector<int64_t> idx(8);
+  std::vector<float> td(8);
+  for (int i = 0; i < 8; ++i) idx[i] = i, td[i] = static_cast<float>(i + 1);  // |delta| = 1..8
+  r.updatePriorities(idx, td);
+  std::vector<double> expected(8);
+  double z = 0;
+  for (int i = 0; i < 8; ++i) z += expected[i] = std::pow(i + 1 + 1e-6, 0.6);
+  std::mt19937_64 rng(11);
+  std::vector<int> count(8, 0);
+  const int rounds = 4000, batch = 16;
+  for (int k = 0; k < rounds; ++k) {
+    const ReplayBatch b = r.sample(batch, rng, 0.4);
+    for (int64_t i : b.indices) ++count[i];
+  }
+  for (int i = 0; i < 8; ++i) EXPECT_NEAR(count[i] / double(rounds * batch), expected[i] / z, 0.01) << i;
+}
+
+TEST(PrioritizedReplay, ImportanceWeightsAreHandComputed) {
+  PrioritizedReplay r(4, 1, 1.0, 1e-9, 100.0);  // alpha 1: P(i) = p_i / sum
+  const float o[1] = {0};
+  for (int i = 0; i < 4; ++i) r.add(o, 0, 0.0f, o, false);
+  r.updatePriorities({0, 1, 2, 3}, {1.0f, 1.0f, 1.0f, 5.0f});  // P = 1/8,1/8,1/8,5/8
+  std::mt19937_64 rng(1);
+  const ReplayBatch b = r.sample(64, rng, 0.5);
+  // w_i = (N P_i)^-beta / max over the batch; the batch holds both kinds, and the largest weight
+  // belongs to the smallest P (1/8).
+  int rare = 0;
+  for (int64_t i : b.indices) rare += i != 3;
+  ASSERT_GT(rare, 0);
+  for (int k = 0; k < 64; ++k) {
+    const double p = b.indices[k] == 3 ? 5.0 / 8 : 1.0 / 8;
+    const double w = std::pow(4 * p, -0.5) / std::pow(4 * (1.0 / 8), -0.5);
+    EXPECT_NEAR(b.weights[k].item<float>(), w, 1e-5);
+  }
+}
+
+TEST(PrioritizedReplay, NewTransitionsEnterAtTheMaxPriority) {
+  PrioritizedReplay r(4, 1, 0.6);
+  const float o[1] = {0};
+  r.add(o, 0, 0.0f, o, false);
+  EXPECT_DOUBLE_EQ(r.tree().get(0), 1.0);  // initial max priority 1
+  r.updatePriorities({0}, {3.0f});  // clipped to 1
+  EXPECT_NEAR(r.tree().get(0), std::pow(1.0 + 1e-6, 0.6), 1e-9);
+  r.updatePriorities({0}, {0.75f});
+  r.add(o, 0, 0.0f, o, false);
+  EXPECT_NEAR(r.tree().get(1), std::pow(0.75 + 1e-6, 0.6), 1e-9);
+  EXPECT_NEAR(r.maxPriority(), 0.75 + 1e-6, 1e-9);
+  // The maximum is the one currently stored: once both drop, new transitions enter lower.
+  r.updatePriorities({0, 1}, {0.5f, 0.25f});
+  r.add(o, 0, 0.0f, o, false);
+  EXPECT_NEAR(r.tree().get(2), std::pow(0.5 + 1e-6, 0.6), 1e-9);
+}
+
+TEST(UniformReplay, OverwritesOldestAndGathersRows) {
+  UniformReplay r(3, 2);
+  for (int i = 0; i < 5; ++i) {
+    const float o[2] = {float(i), float(-i)}, n[2] = {float(i + 10), 0};
+    r.add(o, i, float(i), n, i == 4);
+  }
+  EXPECT_EQ(r.size(), 3);
+  std::mt19937_64 rng(0);
+  const ReplayBatch b = r.sample(50, rng, 1.0);
+  for (int k = 0; k < 50; ++k) {
+    const float o0 = b.obs[k][0].item<float>();
+    EXPECT_GE(o0, 2.0f);  // 0 and 1 were overwritten
+    EXPECT_EQ(b.actions[k][0].item<int64_t>(), static_cast<int64_t>(o0));
+    EXPECT_EQ(b.next_obs[k][0].item<float>(), o0 + 10);
+    EXPECT_EQ(b.terminated[k].item<float>(), o0 == 4 ? 1.0f : 0.0f);
+    EXPECT_EQ(b.weights[k].item<float>(), 1.0f);
+  }
+}
+
+TEST(QNetwork, DuelingCombinationIsEq5AndSizeMatchesThePaper) {
+  torch::manual_seed(0);
+  QNetwork net(QNetworkOptions{});
+  EXPECT_EQ(parameterCount(net), 232105);  // "about 232k"
+  torch::Tensor x = torch::randn({5, 108});
+  torch::NoGradGuard g;
+  torch::nn::Sequential trunk, value, adv;
+  for (auto& c : net->named_children()) {
+    if (c.key() == "trunk") trunk = std::dynamic_pointer_cast<torch::nn::SequentialImpl>(c.value());
+    if (c.key() == "value") value = std::dynamic_pointer_cast<torch::nn::SequentialImpl>(c.value());
+    if (c.key() == "advantage") adv = std::dynamic_pointer_cast<torch::nn::SequentialImpl>(c.value());
+  }
+  ASSERT_TRUE(trunk && value && adv);
+  const torch::Tensor f = trunk->forward(x), v = value->forward(f), a = adv->forward(f);
+  const torch::Tensor q = net->forward(x);
+  EXPECT_TRUE(torch::allclose(q, v + a - a.mean(1, true), 1e-5, 1e-6));
+  EXPECT_TRUE(torch::allclose(q.mean(1, true), v, 1e-5, 1e-5));  // mean advantage is removed
+  QNetworkOptions single;
+  single.dueling = false;
+  QNetwork s(single);
+  EXPECT_EQ(s->forward(x).size(1), 40);
+  EXPECT_LT(parameterCount(s), parameterCount(net));
+}
+
+TEST(Agent, TerminationsCutTheBootstrapTruncationsKeepIt) {
+  torch::manual_seed(1);
+  QNetworkOptions o;
+  o.inputs = 4, o.hidden = 8, o.head = 8, o.actions = 3;
+  AgentSettings s;
+  s.gamma = 0.9;
+  DqnAgent agent(o, s);
+  ReplayBatch b;
+  b.obs = torch::randn({2, 4});
+  b.next_obs = torch::randn({2, 4});
+  b.actions = torch::tensor({{1}, {2}}, torch::kInt64);
+  b.rewards = torch::tensor({1.0f, 1.0f});
+  b.terminated = torch::tensor({1.0f, 0.0f});
+  b.weights = torch::ones({2});
+  torch::Tensor q, next_max;
+  {
+    torch::NoGradGuard g;
+    q = agent.online()->forward(b.obs).gather(1, b.actions).squeeze(1);
+    next_max = std::get<0>(agent.target()->forward(b.next_obs).max(1));
+  }
+  const UpdateStats st = agent.update(b);
+  EXPECT_NEAR(st.td_abs[0], std::abs(1.0f - q[0].item<float>()), 1e-5);  // no bootstrap
+  EXPECT_NEAR(st.td_abs[1], std::abs(1.0f + 0.9f * next_max[1].item<float>() - q[1].item<float>()), 1e-5);
+}
+
+TEST(Agent, PolyakMovesTheTargetByTau) {
+  QNetworkOptions o;
+  o.inputs = 2, o.hidden = 4, o.head = 4, o.actions = 2;
+  QNetwork a(o), b(o);
+  torch::NoGradGuard g;
+  for (auto& p : a->parameters()) p.fill_(1.0);
+  for (auto& p : b->parameters()) p.fill_(0.0);
+  polyakUpdate(a, b, 0.005);
+  for (auto& p : b->parameters()) EXPECT_NEAR(p.mean().item<float>(), 0.005f, 1e-7);
+}
+
+TEST(Actions, GoldenRatioAndEvenTables) {
+  const ActionTable g = goldenRatioActions();
+  ASSERT_EQ(g.size(), 40);
+  const double phi = (1 + std::sqrt(5.0)) / 2;
+  EXPECT_DOUBLE_EQ(g.actions[0].v, 0.0);
+  EXPECT_NEAR(g.actions[8].v, 0.5 / (phi * phi * phi), 1e-12);
+  EXPECT_NEAR(g.actions[39].v, 0.5, 1e-12);
+  EXPECT_NEAR(g.actions[0].w, -1.0, 1e-12);
+  EXPECT_NEAR(g.actions[4].w, 1 / (phi * phi * phi), 1e-12);  // 0.236
+  EXPECT_NEAR(g.actions[5].w, 1 / (phi * phi), 1e-12);
+  const ActionTable e = evenlySpacedActions();
+  ASSERT_EQ(e.size(), 40);
+  EXPECT_NEAR(e.actions[8].v, 0.125, 1e-12);
+  EXPECT_NEAR(e.actions[1].w - e.actions[0].w, 2.0 / 7, 1e-12);
+  EXPECT_THROW(actionTable("odd"), std::invalid_argument);
+}
+
+TEST(FrameStack, PadsWithTheFirstFrameAndKeepsOrder) {
+  FrameStack fs(3);
+  Observation a{}, b{}, c{};
+  a[0] = 1, b[0] = 2, c[0] = 3;
+  fs.reset(a);
+  EXPECT_EQ(fs.size(), 108);
+  EXPECT_EQ(fs.values()[0], 1);
+  EXPECT_EQ(fs.values()[36], 1);
+  EXPECT_EQ(fs.values()[72], 1);
+  fs.push(b);
+  fs.push(c);
+  EXPECT_EQ(fs.values()[0], 1);
+  EXPECT_EQ(fs.values()[36], 2);
+  EXPECT_EQ(fs.values()[72], 3);
+  FrameStack one(1);
+  one.reset(a);
+  one.push(c);
+  EXPECT_EQ(one.size(), 36);
+  EXPECT_EQ(one.values()[0], 3);
+}
+
+TEST(Schedules, EpsilonBetaAndCurriculum) {
+  TrainSettings s;
+  EXPECT_DOUBLE_EQ(epsilonForEpisode(s, 0), 1.0);
+  EXPECT_NEAR(epsilonForEpisode(s, 1000), std::pow(0.9997, 1000), 1e-12);
+  EXPECT_DOUBLE_EQ(epsilonForEpisode(s, 30000), 0.02);
+  EXPECT_DOUBLE_EQ(perBeta(s, 0.0), 0.4);
+  EXPECT_NEAR(perBeta(s, 0.5), 0.7, 1e-12);
+  EXPECT_DOUBLE_EQ(perBeta(s, 2.0), 1.0);
+  CurriculumSettings c;
+  std::mt19937_64 rng(1);
+  const EpisodeConfig p1 = curriculumEpisode(c, 9999, 40000, rng);
+  EXPECT_EQ(p1.phase, 1);
+  EXPECT_DOUBLE_EQ(p1.d_collision_m, 0.35);
+  EXPECT_NEAR((p1.map.gates[0].to - p1.map.gates[0].from).norm(), 3.0, 1e-12);
+  const EpisodeConfig mid = curriculumEpisode(c, 20000, 40000, rng);
+  EXPECT_EQ(mid.phase, 2);
+  EXPECT_NEAR(mid.progress, 0.5, 1e-12);
+  EXPECT_NEAR(mid.d_collision_m, 0.425, 1e-12);
+  EXPECT_NEAR((mid.map.gates[0].to - mid.map.gates[0].from).norm(), 2.5, 1e-9);
+  EXPECT_NEAR((mid.map.gates[1].to - mid.map.gates[1].from).norm(), 1.5, 1e-9);
+  const EpisodeConfig p3 = curriculumEpisode(c, 30000, 40000, rng);
+  EXPECT_EQ(p3.phase, 3);
+  EXPECT_DOUBLE_EQ(p3.d_collision_m, 0.5);
+  EXPECT_NEAR((p3.map.gates[0].to - p3.map.gates[0].from).norm(), 2.0, 1e-9);
+}
+
+TEST(Ablations, ParseAndDesign) {
+  EXPECT_THROW(parseAblations("no-magic"), std::invalid_argument);
+  TrainSettings s;
+  s.ablation = "no-stacking,no-golden-ratio,no-dueling,no-per,no-follower-safety";
+  const AgentDesign d = designFor(s);
+  EXPECT_EQ(d.stack, 1);
+  EXPECT_EQ(d.net.inputs, 36);
+  EXPECT_FALSE(d.net.dueling);
+  EXPECT_FALSE(d.prioritized);
+  EXPECT_EQ(d.actions.name, "even");
+  EXPECT_FALSE(d.follower_safety);
+  const AgentDesign full = designFor(TrainSettings{});
+  EXPECT_EQ(full.net.inputs, 108);
+  EXPECT_TRUE(full.net.dueling && full.prioritized && full.follower_safety);
+}
+
+// --- model files -------------------------------------------------------------------------------
+
+std::filesystem::path savedModel(const std::filesystem::path& dir) {
+  torch::manual_seed(3);
+  QNetwork net(QNetworkOptions{});
+  ModelInfo info{QNetworkOptions{}, 36, 3, goldenRatioActions(), {}, {{"episodes", "1"}}, ""};
+  const auto path = dir / "m.pt";
+  saveModel(path, net, info);
+  return path;
+}
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+void spit(const std::filesystem::path& p, const std::string& s) {
+  std::ofstream(p, std::ios::binary) << s;
+}
+
+void expectModelRefused(const std::filesystem::path& p, const std::string& fragment) {
+  try {
+    loadModel(p);
+    FAIL() << "accepted a bad model";
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+    EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << "one line";
+  }
+}
+
+TEST(ModelFile, RoundTripGivesTheSameNetwork) {
+  const auto dir = tempDir("model_rt");
+  const auto path = savedModel(dir);
+  LoadedModel m = loadModel(path);
+  EXPECT_EQ(m.info.stack, 3);
+  EXPECT_EQ(m.info.actions.size(), 40);
+  EXPECT_TRUE(m.info.arch.dueling);
+  EXPECT_EQ(m.info.settings.at("episodes"), "1");
+  EXPECT_EQ(m.info.hash.rfind("fnv1a64:", 0), 0u);
+  torch::manual_seed(3);
+  QNetwork ref(QNetworkOptions{});
+  torch::Tensor x = torch::randn({4, 108});
+  torch::NoGradGuard g;
+  EXPECT_TRUE(torch::allclose(ref->forward(x), m.net->forward(x)));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(ModelFile, RefusesTruncatedRandomAndMismatchedFiles) {
+  const auto dir = tempDir("model_bad");
+  const auto good = savedModel(dir);
+  const std::string bytes = slurp(good);
+  const auto p = dir / "bad.pt";
+  spit(p, bytes.substr(0, bytes.size() - 100));
+  expectModelRefused(p, "truncated");
+  spit(p, bytes.substr(0, 40));
+  expectModelRefused(p, "truncated");
+  std::mt19937 rng(5);
+  std::string noise(5000, '\0');
+  for (auto& c : noise) c = static_cast<char>(rng());
+  spit(p, noise);
+  expectModelRefused(p, "not a formation-bench model");
+  std::string mismatched = bytes;
+  mismatched.replace(mismatched.find("observation_size: 36"), 20, "observation_size: 40");
+  spit(p, mismatched);
+  expectModelRefused(p, "observation features");
+  std::string corrupt = bytes;
+  corrupt[corrupt.size() - 5000] ^= 0x5a;
+  spit(p, corrupt);
+  expectModelRefused(p, "checksum");
+  expectModelRefused(dir / "missing.pt", "cannot open");
+  std::filesystem::remove_all(dir);
+}
+
+TEST(DqnController, ActsGreedilyWithItsOwnFrameStack) {
+  const auto dir = tempDir("model_ctrl");
+  const auto path = savedModel(dir);
+  DqnController c(path);
+  LoadedModel m = loadModel(path);
+  LeaderView v;
+  for (int i = 0; i < 36; ++i) v.features[i] = 0.01f * i;
+  c.reset(Map{}, Pose2{}, 0);
+  const ControlOutput out = c.command(v);
+  torch::Tensor x = torch::empty({1, 108});
+  for (int k = 0; k < 3; ++k)
+    for (int i = 0; i < 36; ++i) x[0][k * 36 + i] = v.features[i];
+  const int a = greedyActions(m.net, x)[0];
+  EXPECT_DOUBLE_EQ(out.command.v, m.info.actions.actions[a].v);
+  EXPECT_DOUBLE_EQ(out.command.w, m.info.actions.actions[a].w);
+  std::filesystem::remove_all(dir);
+}
+
+// --- the trainer --------------------------------------------------------------------------------
+
+/// An open 5 x 4 m room, goal 2.5 m ahead of the start region, no gates.
+std::filesystem::path openMapFile(const std::filesystem::path& dir) {
+  const auto p = dir / "open.yaml";
+  spit(p, R"(format: formation-bench-map/1
+name: open
+bounds: {min: [0, 0], max: [5, 4]}
+obstacles:
+  - {center: [2.5, -0.05], size: [5.2, 0.1], yaw: 0}
+  - {center: [2.5, 4.05], size: [5.2, 0.1], yaw: 0}
+gates: []
+goal: {position: [4.0, 2.0], tolerance: 0.3}
+start:
+  leader: {x: [1.4, 1.6], y: [1.8, 2.2], yaw: [-0.3, 0.3]}
+  follower_max_distance: 0.8
+)");
+  return p;
+}
+
+TrainSettings tinySettings(const std::filesystem::path& map) {
+  TrainSettings s;
+  s.maps = map.string();
+  s.episodes = 24;
+  s.envs = 4;
+  s.buffer = 2000;
+  s.batch = 32;
+  s.learning_starts = 64;
+  s.hidden = 32;
+  s.head = 16;
+  s.validate_every = 0;
+  s.validation_episodes = 2;
+  s.max_decisions = 60;
+  return s;
+}
+
+TEST(Trainer, CheckpointRoundTripAndResume) {
+  const auto dir = tempDir("resume");
+  const auto map = openMapFile(dir);
+  TrainSettings s = tinySettings(map);
+  const auto out = dir / "run";
+  {
+    Trainer t(s, out, false);
+    const TrainSummary r = t.run();
+    EXPECT_TRUE(r.finished);
+    EXPECT_EQ(r.episodes_done, 24);
+  }
+  for (const char* f : {"checkpoint.pt", "model_last.pt", "model_best.pt", "training.csv", "settings.yaml"})
+    EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
+  // Refuses to overwrite a run without --resume.
+  EXPECT_THROW(Trainer(s, out, false).run(), std::invalid_argument);
+  // Resume with a larger budget: continues from episode 24.
+  s.episodes = 40;
+  Trainer t2(s, out, true);
+  const TrainSummary r2 = t2.run();
+  EXPECT_EQ(r2.episodes_done, 40);
+  std::ifstream csv(out / "training.csv");
+  std::string line;
+  int rows = 0, last = 0;
+  std::getline(csv, line);  // header
+  while (std::getline(csv, line)) {
+    ++rows;
+    last = std::stoi(line.substr(0, line.find(',')));
+  }
+  EXPECT_EQ(rows, 40);
+  EXPECT_EQ(last, 40);
+  EXPECT_NO_THROW(loadModel(out / "model_last.pt"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Trainer, RejectsBadSettings) {
+  TrainSettings s;
+  s.lr = std::nan("");
+  EXPECT_THROW(validate(s), std::invalid_argument);
+  TrainSettings t;
+  t.envs = 0;
+  EXPECT_THROW(validate(t), std::invalid_argument);
+  TrainSettings u;
+  u.ablation = "no-such";
+  EXPECT_THROW(validate(u), std::invalid_argument);
+}
+
+/// A short training run on an open map must learn to reach the goal: the greedy policy succeeds
+/// in most evaluation episodes, far above what the untrained network manages.
+TEST(Trainer, LearnsToReachTheGoalOnASmallOpenMap) {
+  const auto dir = tempDir("learn");
+  const auto map_path = openMapFile(dir);
+  TrainSettings s = tinySettings(map_path);
+  s.episodes = 300;
+  s.envs = 8;
+  s.buffer = 20000;
+  s.batch = 64;
+  s.learning_starts = 500;
+  s.hidden = 64;
+  s.head = 32;
+  s.eps_decay = 0.985;
+  s.max_decisions = 80;
+  const auto out = dir / "run";
+  Trainer(s, out, false).run();
+  LoadedModel m = loadModel(out / "model_last.pt");
+  const Map map = loadMap(map_path);
+  EnvSettings es;
+  es.max_decisions = 80;
+  const int trained = greedySuccesses(m.net, 3, m.info.actions, es, [&](int) { return map; },
+                                      [](int i) { return validationSeed(i); }, 40);
+  torch::manual_seed(99);
+  QNetwork untrained(m.info.arch);
+  const int baseline = greedySuccesses(untrained, 3, m.info.actions, es, [&](int) { return map; },
+                                       [](int i) { return validationSeed(i); }, 40);
+  EXPECT_GE(trained, 28) << "trained greedy policy reached the goal in " << trained << "/40";
+  EXPECT_GT(trained, baseline + 10) << "untrained: " << baseline << "/40";
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace fb
+
+int main(int argc, char** argv) {
+  fb::configureTorchRuntime();
+  ::testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
