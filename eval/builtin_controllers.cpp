@@ -32,8 +32,8 @@ ControllerRegistry builtinControllers() {
          }});
   r.add({"ompl", "OMPL Reeds-Shepp plan (turning radius 0.5 m) tracked by pure pursuit",
          {{"planner", {"RRTstar", "any OMPL geometric planner (RRTstar, BITstar, PRMstar, RRTConnect, ...)"}},
-          {"time", {"2.0", "wall-clock cap per plan [s]"}},
-          {"iterations", {"1500", "planner-loop budget per plan (deterministic)"}},
+          {"time", {"10", "wall-clock safety cap per plan [s] (the iteration budget normally binds first)"}},
+          {"iterations", {"1000", "planner-loop budget per plan (deterministic)"}},
           {"radius", {"0.5", "turning radius [m]"}},
           {"margin", {"0.05", "clearance the leader keeps beyond its radius [m]"}},
           {"follower_aware", {"0", "1: the follower's virtual target must keep clearance too"}},

@@ -17,8 +17,8 @@ namespace fb {
 
 struct PlannerSettings {
   std::string planner = "RRTstar";   ///< any name of omplPlannerNames()
-  double time_s = 2.0;               ///< wall-clock cap on one planning call
-  int64_t iterations = 1500;         ///< planner-loop budget (deterministic; binds before time_s)
+  double time_s = 10.0;              ///< wall-clock safety cap on one planning call
+  int64_t iterations = 1000;         ///< planner-loop budget (deterministic; binds before time_s)
   double turning_radius_m = 0.5;
   double robot_radius_m = 0.15;
   double margin_m = 0.05;            ///< extra clearance the leader's disc must keep

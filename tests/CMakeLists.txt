@@ -2,7 +2,8 @@ include(GoogleTest)
 function(fb_test name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main fb_warnings)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "FB_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                       PROPERTIES ENVIRONMENT "FB_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
 endfunction()
 
 fb_test(test_collision fb_collision)
@@ -11,4 +12,16 @@ fb_test(test_robots fb_world)
 fb_test(test_env fb_world)
 add_executable(test_learning test_learning.cpp)
 target_link_libraries(test_learning PRIVATE fb_learning GTest::gtest fb_warnings)
-gtest_discover_tests(test_learning DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(test_learning DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+fb_test(test_controllers fb_baselines fb_planners)
+add_executable(test_eval test_eval.cpp)
+target_link_libraries(test_eval PRIVATE fb_eval GTest::gtest fb_warnings)
+gtest_discover_tests(test_eval DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# Command-line behaviour: bad input, outputs, determinism, map generation.
+foreach(case compare_unknown_controller compare_unknown_parameter compare_bad_numbers compare_missing_map
+        compare_malformed_map compare_bad_model compare_unwritable_out compare_writes_outputs
+        compare_delay_sweep make_maps_deterministic train_leader_bad_input help)
+  add_test(NAME cli.${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh ${case}
+           $<TARGET_FILE_DIR:compare> ${PROJECT_SOURCE_DIR})
+endforeach()

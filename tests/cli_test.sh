@@ -1,0 +1,86 @@
+#!/usr/bin/env bash
+# Command-line checks run by CTest: cli_test.sh CASE BIN_DIR SOURCE_DIR
+# Bad input must give one "error:" line on stderr, a non-zero exit, and no summary file.
+set -u
+case_name=$1 bin=$2 src=$3
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$src"
+
+fail() { echo "FAIL: $*"; exit 1; }
+
+# expect_error EXPECTED_FRAGMENT COMMAND... : non-zero exit, exactly one stderr line with the fragment
+expect_error() {
+  local fragment=$1; shift
+  "$@" >"$work/out" 2>"$work/err"
+  local rc=$?
+  [ $rc -ne 0 ] || fail "exit 0 for: $*"
+  [ "$(wc -l <"$work/err")" -eq 1 ] || { cat "$work/err"; fail "expected one error line for: $*"; }
+  grep -q -- "error:" "$work/err" || { cat "$work/err"; fail "no 'error:' in: $*"; }
+  grep -q -- "$fragment" "$work/err" || { cat "$work/err"; fail "expected '$fragment' for: $*"; }
+  [ ! -e "$work/o/summary.json" ] || fail "summary.json left behind by: $*"
+  ls "$work/o" 2>/dev/null | grep -q '\.tmp' && fail "temporary file left behind by: $*"
+  return 0
+}
+
+case "$case_name" in
+  compare_unknown_controller)
+    expect_error "unknown controller 'mpc'" "$bin/compare" --controllers apf,mpc --episodes 2 --out "$work/o" ;;
+  compare_unknown_parameter)
+    expect_error "no parameter 'speeed'" "$bin/compare" --controllers ompl:speeed=2 --episodes 2 --out "$work/o" ;;
+  compare_bad_numbers)
+    expect_error "--episodes" "$bin/compare" --controllers apf --episodes -3 --out "$work/o"
+    expect_error "episodes" "$bin/compare" --controllers apf --episodes abc --out "$work/o"
+    expect_error "--delays" "$bin/compare" --controllers apf --delays 0,x --out "$work/o"
+    expect_error "time=nan" "$bin/compare" --controllers ompl:time=nan --out "$work/o"
+    expect_error "time=-1" "$bin/compare" --controllers ompl:time=-1 --out "$work/o" ;;
+  compare_missing_map)
+    expect_error "no such map" "$bin/compare" --controllers apf --maps /no/such.yaml --out "$work/o" ;;
+  compare_malformed_map)
+    printf 'format: formation-bench-map/1\nname: [broken\n' >"$work/bad.yaml"
+    expect_error "bad.yaml:" "$bin/compare" --controllers apf --maps "$work/bad.yaml" --out "$work/o"
+    sed 's/tolerance: 0.3/tolerance: -1/' data/maps/hard.yaml >"$work/neg.yaml"
+    expect_error "positive" "$bin/compare" --controllers apf --maps "$work/neg.yaml" --out "$work/o"
+    mkdir -p "$work/empty"
+    expect_error "no \*.yaml" "$bin/compare" --controllers apf --maps "$work/empty" --out "$work/o" ;;
+  compare_bad_model)
+    head -c 3000 /dev/urandom >"$work/random.pt"
+    expect_error "not a formation-bench model" "$bin/compare" --controllers dqn --model "$work/random.pt" --out "$work/o"
+    expect_error "cannot open" "$bin/compare" --controllers dqn --model "$work/none.pt" --out "$work/o" ;;
+  compare_unwritable_out)
+    touch "$work/file"
+    expect_error "output folder" "$bin/compare" --controllers apf --episodes 2 --out "$work/file/sub" ;;
+  compare_writes_outputs)
+    "$bin/compare" --controllers apf,apf:waypoints=1 --maps easy --episodes 4 --out "$work/o" --quiet >"$work/table" || fail "compare failed"
+    for f in summary.json episodes.csv trajectories.png trajectories.svg; do [ -s "$work/o/$f" ] || fail "missing $f"; done
+    grep -q '"format": "formation-bench-summary/1"' "$work/o/summary.json" || fail "summary format tag"
+    grep -q '"command": "compare --controllers apf:waypoints=1 --maps easy --episodes 4 --seed 1 --delay 4"' "$work/o/summary.json" || fail "reproducing command"
+    [ "$(wc -l <"$work/o/episodes.csv")" -eq 9 ] || fail "episodes.csv should have 8 rows and a header"
+    grep -q "Success" "$work/table" || fail "no table on stdout"
+    # the same seed gives the same rates
+    "$bin/compare" --controllers apf:waypoints=1 --maps easy --episodes 4 --out "$work/p" --quiet --threads 1 >/dev/null || fail "second run"
+    cut -d, -f8,10 "$work/o/episodes.csv" | tail -4 >"$work/a"; cut -d, -f8,10 "$work/p/episodes.csv" | tail -4 >"$work/b"
+    cmp -s "$work/a" "$work/b" || fail "results differ between runs with the same seed" ;;
+  compare_delay_sweep)
+    "$bin/compare" --controllers apf:waypoints=1 --maps easy --episodes 5 --delays 0,4,8 --out "$work/o" --quiet >/dev/null || fail "sweep failed"
+    [ -s "$work/o/formation_error.png" ] && [ -s "$work/o/formation_error.svg" ] || fail "missing sweep figure"
+    [ "$(grep -c '"delay":' "$work/o/summary.json")" -eq 3 ] || fail "three runs expected" ;;
+  make_maps_deterministic)
+    "$bin/make_maps" --count 3 --seed 5 --out "$work/a" 2>/dev/null || fail "make_maps"
+    "$bin/make_maps" --count 3 --seed 5 --out "$work/b" 2>/dev/null || fail "make_maps"
+    "$bin/make_maps" --count 3 --seed 6 --out "$work/c" 2>/dev/null || fail "make_maps"
+    diff -r "$work/a" "$work/b" >/dev/null || fail "same seed, different maps"
+    [ "$(cat "$work/a"/* | md5sum)" != "$(cat "$work/c"/* | md5sum)" ] || fail "other seed, same maps"
+    [ "$(ls "$work/a" | wc -l)" -eq 3 ] || fail "three files expected"
+    "$bin/compare" --controllers apf:waypoints=1 --maps "$work/a" --episodes 3 --out "$work/o" --quiet >/dev/null || fail "generated maps do not load"
+    rm -rf "$work/o"
+    expect_error "--count" "$bin/make_maps" --count -1 --out "$work/d" ;;
+  train_leader_bad_input)
+    expect_error "--lr" "$bin/train_leader" --lr nan --out "$work/t"
+    expect_error "unknown ablation" "$bin/train_leader" --ablation no-brain --out "$work/t"
+    expect_error "--envs" "$bin/train_leader" --envs 0 --out "$work/t" ;;
+  help)
+    for c in compare train_leader make_maps; do "$bin/$c" --help | grep -q "usage:" || fail "$c --help"; done ;;
+  *) fail "unknown case $case_name" ;;
+esac
+echo "ok: $case_name"

@@ -1,0 +1,173 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "baselines/apf_controller.hpp"
+#include "collision/collision_world.hpp"
+#include "planners/ompl_controller.hpp"
+#include "planners/path_tracker.hpp"
+#include "planners/reeds_shepp_planner.hpp"
+#include "world/formation_env.hpp"
+#include "world/map_generator.hpp"
+
+namespace fb {
+namespace {
+
+Map trapMap() {
+  Map m;
+  m.name = "trap";
+  m.bounds_min = {0, 0};
+  m.bounds_max = {8, 4};
+  m.obstacles = {{{4.0, 2.0}, {0.1, 3.0}, 0.0}};  // a wall between start and goal
+  m.goal = {{6.0, 2.0}, 0.3};
+  return m;
+}
+
+TEST(Apf, ProgressStatusTellsStuckFromOscillating) {
+  ApfSettings s;
+  std::deque<Vec2> still, swing, moving;
+  for (int i = 0; i < s.window; ++i) {
+    still.push_back({1.0 + 1e-4 * i, 1.0});
+    swing.push_back({1.0 + (i % 2 ? 0.1 : -0.1), 1.0});
+    moving.push_back({1.0 + 0.02 * i, 1.0});
+  }
+  EXPECT_EQ(progressStatus(s, still), ControlStatus::kStuck);
+  EXPECT_EQ(progressStatus(s, swing), ControlStatus::kOscillating);
+  EXPECT_EQ(progressStatus(s, moving), ControlStatus::kOk);
+  still.pop_back();
+  EXPECT_EQ(progressStatus(s, still), ControlStatus::kOk);  // not enough history yet
+}
+
+TEST(Apf, HeadsForTheGoalInTheOpen) {
+  ApfSettings s;
+  const std::vector<double> lidar(21, 3.0), angles(21, 0.0);
+  const Command c = apfCommand(s, {0, 0, 0}, {2.0, 2.0}, lidar, angles, nullptr);
+  EXPECT_NEAR(c.w, s.k_w * M_PI / 4, 1e-12);
+  EXPECT_NEAR(c.v, s.v_max_mps * std::cos(M_PI / 4), 1e-12);
+}
+
+TEST(Apf, ReportsBeingTrappedByALocalMinimumAndNeverHangs) {
+  FormationEnv env;
+  const Map m = trapMap();
+  env.reset(m, {2.0, 2.0, 0.0}, {1.2, 2.0, 0.0});
+  ApfController apf;
+  apf.reset(m, env.leader(), 0);
+  std::string failure;
+  StepResult r;
+  do {
+    const ControlOutput out = apf.command(env.view());
+    ASSERT_TRUE(std::isfinite(out.command.v) && std::isfinite(out.command.w));
+    if (out.status != ControlStatus::kOk && failure.empty()) failure = controlStatusName(out.status);
+    r = env.step(out.command);
+  } while (!r.terminated && !r.truncated);
+  EXPECT_NE(r.outcome, Outcome::kSuccess);
+  EXPECT_TRUE(failure == "stuck" || failure == "oscillating") << failure;
+  EXPECT_LT(env.leader().x, 4.0);  // still on the start side of the wall
+}
+
+TEST(Tracker, FollowsAStraightPathAndStopsAtItsEnd) {
+  std::vector<Pose2> path;
+  for (int i = 0; i <= 100; ++i) path.push_back({0.02 * i, 0.0, 0.0});
+  PathTracker t;
+  t.setPath(withDirections(path));
+  EXPECT_EQ(t.segments(), 1);
+  Pose2 p{0.0, 0.15, 0.0};
+  const Command first = t.command(p);
+  EXPECT_GT(first.v, 0.0);
+  EXPECT_LT(first.w, 0.0);  // turns toward the path below
+  for (int k = 0; k < 200 && !t.done(); ++k) {
+    const Command c = t.command(p);
+    p = integrateUnicycle(p, c.v, c.w, 0.05);
+  }
+  EXPECT_TRUE(t.done());
+  EXPECT_NEAR(p.x, 2.0, 0.1);
+  EXPECT_NEAR(p.y, 0.0, 0.05);
+}
+
+TEST(Tracker, HandlesACuspByReversing) {
+  std::vector<Pose2> path;
+  for (int i = 0; i <= 50; ++i) path.push_back({0.02 * i, 0.0, 0.0});       // forward to x = 1
+  for (int i = 1; i <= 25; ++i) path.push_back({1.0 - 0.02 * i, 0.0, 0.0});  // back to x = 0.5
+  const TrackedPath tp = withDirections(path);
+  EXPECT_EQ(tp.direction.front(), 1);
+  EXPECT_EQ(tp.direction.back(), -1);
+  PathTracker t;
+  t.setPath(tp);
+  EXPECT_EQ(t.segments(), 2);
+  Pose2 p{0.0, 0.0, 0.0};
+  bool reversed = false;
+  for (int k = 0; k < 400 && !t.done(); ++k) {
+    const Command c = t.command(p);
+    if (c.v < 0) reversed = true;
+    p = integrateUnicycle(p, c.v, c.w, 0.05);
+  }
+  EXPECT_TRUE(reversed);
+  EXPECT_TRUE(t.done());
+  EXPECT_NEAR(p.x, 0.5, 0.1);
+}
+
+TEST(ReedsShepp, PlanOnEasyIsCollisionFreeAndReachesTheGoal) {
+  const Map easy = buildRoom(fixedRoom("easy"));
+  PlannerSettings s;
+  s.time_s = 30.0;
+  ReedsSheppPlanner planner(easy, s);
+  const Pose2 start{2.0, 1.5, M_PI / 2};
+  const PlanResult r = planner.plan(start, 7);
+  ASSERT_TRUE(r.solved) << r.status;
+  ASSERT_GT(r.path.size(), 10u);
+  auto world = makeCollisionWorld("bullet", easy.obstacles);
+  for (const Pose2& q : r.path) ASSERT_GT(world->clearance({q.position(), 0.15}), 0.0) << q.x << "," << q.y;
+  EXPECT_LT((r.path.back().position() - easy.goal.position).norm(), 0.15);
+  EXPECT_LT((r.path.front().position() - start.position()).norm(), 1e-9);
+  EXPECT_GT(r.length_m, (easy.goal.position - start.position()).norm());
+  // The same seed gives the same plan.
+  const PlanResult again = planner.plan(start, 7);
+  ASSERT_EQ(again.path.size(), r.path.size());
+  EXPECT_DOUBLE_EQ(again.path[r.path.size() / 2].x, r.path[r.path.size() / 2].x);
+}
+
+TEST(ReedsShepp, FollowerAwarePlanKeepsTheVirtualTargetClear) {
+  const Map hard = buildRoom(fixedRoom("hard"));
+  PlannerSettings s;
+  s.time_s = 30.0;
+  s.follower_aware = true;
+  ReedsSheppPlanner planner(hard, s);
+  const Pose2 start{4.0, 1.8, M_PI / 2};
+  const PlanResult r = planner.plan(start, 3);
+  ASSERT_TRUE(r.solved) << r.status;
+  auto world = makeCollisionWorld("fcl", hard.obstacles);
+  for (const Pose2& q : r.path) {
+    if ((q.position() - start.position()).norm() <= s.follower_exempt_m) continue;
+    EXPECT_GE(world->clearance({virtualTarget(q, 0.9), 0.0}), s.follower_clearance_m - 0.03);
+  }
+}
+
+TEST(ReedsShepp, UnknownPlannerIsAnErrorListingTheKnownOnes) {
+  try {
+    ReedsSheppPlanner p(Map{}, PlannerSettings{"NoSuchPlanner"});
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("RRTstar"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("BITstar"), std::string::npos);
+  }
+}
+
+TEST(OmplController, DrivesTheEasyMapToTheGoal) {
+  const Map easy = buildRoom(fixedRoom("easy"));
+  OmplSettings s;
+  s.planner.time_s = 30.0;
+  OmplController c(s);
+  FormationEnv env;
+  env.reset(easy, 11);
+  c.reset(easy, env.leader(), 11);
+  StepResult r;
+  do r = env.step(c.command(env.view()).command);
+  while (!r.terminated && !r.truncated);
+  EXPECT_NE(r.outcome, Outcome::kLeaderCollision);
+  EXPECT_LT((env.leader().position() - easy.goal.position).norm(), 1.0);
+  EXPECT_GE(c.stats().plans, 1);
+  EXPECT_GT(c.stats().planning_time_s, 0.0);
+}
+
+}  // namespace
+}  // namespace fb
