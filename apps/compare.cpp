@@ -70,7 +70,7 @@ int main(int argc, char** argv) {
     int episodes = 500, delay = 4, threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     int trajectories = 3;
     uint64_t seed = 1;
-    bool quiet = false;
+    bool quiet = false, leader_only = false;
     const fb::ControllerRegistry registry = fb::builtinControllers();
     po::options_description desc("Options");
     desc.add_options()("help,h", "show this help")
@@ -85,6 +85,7 @@ int main(int argc, char** argv) {
         ("threads", po::value<int>(&threads)->default_value(threads), "worker threads (results do not depend on it)")
         ("backend", po::value<std::string>(&backend)->default_value(backend), "collision backend of the world: bullet|fcl")
         ("trajectories", po::value<int>(&trajectories)->default_value(trajectories), "episodes drawn per run in trajectories.png")
+        ("leader-only", po::bool_switch(&leader_only), "score the leader by itself: follower and pair collisions do not end episodes")
         ("quiet", po::bool_switch(&quiet), "no progress on stderr");
     fb::cli::parse(argc, argv, desc,
                    "usage: compare --controllers dqn,apf,ompl [--maps easy|medium|hard|generalization|FILE|DIR] [--episodes 500]\n"
@@ -115,6 +116,7 @@ int main(int argc, char** argv) {
     if (map_sets.empty()) throw fb::cli::UsageError("--maps is empty");
     fb::EnvSettings env;
     env.collision_backend = backend;
+    env.follower_collisions = !leader_only;
     fb::validate(env);
     checkWritable(out);
 
@@ -155,6 +157,7 @@ int main(int argc, char** argv) {
           s.maps = set.name;
           s.seed = seed;
           s.delay = d;
+          s.leader_only = leader_only;
           if (specs[c].name == "dqn") {
             s.learned = true;
             s.model = ctx.model_path.string();
@@ -166,6 +169,7 @@ int main(int argc, char** argv) {
               << " --seed " << seed << " --delay " << d;
           if (s.learned && !model.empty()) cmd << " --model " << model;
           if (backend != "bullet") cmd << " --backend " << backend;
+          if (leader_only) cmd << " --leader-only";
           s.command = cmd.str();
           runs.push_back(std::move(s));
           all.push_back(std::move(res));

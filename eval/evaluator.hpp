@@ -80,6 +80,7 @@ struct RunSummary {
   int episodes = 0;
   uint64_t seed = 0;
   int delay = 0;
+  bool leader_only = false;     ///< follower and pair collisions did not end episodes
   std::array<int, 5> counts{};  ///< by kOutcomes order
   std::array<Interval, 5> intervals{};
   MeanStd time_s, final_dist_m, formation_err_m, formation_err_max_m, leader_path_m, follower_path_m,

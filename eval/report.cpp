@@ -91,7 +91,7 @@ std::string summaryJson(const std::vector<RunSummary>& runs) {
       os << "null";
     }
     os << ",\n   \"maps\": " << jsonString(r.maps) << ", \"episodes\": " << r.episodes << ", \"seed\": " << r.seed
-       << ", \"delay\": " << r.delay;
+       << ", \"delay\": " << r.delay << ", \"leader_only\": " << (r.leader_only ? "true" : "false");
     const char* names[5] = {"success_rate", "leader_collision_rate", "follower_collision_rate", "pair_collision_rate", "timeout_rate"};
     for (int k = 0; k < 5; ++k) {
       os << ",\n   \"" << names[k] << "\": " << num(r.rate(k)) << ", \"" << names[k] << "_ci95\": [" << num(r.intervals[k].lo)

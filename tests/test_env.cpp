@@ -118,6 +118,16 @@ TEST(Env, PairCollisionAndFollowerCollision) {
   EXPECT_EQ(f.outcome, Outcome::kFollowerCollision);
 }
 
+TEST(Env, LeaderOnlyModeIgnoresFollowerAndPairCollisions) {
+  EnvSettings s;
+  s.follower_collisions = false;
+  FormationEnv env(s);
+  env.reset(openMap(), {2.0, 2.0, 0}, {1.45, 2.0, 0});
+  const StepResult r = env.step({-0.5, 0.0});  // would be a pair collision
+  EXPECT_EQ(r.outcome, Outcome::kRunning);
+  EXPECT_LT(env.pairDistance(), 0.5);
+}
+
 TEST(Env, SuccessAndTimeout) {
   FormationEnv env;
   env.reset(openMap(), {5.6, 2.0, 0}, {4.7, 2.0, 0});  // 0.4 m from the goal

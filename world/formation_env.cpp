@@ -224,9 +224,9 @@ StepResult FormationEnv::step(Command cmd) {
     follower_clear_m_ = std::min(follower_clear_m_, cf);
     if (cl <= 0.0 || !inBounds(leader_.position())) {
       outcome_ = Outcome::kLeaderCollision;
-    } else if (cf <= 0.0 || !inBounds(follower_.position())) {
+    } else if (s_.follower_collisions && (cf <= 0.0 || !inBounds(follower_.position()))) {
       outcome_ = Outcome::kFollowerCollision;
-    } else if (pairDistance() < s_.d_collision_m) {
+    } else if (s_.follower_collisions && pairDistance() < s_.d_collision_m) {
       outcome_ = Outcome::kPairCollision;
     } else if ((leader_.position() - map_.goal.position).norm() <= map_.goal.tolerance_m) {
       outcome_ = Outcome::kSuccess;

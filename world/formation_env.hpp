@@ -61,6 +61,8 @@ struct EnvSettings {
   double pair_scale_m = 2.0;         ///< d_pair is divided by this
   double clearance_cap_m = 1.0;      ///< clearances are tracked up to this value
   std::string collision_backend = "bullet";
+  bool follower_collisions = true;   ///< false: follower and pair collisions do not end an episode
+                                     ///< (to score a leader by itself, compare --leader-only)
   FollowerSettings follower;
   RewardSettings reward;
 };
