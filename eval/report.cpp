@@ -54,7 +54,7 @@ std::string formatTable(const std::vector<RunSummary>& runs) {
     for (size_t i = 0; i < cells.size(); ++i) os << std::left << std::setw(widths[i]) << cells[i];
     os << "\n";
   };
-  const std::vector<int> w{26, 15, 22, 15, 21, 10, 15, 16, 12};
+  const std::vector<int> w{26, 24, 22, 14, 20, 11, 15, 16, 12};
   row({"Controller", "Maps (delay)", "Success % [95% CI]", "Collisions %", "leader/follow/pair", "Timeout %",
        "Avg Time (s)", "Final Dist (m)", "Decide (us)"}, w);
   for (const auto& r : runs) {

@@ -49,6 +49,12 @@ namespace og = ompl::geometric;
 
 namespace {
 
+/// OMPL's SO(2) range is [-pi, pi).
+double so2(double yaw) {
+  const double a = wrapAngle(yaw);
+  return a >= M_PI ? a - 2.0 * M_PI : a;
+}
+
 /// Uniform SE(2) sampling from a generator seeded per plan, so that a plan does not depend on how
 /// many OMPL random generators other threads created before it.
 class SeededSe2Sampler final : public ob::StateSampler {
@@ -64,14 +70,14 @@ class SeededSe2Sampler final : public ob::StateSampler {
     const auto* n = near->as<ob::SE2StateSpace::StateType>();
     auto* st = s->as<ob::SE2StateSpace::StateType>();
     st->setXY(std::clamp(n->getX() + u(-d, d), lo_.x(), hi_.x()), std::clamp(n->getY() + u(-d, d), lo_.y(), hi_.y()));
-    st->setYaw(wrapAngle(n->getYaw() + u(-d, d)));
+    st->setYaw(so2(n->getYaw() + u(-d, d)));
   }
   void sampleGaussian(ob::State* s, const ob::State* mean, double sd) override {
     const auto* m = mean->as<ob::SE2StateSpace::StateType>();
     auto* st = s->as<ob::SE2StateSpace::StateType>();
     std::normal_distribution<double> g(0.0, sd);
     st->setXY(std::clamp(m->getX() + g(rng_), lo_.x(), hi_.x()), std::clamp(m->getY() + g(rng_), lo_.y(), hi_.y()));
-    st->setYaw(wrapAngle(m->getYaw() + g(rng_)));
+    st->setYaw(so2(m->getYaw() + g(rng_)));
   }
 
  private:
@@ -190,10 +196,10 @@ PlanResult ReedsSheppPlanner::plan(const Pose2& start, uint32_t seed) {
 
   ob::ScopedState<ob::SE2StateSpace> from(space), to(space);
   from->setXY(start.x, start.y);
-  from->setYaw(start.theta);
+  from->setYaw(so2(start.theta));
   const Pose2 g = goalPose();
   to->setXY(g.x, g.y);
-  to->setYaw(g.theta);
+  to->setYaw(so2(g.theta));
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
   pdef->setStartAndGoalStates(from, to, 0.1);
   pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));

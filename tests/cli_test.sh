@@ -79,6 +79,10 @@ case "$case_name" in
     expect_error "--lr" "$bin/train_leader" --lr nan --out "$work/t"
     expect_error "unknown ablation" "$bin/train_leader" --ablation no-brain --out "$work/t"
     expect_error "--envs" "$bin/train_leader" --envs 0 --out "$work/t" ;;
+  compare_unknown_maps)
+    # maps in other layouts: two inner walls, a door in the top wall, a door in the left wall
+    "$bin/compare" --controllers apf:waypoints=1,ompl:iterations=300 --maps data/maps/extra --episodes 2 --out "$work/o" --quiet >"$work/table" || fail "compare on extra maps"
+    grep -q '"maps": "data/maps/extra"' "$work/o/summary.json" || fail "summary" ;;
   help)
     for c in compare train_leader make_maps; do "$bin/$c" --help | grep -q "usage:" || fail "$c --help"; done ;;
   *) fail "unknown case $case_name" ;;
