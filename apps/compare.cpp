@@ -69,7 +69,7 @@ int main(int argc, char** argv) {
     std::string controllers = "dqn,apf,ompl", maps = "hard", delays_text, model, out = "results", backend = "bullet";
     int episodes = 500, delay = 4, threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     int trajectories = 3;
-    uint64_t seed = 1;
+    int64_t seed_arg = 1;
     bool quiet = false, leader_only = false;
     const fb::ControllerRegistry registry = fb::builtinControllers();
     po::options_description desc("Options");
@@ -77,7 +77,7 @@ int main(int argc, char** argv) {
         ("controllers", po::value<std::string>(&controllers)->default_value(controllers), "comma-separated controllers, each NAME or NAME:key=value,key=value")
         ("maps", po::value<std::string>(&maps)->default_value(maps), "easy|medium|hard|generalization|FILE|DIR, or several separated by commas")
         ("episodes", po::value<int>(&episodes)->default_value(episodes), "episodes per controller and map set")
-        ("seed", po::value<uint64_t>(&seed)->default_value(seed), "seed of the episodes (starts, generalization maps)")
+        ("seed", po::value<int64_t>(&seed_arg)->default_value(seed_arg), "seed of the episodes (starts, generalization maps)")
         ("delay", po::value<int>(&delay)->default_value(delay), "follower delay [decisions of 0.2 s]")
         ("delays", po::value<std::string>(&delays_text), "delay sweep, e.g. 0,2,4,6,8 (writes formation_error.png/.svg)")
         ("model", po::value<std::string>(&model), "leader model for dqn (default: data/models/leader.pt)")
@@ -91,6 +91,8 @@ int main(int argc, char** argv) {
                    "usage: compare --controllers dqn,apf,ompl [--maps easy|medium|hard|generalization|FILE|DIR] [--episodes 500]\n"
                    "               [--seed 1] [--delay 4 | --delays 0,2,4,6,8] [--model FILE] [--out DIR]\n\ncontrollers:\n" +
                        registry.describe());
+    if (seed_arg < 0) throw fb::cli::UsageError("--seed must be non-negative");
+    const uint64_t seed = static_cast<uint64_t>(seed_arg);
     if (episodes < 1 || episodes > 1000000) throw fb::cli::UsageError("--episodes must be in [1, 1000000]");
     if (delay < 0 || delay > 100) throw fb::cli::UsageError("--delay must be in [0, 100]");
     if (threads < 1 || threads > 256) throw fb::cli::UsageError("--threads must be in [1, 256]");

@@ -32,6 +32,8 @@ case "$case_name" in
     expect_error "--episodes" "$bin/compare" --controllers apf --episodes -3 --out "$work/o"
     expect_error "episodes" "$bin/compare" --controllers apf --episodes abc --out "$work/o"
     expect_error "--delays" "$bin/compare" --controllers apf --delays 0,x --out "$work/o"
+    expect_error "--seed" "$bin/compare" --controllers apf --seed -4 --out "$work/o"
+    expect_error "delay" "$bin/compare" --controllers apf --delay nan --out "$work/o"
     expect_error "time=nan" "$bin/compare" --controllers ompl:time=nan --out "$work/o"
     expect_error "time=-1" "$bin/compare" --controllers ompl:time=-1 --out "$work/o" ;;
   compare_missing_map)
