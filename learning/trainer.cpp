@@ -403,6 +403,7 @@ TrainSummary Trainer::run() {
     startEpisode(sl);
   }
 
+  double last_ckpt = 0.0;
   auto validateNow = [&]() {
     const int ve = static_cast<int>(s_.validation_episodes);
     const Map hard = buildRoom(fixedRoom("hard"));
@@ -425,6 +426,7 @@ TrainSummary Trainer::run() {
       sum.best_score = score;
       sum.best_episode = completed;
       saveModel(out_ / "model_best.pt", actor, info);
+      last_ckpt = -1e18;  // checkpoint now, so a resumed run knows this best score
     }
     val << completed << "," << hr << "," << gr << "," << score << "," << (best ? 1 : 0) << "\n";
     val.flush();
@@ -466,7 +468,7 @@ TrainSummary Trainer::run() {
   std::uniform_real_distribution<double> u01(0.0, 1.0);
   std::uniform_int_distribution<int> any_action(0, d.actions.size() - 1);
   const bool tty = isatty(STDERR_FILENO);
-  double last_ckpt = 0.0, last_progress = -100.0;
+  double last_progress = -100.0;
   const int64_t start_updates = updates, start_completed = completed;
   double last_loss = 0.0, last_q = 0.0;
 

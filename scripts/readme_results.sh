@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# Regenerates every figure the README quotes, into results/ (about 20 minutes on 2 cores).
+# Run from the repository root after `make build`.
+set -euo pipefail
+bin=build/bin
+out=${1:-results}
+# The shipped leader on the fixed maps and on generalization maps.
+$bin/compare --controllers dqn --maps easy,medium,hard,generalization --episodes 500 --out "$out/dqn"
+# All leaders on hard, same 500 episodes.
+$bin/compare --controllers dqn,apf,apf:waypoints=1,ompl,ompl:follower_aware=1 --maps hard --episodes 500 --out "$out/hard"
+# The OMPL leader by itself (follower and pair collisions do not end episodes).
+$bin/compare --controllers ompl,ompl:follower_aware=1 --maps hard --episodes 100 --leader-only --out "$out/ompl-leader-only"
+# Maps in other layouts (top door and two inner walls; left door and a block).
+$bin/compare --controllers dqn,apf:waypoints=1,ompl --maps data/maps/extra --episodes 100 --out "$out/extra"
+# Speed.
+$bin/bench_world --benchmark_min_time=1
+$bin/bench_learning
