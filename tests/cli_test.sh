@@ -85,6 +85,22 @@ case "$case_name" in
     # maps in other layouts: two inner walls, a door in the top wall, a door in the left wall
     "$bin/compare" --controllers apf:waypoints=1,ompl:iterations=300 --maps data/maps/extra --episodes 2 --out "$work/o" --quiet >"$work/table" || fail "compare on extra maps"
     grep -q '"maps": "data/maps/extra"' "$work/o/summary.json" || fail "summary" ;;
+  train_leader_kill_resume)
+    # kill -9 mid-run, then --resume: the log continues in sequence from the last checkpoint
+    args=(--maps easy --episodes 100000 --envs 4 --hidden 32 --head 16 --buffer 4000 --batch 32
+          --learning-starts 64 --validate-every 0 --checkpoint-minutes 0.03 --out "$work/t")
+    "$bin/train_leader" "${args[@]}" >/dev/null 2>&1 &
+    pid=$!
+    for _ in $(seq 1 100); do [ -s "$work/t/checkpoint.pt" ] && break; sleep 0.2; done
+    sleep 2
+    kill -9 $pid; wait $pid 2>/dev/null
+    [ -s "$work/t/checkpoint.pt" ] || fail "no checkpoint before the kill"
+    "$bin/train_leader" "${args[@]}" --max-minutes 0.05 --resume >"$work/out" 2>"$work/err" || { cat "$work/err"; fail "resume failed"; }
+    grep -q "resuming" "$work/err" || fail "resume did not say so"
+    awk -F, 'NR>1 && $1!=NR-1{bad++} END{exit bad>0}' "$work/t/training.csv" || fail "training.csv out of sequence after resume"
+    [ "$(wc -l <"$work/t/training.csv")" -gt 10 ] || fail "too few episodes logged"
+    ls "$work/t" | grep -q '\.tmp' && fail "temporary checkpoint left behind"
+    expect_error "--resume" "$bin/train_leader" "${args[@]}" ;;
   help)
     for c in compare train_leader make_maps; do "$bin/$c" --help | grep -q "usage:" || fail "$c --help"; done ;;
   *) fail "unknown case $case_name" ;;
