@@ -403,6 +403,7 @@ TrainSummary Trainer::run() {
     startEpisode(sl);
   }
 
+  const ModelInfo info{d.net, kObservationSize, d.stack, d.actions, parseAblations(s_.ablation), settingsAsText(s_), ""};
   double last_ckpt = 0.0;
   auto validateNow = [&]() {
     const int ve = static_cast<int>(s_.validation_episodes);
@@ -421,7 +422,6 @@ TrainSummary Trainer::run() {
     const double hr = double(hard_ok) / ve, gr = double(gen_ok) / ve, score = 0.5 * (hr + gr);
     sum.last_score = score;
     const bool best = score > sum.best_score;
-    ModelInfo info{d.net, kObservationSize, d.stack, d.actions, parseAblations(s_.ablation), settingsAsText(s_), ""};
     if (best) {
       sum.best_score = score;
       sum.best_episode = completed;
@@ -551,7 +551,6 @@ TrainSummary Trainer::run() {
   sum.episodes_done = completed;
   sum.finished = completed >= s_.episodes;
   if (sum.finished && (s_.validate_every == 0 || completed % s_.validate_every != 0)) validateNow();
-  ModelInfo info{d.net, kObservationSize, d.stack, d.actions, parseAblations(s_.ablation), settingsAsText(s_), ""};
   saveModel(out_ / "model_last.pt", agent.online(), info);
   if (sum.best_score < 0) saveModel(out_ / "model_best.pt", agent.online(), info);
   checkpoint();
