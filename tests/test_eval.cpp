@@ -7,7 +7,6 @@
 #include "eval/registry.hpp"
 #include "eval/report.hpp"
 #include "eval/statistics.hpp"
-#include "learning/runtime.hpp"
 
 namespace fb {
 namespace {
@@ -179,9 +178,3 @@ TEST(Report, PairedComparisonCountsDiscordantEpisodes) {
 
 }  // namespace
 }  // namespace fb
-
-int main(int argc, char** argv) {
-  fb::configureTorchRuntime();
-  ::testing::InitGoogleTest(&argc, argv);
-  return RUN_ALL_TESTS();
-}

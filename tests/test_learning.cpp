@@ -13,7 +13,6 @@
 #include "learning/model_file.hpp"
 #include "learning/q_network.hpp"
 #include "learning/replay.hpp"
-#include "learning/runtime.hpp"
 #include "learning/trainer.hpp"
 
 namespace fb {
@@ -468,9 +467,3 @@ TEST(Trainer, LearnsToReachTheGoalOnASmallOpenMap) {
 
 }  // namespace
 }  // namespace fb
-
-int main(int argc, char** argv) {
-  fb::configureTorchRuntime();
-  ::testing::InitGoogleTest(&argc, argv);
-  return RUN_ALL_TESTS();
-}
