@@ -2,6 +2,7 @@
 // (SPEC sections 6-7): prints the table, writes summary.json, episodes.csv and the figures.
 #include <unistd.h>
 
+#include <cctype>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -107,11 +108,14 @@ int main(int argc, char** argv) {
     const std::vector<fb::ControllerSpec> specs = fb::parseControllerList(controllers);
     std::vector<fb::Params> params;
     for (const auto& s : specs) params.push_back(registry.effectiveParams(s));
-    fb::LoadedModel loaded;
-    bool any_learned = false;
-    for (const auto& s : specs)
-      if (s.name == "dqn") any_learned = true;
-    if (any_learned) loaded = fb::loadModel(ctx.model_path);
+    // The model of every learned controller, loaded (and so checked) once before any episode.
+    std::vector<fb::ModelInfo> models(specs.size());
+    std::vector<fs::path> model_paths(specs.size());
+    for (size_t c = 0; c < specs.size(); ++c)
+      if (specs[c].name == "dqn") {
+        model_paths[c] = fb::dqnModelPath(params[c], ctx);
+        models[c] = fb::loadModel(model_paths[c]).info;
+      }
     for (const auto& s : specs) registry.create(s, ctx);
     std::vector<fb::MapSet> map_sets;
     for (const auto& m : splitList(maps)) map_sets.push_back(fb::resolveMapSet(m, data_dir));
@@ -162,14 +166,14 @@ int main(int argc, char** argv) {
           s.leader_only = leader_only;
           if (specs[c].name == "dqn") {
             s.learned = true;
-            s.model = ctx.model_path.string();
-            s.model_hash = loaded.info.hash;
-            s.ablations = loaded.info.ablations;
+            s.model = model_paths[c].string();
+            s.model_hash = models[c].hash;
+            s.ablations = models[c].ablations;
           }
           std::ostringstream cmd;
           cmd << "compare --controllers " << specs[c].text << " --maps " << set.name << " --episodes " << episodes
               << " --seed " << seed << " --delay " << d;
-          if (s.learned && !model.empty()) cmd << " --model " << model;
+          if (s.learned && !model.empty() && params[c].at("model").empty()) cmd << " --model " << model;
           if (backend != "bullet") cmd << " --backend " << backend;
           if (leader_only) cmd << " --leader-only";
           s.command = cmd.str();
@@ -182,15 +186,15 @@ int main(int argc, char** argv) {
 
     std::cout << fb::formatTable(runs);
     // Paired comparisons between the controllers of each map set and delay.
-    if (specs.size() > 1) {
+    const std::vector<fb::PairedRecord> paired = fb::pairedRecords(runs, all);
+    if (!paired.empty()) {
       std::cout << "\npaired success (same episodes): A-only / B-only, McNemar exact p\n";
-      for (size_t i = 0; i < runs.size(); ++i)
-        for (size_t j = i + 1; j < runs.size(); ++j) {
-          if (runs[i].maps != runs[j].maps || runs[i].delay != runs[j].delay) continue;
-          const fb::PairedComparison p = fb::pairedComparison(all[i], all[j]);
-          std::cout << "  " << runs[i].label << " vs " << runs[j].label << " on " << runs[i].maps << ": " << p.a_only << " / "
-                    << p.b_only << ", p = " << p.p_value << "\n";
-        }
+      for (const auto& r : paired) {
+        const fb::PairedComparison& p = r.result;
+        std::cout << "  " << runs[r.a].label << " vs " << runs[r.b].label << " on " << runs[r.a].maps;
+        if (sweep) std::cout << " (delay " << runs[r.a].delay << ")";
+        std::cout << ": " << p.a_only << " / " << p.b_only << ", p = " << p.p_value << "\n";
+      }
     }
     for (const auto& r : runs)
       if (r.planning_s.n > 0 && r.planning_s.mean > 0)
@@ -242,10 +246,32 @@ int main(int argc, char** argv) {
         }
       }
       fb::writeFormationErrorFigure(ep, fs::path(out) / "formation_error");
+      for (const auto& set : map_sets) {
+        std::vector<fb::SweepSeries> sweep_series;
+        for (const auto& spec : specs) {
+          fb::SweepSeries ss;
+          ss.label = spec.text;
+          for (const auto& r : runs)
+            if (r.label == spec.text && r.maps == set.name) {
+              ss.delay.push_back(r.delay);
+              ss.success.push_back(r.rate(0));
+              ss.lo.push_back(r.intervals[0].lo);
+              ss.hi.push_back(r.intervals[0].hi);
+            }
+          sweep_series.push_back(std::move(ss));
+        }
+        std::string safe = set.name;  // a map set may be a path
+        for (char& ch : safe)
+          if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '-') ch = '_';
+        const std::string stem = map_sets.size() == 1 ? "success_vs_delay" : "success_vs_delay_" + safe;
+        fb::writeSuccessSweepFigure(sweep_series, "success against follower delay - " + set.name + " (" +
+                                                      std::to_string(episodes) + " episodes each)",
+                                    fs::path(out) / stem);
+      }
     }
-    fb::writeFileAtomically(fs::path(out) / "summary.json", fb::summaryJson(runs));
+    fb::writeFileAtomically(fs::path(out) / "summary.json", fb::summaryJson(runs, paired));
     std::cerr << "compare: " << runs.size() << " runs in " << static_cast<int>(wall) << " s; wrote " << out
-              << "/{summary.json, episodes.csv, trajectories.png, trajectories.svg" << (sweep ? ", formation_error.png, formation_error.svg" : "")
+              << "/{summary.json, episodes.csv, trajectories.png, trajectories.svg" << (sweep ? ", formation_error.{png,svg}, success_vs_delay*.{png,svg}" : "")
               << "}\n";
     return 0;
   });

@@ -9,9 +9,10 @@ namespace fb {
 
 ControllerRegistry builtinControllers() {
   ControllerRegistry r;
-  r.add({"dqn", "the trained Dueling DQN leader (greedy), model from --model", {},
-         [](const Params&, const ControllerContext& ctx) -> std::unique_ptr<Controller> {
-           return std::make_unique<DqnController>(ctx.model_path);
+  r.add({"dqn", "the trained Dueling DQN leader (greedy)",
+         {{"model", {"", "model file (empty: --model, whose default is data/models/leader.pt)"}}},
+         [](const Params& p, const ControllerContext& ctx) -> std::unique_ptr<Controller> {
+           return std::make_unique<DqnController>(dqnModelPath(p, ctx));
          }});
   r.add({"apf", "Artificial Potential Field: pull to the goal, push from LiDAR returns and clearance",
          {{"waypoints", {"0", "1: pull toward the next gate instead of the goal"}},

@@ -36,6 +36,8 @@ MapSet resolveMapSet(const std::string& spec, const std::filesystem::path& data_
     set.map_for = [map](int, uint64_t) { return *map; };
   } else if (spec == "generalization") {
     set.map_for = [](int, uint64_t seed) { return generalizationMap(splitmix64(seed ^ 0x6E6Full)); };
+  } else if (spec == "varied") {
+    set.map_for = [](int, uint64_t seed) { return variedMap(splitmix64(seed ^ 0x7A61ull)); };
   } else if (fs::is_directory(spec)) {
     std::vector<fs::path> files;
     for (const auto& e : fs::directory_iterator(spec))
@@ -49,7 +51,7 @@ MapSet resolveMapSet(const std::string& spec, const std::filesystem::path& data_
     auto map = std::make_shared<const Map>(loadMap(spec));
     set.map_for = [map](int, uint64_t) { return *map; };
   } else {
-    throw MapError(spec + ": no such map (give easy, medium, hard, generalization, a map file or a folder of maps)");
+    throw MapError(spec + ": no such map (give easy, medium, hard, generalization, varied, a map file or a folder of maps)");
   }
   return set;
 }

@@ -190,4 +190,72 @@ void writeFormationErrorFigure(const std::vector<ErrorPanel>& panels, const std:
   });
 }
 
+void writeSuccessSweepFigure(const std::vector<SweepSeries>& series, const std::string& title,
+                             const std::filesystem::path& stem) {
+  if (series.empty()) return;
+  const double W = 640, H = 400;
+  render(stem, static_cast<int>(W), static_cast<int>(H), [&](cairo_t* cr) {
+    cairo_set_source_rgb(cr, 1, 1, 1);
+    cairo_paint(cr);
+    const double l = 60, r = W - 190, t = 40, b = H - 50;
+    int dmin = series[0].delay.empty() ? 0 : series[0].delay.front(), dmax = dmin;
+    for (const auto& s : series)
+      for (int d : s.delay) dmin = std::min(dmin, d), dmax = std::max(dmax, d);
+    if (dmax == dmin) dmax = dmin + 1;
+    auto X = [&](double d) { return l + (r - l) * (d - dmin) / (dmax - dmin); };
+    auto Y = [&](double v) { return b - (b - t) * v; };
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    text(cr, l, 24, title, 13, true);
+    cairo_set_line_width(cr, 1);
+    cairo_move_to(cr, l, t);
+    cairo_line_to(cr, l, b);
+    cairo_line_to(cr, r, b);
+    cairo_stroke(cr);
+    for (int i = 0; i <= 4; ++i) {
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%d%%", 25 * i);
+      text(cr, l - 40, Y(0.25 * i) + 4, buf, 10);
+      cairo_set_source_rgb(cr, 0.9, 0.9, 0.9);
+      cairo_move_to(cr, l + 1, Y(0.25 * i));
+      cairo_line_to(cr, r, Y(0.25 * i));
+      cairo_stroke(cr);
+      cairo_set_source_rgb(cr, 0, 0, 0);
+    }
+    std::vector<int> ticks;
+    for (const auto& s : series) ticks.insert(ticks.end(), s.delay.begin(), s.delay.end());
+    for (int d : ticks) {
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%d", d);
+      text(cr, X(d) - 4, b + 14, buf, 10);
+    }
+    text(cr, (l + r) / 2 - 90, b + 32, "follower delay (decisions of 0.2 s)", 11);
+    text(cr, 8, t - 10, "success (95% interval)", 10);
+    for (size_t k = 0; k < series.size(); ++k) {
+      const SweepSeries& s = series[k];
+      const double* col = kPalette[k % 8];
+      const double off = (static_cast<double>(k) - 0.5 * (series.size() - 1)) * 3.0;  // keep bars apart
+      cairo_set_source_rgb(cr, col[0], col[1], col[2]);
+      cairo_set_line_width(cr, 1.8);
+      for (size_t i = 0; i < s.delay.size(); ++i) {
+        if (i == 0) cairo_move_to(cr, X(s.delay[i]) + off, Y(s.success[i]));
+        else cairo_line_to(cr, X(s.delay[i]) + off, Y(s.success[i]));
+      }
+      cairo_stroke(cr);
+      cairo_set_line_width(cr, 1.2);
+      for (size_t i = 0; i < s.delay.size(); ++i) {
+        const double x = X(s.delay[i]) + off;
+        cairo_move_to(cr, x, Y(s.lo[i]));
+        cairo_line_to(cr, x, Y(s.hi[i]));
+        cairo_stroke(cr);
+        cairo_arc(cr, x, Y(s.success[i]), 2.5, 0, 2 * M_PI);
+        cairo_fill(cr);
+      }
+      cairo_rectangle(cr, r + 15, t + 6 + 16 * k, 14, 3);
+      cairo_fill(cr);
+      cairo_set_source_rgb(cr, 0, 0, 0);
+      text(cr, r + 34, t + 11 + 16 * k, s.label.substr(0, 26), 10);
+    }
+  });
+}
+
 }  // namespace fb

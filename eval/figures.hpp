@@ -33,4 +33,14 @@ struct ErrorPanel {
 
 void writeFormationErrorFigure(const std::vector<ErrorPanel>& panels, const std::filesystem::path& stem);
 
+/// Success rate against the follower's delay for one controller, with 95% intervals.
+struct SweepSeries {
+  std::string label;
+  std::vector<int> delay;                 ///< decisions of delay
+  std::vector<double> success, lo, hi;    ///< rate and its interval, per delay
+};
+/// One panel: success (0-100%) against delay, a line with interval bars per series.
+void writeSuccessSweepFigure(const std::vector<SweepSeries>& series, const std::string& title,
+                             const std::filesystem::path& stem);
+
 }  // namespace fb

@@ -85,6 +85,11 @@ std::string ControllerRegistry::describe() const {
   return os.str();
 }
 
+std::filesystem::path dqnModelPath(const Params& p, const ControllerContext& ctx) {
+  const auto it = p.find("model");
+  return it == p.end() || it->second.empty() ? ctx.model_path : std::filesystem::path(it->second);
+}
+
 double paramDouble(const Params& p, const std::string& c, const std::string& key, double lo, double hi) {
   const std::string& v = p.at(key);
   size_t used = 0;

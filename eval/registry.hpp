@@ -67,6 +67,9 @@ class ControllerRegistry {
 /// dqn, apf and ompl. Adding a controller: write the class, add one entry here.
 ControllerRegistry builtinControllers();
 
+/// The model file a `dqn` controller loads: its `model` parameter, else the context's path.
+std::filesystem::path dqnModelPath(const Params& p, const ControllerContext& ctx);
+
 /// Typed parameter readers: throw std::invalid_argument("NAME: parameter KEY ...").
 double paramDouble(const Params& p, const std::string& controller, const std::string& key, double lo, double hi);
 int64_t paramInt(const Params& p, const std::string& controller, const std::string& key, int64_t lo, int64_t hi);

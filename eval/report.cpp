@@ -70,7 +70,7 @@ std::string formatTable(const std::vector<RunSummary>& runs) {
   return os.str();
 }
 
-std::string summaryJson(const std::vector<RunSummary>& runs) {
+std::string summaryJson(const std::vector<RunSummary>& runs, const std::vector<PairedRecord>& paired) {
   std::ostringstream os;
   os << "{\"format\": " << jsonString(kSummaryFormat) << ",\n \"runs\": [";
   for (size_t i = 0; i < runs.size(); ++i) {
@@ -115,7 +115,17 @@ std::string summaryJson(const std::vector<RunSummary>& runs) {
       os << (k ? ", " : "") << jsonString(r.failures[k].first) << ": " << r.failures[k].second;
     os << "},\n   \"command\": " << jsonString(r.command) << "}";
   }
-  os << "\n ]}\n";
+  os << "\n ],\n \"paired\": [";
+  for (size_t i = 0; i < paired.size(); ++i) {
+    const PairedRecord& p = paired[i];
+    const RunSummary &a = runs.at(p.a), &b = runs.at(p.b);
+    os << (i ? ",\n  " : "\n  ") << "{\"a\": " << jsonString(a.label) << ", \"b\": " << jsonString(b.label)
+       << ", \"maps\": " << jsonString(a.maps) << ", \"delay\": " << a.delay << ", \"episodes\": "
+       << (p.result.a_only + p.result.b_only + p.result.both + p.result.neither) << ", \"a_only\": " << p.result.a_only
+       << ", \"b_only\": " << p.result.b_only << ", \"both\": " << p.result.both << ", \"neither\": " << p.result.neither
+       << ", \"mcnemar_p\": " << num(p.result.p_value) << "}";
+  }
+  os << (paired.empty() ? "]}\n" : "\n ]}\n");
   return os.str();
 }
 
@@ -155,6 +165,16 @@ PairedComparison pairedComparison(const std::vector<EpisodeResult>& a, const std
   }
   p.p_value = mcnemarExactP(p.a_only, p.b_only);
   return p;
+}
+
+std::vector<PairedRecord> pairedRecords(const std::vector<RunSummary>& runs,
+                                        const std::vector<std::vector<EpisodeResult>>& results) {
+  std::vector<PairedRecord> out;
+  for (size_t i = 0; i < runs.size(); ++i)
+    for (size_t j = i + 1; j < runs.size(); ++j)
+      if (runs[i].maps == runs[j].maps && runs[i].delay == runs[j].delay)
+        out.push_back({i, j, pairedComparison(results.at(i), results.at(j))});
+  return out;
 }
 
 }  // namespace fb

@@ -12,10 +12,6 @@ inline constexpr const char* kSummaryFormat = "formation-bench-summary/1";
 
 /// The text table, one row per run, in the paper's columns plus intervals and outcome split.
 std::string formatTable(const std::vector<RunSummary>& runs);
-/// summary.json text.
-std::string summaryJson(const std::vector<RunSummary>& runs);
-/// episodes.csv text (header and one row per episode of every run).
-std::string episodesCsv(const std::vector<RunSummary>& runs, const std::vector<std::vector<EpisodeResult>>& results);
 /// Paired comparison of two runs over the same episodes: counts of episodes only one succeeded,
 /// and McNemar's exact p-value.
 struct PairedComparison {
@@ -23,6 +19,20 @@ struct PairedComparison {
   double p_value = 1.0;
 };
 PairedComparison pairedComparison(const std::vector<EpisodeResult>& a, const std::vector<EpisodeResult>& b);
+
+/// One paired comparison as summary.json records it: two runs (by index) on the same episodes.
+struct PairedRecord {
+  size_t a = 0, b = 0;
+  PairedComparison result;
+};
+/// Every pair of runs on the same map set and delay.
+std::vector<PairedRecord> pairedRecords(const std::vector<RunSummary>& runs,
+                                        const std::vector<std::vector<EpisodeResult>>& results);
+
+/// summary.json text; `paired` lists the paired comparisons ("paired": [] when empty).
+std::string summaryJson(const std::vector<RunSummary>& runs, const std::vector<PairedRecord>& paired = {});
+/// episodes.csv text (header and one row per episode of every run).
+std::string episodesCsv(const std::vector<RunSummary>& runs, const std::vector<std::vector<EpisodeResult>>& results);
 
 /// JSON string literal.
 std::string jsonString(const std::string& s);

@@ -34,13 +34,14 @@ EpisodeConfig curriculumEpisode(const CurriculumSettings& s, int64_t episode, in
     c.d_collision_m = s.phase1_pair_collision_m + f * (s.final_pair_collision_m - s.phase1_pair_collision_m);
     const double gap = s.start_gap_m + f * (s.final_gap_m - s.start_gap_m);
     const double door = s.start_door_m + f * (s.final_door_m - s.start_door_m);
-    c.map = buildRoom(sampleRandomisedRoom(rng, f, gap, door));
+    c.map = s.varied_layouts ? sampleVariedRoom(rng, f, gap, door)
+                             : buildRoom(sampleRandomisedRoom(rng, f, gap, door));
   } else {
     c.phase = 3;
     c.progress = 1.0;
     c.d_collision_m = s.final_pair_collision_m;
-    RoomParams p = sampleGeneralizationRoom(rng, s.final_gap_m, s.final_door_m);
-    c.map = buildRoom(p);
+    c.map = s.varied_layouts ? sampleVariedRoom(rng, 1.0, s.final_gap_m, s.final_door_m)
+                             : buildRoom(sampleGeneralizationRoom(rng, s.final_gap_m, s.final_door_m));
   }
   return c;
 }

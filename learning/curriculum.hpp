@@ -16,6 +16,9 @@ struct CurriculumSettings {
   double final_pair_collision_m = 0.50;
   double start_gap_m = 3.0, final_gap_m = 2.0;
   double start_door_m = 2.0, final_door_m = 1.0;
+  /// Varied layouts: in phases 2 and 3 the door may sit in the top wall and the room takes one of
+  /// its 8 symmetries (sampleVariedRoom), with the randomisation strength as the probability.
+  bool varied_layouts = false;
 };
 
 struct EpisodeConfig {

@@ -42,6 +42,7 @@ std::vector<SettingField> settingFields(TrainSettings& s) {
       {"seed", "seed of network init, exploration, replay and starts", &s.seed},
       {"curriculum", "three-phase curriculum with domain randomisation", &s.curriculum},
       {"maps", "training map without --curriculum: easy|medium|hard|FILE", &s.maps},
+      {"layouts", "curriculum maps: spec (right-wall door, as the paper) or varied (top-wall doors, rotated and mirrored rooms; validation on varied maps)", &s.layouts},
       {"ablation", "comma-separated Table 2 switches: no-dueling, no-per, no-stacking, no-golden-ratio, no-follower-safety", &s.ablation},
       {"backend", "collision backend of the training world: bullet|fcl", &s.backend},
       {"gamma", "discount factor", &s.gamma},
@@ -122,6 +123,7 @@ void validate(const TrainSettings& s) {
   c.phase1_end = s.phase1_end, c.phase2_end = s.phase2_end, c.phase1_pair_collision_m = s.phase1_pair_collision;
   validate(c);
   parseAblations(s.ablation);
+  need(s.layouts == "spec" || s.layouts == "varied", "--layouts must be spec or varied");
   const auto names = collisionBackends();
   need(std::find(names.begin(), names.end(), s.backend) != names.end(), "--backend must be bullet or fcl");
 }
@@ -319,6 +321,7 @@ TrainSummary Trainer::run() {
       curriculum_rng(splitmix64(base * 4 + 3));
   CurriculumSettings cs;
   cs.phase1_end = s_.phase1_end, cs.phase2_end = s_.phase2_end, cs.phase1_pair_collision_m = s_.phase1_pair_collision;
+  cs.varied_layouts = s_.layouts == "varied";
   const Map fixed_map = s_.curriculum ? Map{} : resolveTrainingMap(s_.maps);
 
   int64_t completed = 0, vector_steps = 0, updates = 0, transitions = 0;
@@ -416,7 +419,10 @@ TrainSummary Trainer::run() {
                                 [](int i) { return validationSeed(i); }, ve);
     });
     gen_ok = greedySuccesses(actor, d.stack, d.actions, es,
-                             [](int i) { return generalizationMap(validationSeed(100000 + i)); },
+                             [&](int i) {
+                               const uint64_t seed = validationSeed(100000 + i);
+                               return cs.varied_layouts ? variedMap(seed) : generalizationMap(seed);
+                             },
                              [](int i) { return validationSeed(200000 + i); }, ve);
     side.wait();
     const double hr = double(hard_ok) / ve, gr = double(gen_ok) / ve, score = 0.5 * (hr + gr);
@@ -430,7 +436,7 @@ TrainSummary Trainer::run() {
     }
     val << completed << "," << hr << "," << gr << "," << score << "," << (best ? 1 : 0) << "\n";
     val.flush();
-    std::cerr << "\ntrain_leader: validation at episode " << completed << ": hard " << 100 * hr << "%, generalization "
+    std::cerr << "\ntrain_leader: validation at episode " << completed << ": hard " << 100 * hr << "%, " << (cs.varied_layouts ? "varied " : "generalization ")
               << 100 * gr << "%" << (best ? " (best so far, saved model_best.pt)" : "") << "\n";
   };
 

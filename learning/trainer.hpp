@@ -32,6 +32,7 @@ struct TrainSettings {
   bool curriculum = false;         ///< three-phase curriculum (else train on --maps)
   std::string maps = "hard";       ///< map without curriculum: easy|medium|hard|FILE
   std::string ablation;            ///< comma-separated Table 2 switches
+  std::string layouts = "spec";    ///< curriculum maps: spec (SPEC section 1) or varied
   std::string backend = "bullet";  ///< collision backend of the training world
   double gamma = 0.99;             ///< discount factor
   double lr = 5e-4;                ///< Adam learning rate

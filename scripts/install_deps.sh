@@ -12,6 +12,7 @@ PACKAGES=(
   libtorch-dev libopenblas0-pthread
   libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev libcairo2-dev
+  python3
 )
 
 missing=()

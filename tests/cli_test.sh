@@ -66,6 +66,7 @@ case "$case_name" in
   compare_delay_sweep)
     "$bin/compare" --controllers apf:waypoints=1 --maps easy --episodes 5 --delays 0,4,8 --out "$work/o" --quiet >/dev/null || fail "sweep failed"
     [ -s "$work/o/formation_error.png" ] && [ -s "$work/o/formation_error.svg" ] || fail "missing sweep figure"
+    [ -s "$work/o/success_vs_delay.png" ] && [ -s "$work/o/success_vs_delay.svg" ] || fail "missing success figure"
     [ "$(grep -c '"delay":' "$work/o/summary.json")" -eq 3 ] || fail "three runs expected" ;;
   make_maps_deterministic)
     "$bin/make_maps" --count 3 --seed 5 --out "$work/a" 2>/dev/null || fail "make_maps"
@@ -76,11 +77,30 @@ case "$case_name" in
     [ "$(ls "$work/a" | wc -l)" -eq 3 ] || fail "three files expected"
     "$bin/compare" --controllers apf:waypoints=1 --maps "$work/a" --episodes 3 --out "$work/o" --quiet >/dev/null || fail "generated maps do not load"
     rm -rf "$work/o"
-    expect_error "--count" "$bin/make_maps" --count -1 --out "$work/d" ;;
+    expect_error "--count" "$bin/make_maps" --count -1 --out "$work/d"
+    # varied layouts: doors in other walls, rotated and mirrored rooms; still deterministic and loadable
+    "$bin/make_maps" --count 8 --seed 5 --layout varied --out "$work/v" 2>/dev/null || fail "make_maps --layout varied"
+    "$bin/make_maps" --count 8 --seed 5 --layout varied --out "$work/w" 2>/dev/null || fail "make_maps --layout varied"
+    diff -r "$work/v" "$work/w" >/dev/null || fail "same seed, different varied maps"
+    [ "$(grep -h -A0 '^goal' "$work/v"/*.yaml | grep -vc 'position: \[8.7')" -ge 3 ] || fail "varied maps keep the door in the right wall"
+    "$bin/compare" --controllers apf:waypoints=1 --maps "$work/v" --episodes 8 --out "$work/o" --quiet >/dev/null || fail "varied maps do not load"
+    rm -rf "$work/o"
+    expect_error "--layout" "$bin/make_maps" --count 2 --layout diagonal --out "$work/d" ;;
+  compare_models_side_by_side)
+    # one dqn per model file: labels, model paths, ablations and a paired comparison in summary.json
+    "$bin/compare" --controllers dqn,dqn:model=data/models/ablations/no-dueling.pt --maps easy --episodes 3 --out "$work/o" --quiet >"$work/table" || fail "two models"
+    grep -q '"label": "dqn:model=data/models/ablations/no-dueling.pt"' "$work/o/summary.json" || fail "label"
+    grep -q '"ablation": \["no-dueling"\]' "$work/o/summary.json" || fail "the second model's ablation"
+    grep -q '"path": "data/models/ablations/no-dueling.pt"' "$work/o/summary.json" || fail "the second model's path"
+    grep -q '"command": "compare --controllers dqn:model=data/models/ablations/no-dueling.pt --maps easy --episodes 3 --seed 1 --delay 4"' "$work/o/summary.json" || fail "command"
+    grep -q '"paired": \[' "$work/o/summary.json" && grep -q '"a": "dqn", "b": "dqn:model=' "$work/o/summary.json" || fail "paired comparison"
+    rm -rf "$work/o"
+    expect_error "cannot open" "$bin/compare" --controllers dqn:model=/no/such.pt --episodes 2 --out "$work/o" ;;
   train_leader_bad_input)
     expect_error "--lr" "$bin/train_leader" --lr nan --out "$work/t"
     expect_error "unknown ablation" "$bin/train_leader" --ablation no-brain --out "$work/t"
-    expect_error "--envs" "$bin/train_leader" --envs 0 --out "$work/t" ;;
+    expect_error "--envs" "$bin/train_leader" --envs 0 --out "$work/t"
+    expect_error "--layouts" "$bin/train_leader" --curriculum --layouts sideways --out "$work/t" ;;
   compare_unknown_maps)
     # maps in other layouts: two inner walls, a door in the top wall, a door in the left wall
     "$bin/compare" --controllers apf:waypoints=1,ompl:iterations=300 --maps data/maps/extra --episodes 2 --out "$work/o" --quiet >"$work/table" || fail "compare on extra maps"

@@ -153,6 +153,11 @@ TEST(Evaluator, MapSetsResolveAndRefuseBadInput) {
   const MapSet g = resolveMapSet("generalization", "data");
   EXPECT_NE(mapToYaml(g.map_for(0, 1)), mapToYaml(g.map_for(0, 2)));
   EXPECT_EQ(mapToYaml(g.map_for(0, 1)), mapToYaml(g.map_for(5, 1)));  // the seed defines the map
+  const MapSet v = resolveMapSet("varied", "data");
+  EXPECT_EQ(mapToYaml(v.map_for(0, 3)), mapToYaml(v.map_for(7, 3)));
+  int away_from_right = 0;
+  for (uint64_t seed = 0; seed < 40; ++seed) away_from_right += v.map_for(0, seed).goal.position.x() < 8.0;
+  EXPECT_GT(away_from_right, 15);  // about 3 in 4 varied maps have their door in another wall
   EXPECT_THROW(resolveMapSet("/no/such/map.yaml", "data"), MapError);
   const auto dir = std::filesystem::temp_directory_path() / ("fb_empty_maps_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
@@ -173,6 +178,22 @@ TEST(Report, PairedComparisonCountsDiscordantEpisodes) {
   EXPECT_EQ(p.b_only, 1);
   EXPECT_EQ(p.neither, 1);
   EXPECT_DOUBLE_EQ(p.p_value, 1.0);
+  // summary.json records every pair of runs on the same map set and delay, and no others.
+  RunSummary ra, rb, rc;
+  ra.label = "x", rb.label = "y", rc.label = "z";
+  ra.maps = rb.maps = rc.maps = "hard";
+  ra.delay = rb.delay = 4;
+  rc.delay = 2;
+  const auto recs = pairedRecords({ra, rb, rc}, {a, b, b});
+  ASSERT_EQ(recs.size(), 1u);
+  EXPECT_EQ(recs[0].a, 0u);
+  EXPECT_EQ(recs[0].b, 1u);
+  const std::string json = summaryJson({ra, rb, rc}, recs);
+  EXPECT_NE(json.find("\"paired\": [\n  {\"a\": \"x\", \"b\": \"y\", \"maps\": \"hard\", \"delay\": 4, \"episodes\": 4, "
+                      "\"a_only\": 1, \"b_only\": 1, \"both\": 1, \"neither\": 1, \"mcnemar_p\": 1}"),
+            std::string::npos)
+      << json;
+  EXPECT_NE(summaryJson({ra}).find("\"paired\": []}"), std::string::npos);
   EXPECT_EQ(jsonString("a\"b\\c\n"), "\"a\\\"b\\\\c\\n\"");
 }
 

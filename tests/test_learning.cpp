@@ -241,6 +241,17 @@ TEST(Schedules, EpsilonBetaAndCurriculum) {
   EXPECT_EQ(p3.phase, 3);
   EXPECT_DOUBLE_EQ(p3.d_collision_m, 0.5);
   EXPECT_NEAR((p3.map.gates[0].to - p3.map.gates[0].from).norm(), 2.0, 1e-9);
+  // The paper's curriculum keeps the door in the right wall; varied layouts move it in phase 3.
+  int moved_spec = 0, moved_varied = 0;
+  CurriculumSettings v = c;
+  v.varied_layouts = true;
+  for (int i = 0; i < 200; ++i) {
+    moved_spec += curriculumEpisode(c, 30000 + i, 40000, rng).map.goal.position.x() < 8.0;
+    moved_varied += curriculumEpisode(v, 30000 + i, 40000, rng).map.goal.position.x() < 8.0;
+  }
+  EXPECT_EQ(moved_spec, 0);
+  EXPECT_GT(moved_varied, 120);  // 3 of 4 doors are elsewhere under a random symmetry
+  EXPECT_NEAR(curriculumEpisode(v, 0, 40000, rng).map.goal.position.x(), 8.7, 1e-12);  // phase 1 as the paper
 }
 
 TEST(Ablations, ParseAndDesign) {

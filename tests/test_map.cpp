@@ -168,5 +168,98 @@ TEST(MapGenerator, RandomisationStrengthZeroIsTheFixedLayout) {
   EXPECT_THROW(fixedRoom("impossible"), std::invalid_argument);
 }
 
+/// Signed clearance of a point to the nearest obstacle of a map.
+double clearanceOf(const Map& m, const Vec2& p) {
+  double d = 1e9;
+  for (const Box& b : m.obstacles) d = std::min(d, boxSignedDistance(b, p));
+  return d;
+}
+
+/// The point that transformMap sends p to (an independent formula: rotation matrix, mirror).
+Vec2 expectedImage(int symmetry, Vec2 p) {
+  Vec2 d = p - Vec2{4.0, 4.0};
+  if (symmetry >= 4) d.x() = -d.x();
+  const double a = (symmetry % 4) * M_PI / 2;
+  return Vec2{4.0, 4.0} + Vec2{std::cos(a) * d.x() - std::sin(a) * d.y(), std::sin(a) * d.x() + std::cos(a) * d.y()};
+}
+
+TEST(MapGenerator, TopWallDoor) {
+  RoomParams p = fixedRoom("hard");
+  p.door_wall = DoorWall::kTop;
+  p.door_center_x_m = 2.5;
+  const Map m = buildRoom(p);
+  EXPECT_NO_THROW(validateMap(m, "top"));
+  ASSERT_EQ(m.gates.size(), 2u);
+  EXPECT_DOUBLE_EQ(m.gates[1].from.y(), 8.0);
+  EXPECT_DOUBLE_EQ(m.gates[1].to.y(), 8.0);
+  EXPECT_NEAR(m.gates[1].midpoint().x(), 2.5, 1e-12);
+  EXPECT_NEAR((m.gates[1].to - m.gates[1].from).norm(), 1.0, 1e-12);
+  EXPECT_NEAR(m.goal.position.x(), 2.5, 1e-12);
+  EXPECT_NEAR(m.goal.position.y(), 8.7, 1e-12);
+  EXPECT_GT(clearanceOf(m, {2.5, 8.0}), 0.45);  // the door is open
+  EXPECT_LT(clearanceOf(m, {8.05, 6.0}), 0.0);  // and the right wall closed
+  p.door_center_x_m = 0.3;
+  EXPECT_THROW(buildRoom(p), std::invalid_argument);
+}
+
+TEST(MapGenerator, SymmetriesMoveEverythingTogether) {
+  const Map hard = buildRoom(fixedRoom("hard"));
+  EXPECT_EQ(mapToYaml(transformMap(hard, 0)), mapToYaml(hard));
+  EXPECT_THROW(transformMap(hard, 8), std::invalid_argument);
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> ux(-0.5, 9.5), uy(-0.5, 8.5);
+  for (int s = 0; s < 8; ++s) {
+    const Map t = transformMap(hard, s);
+    EXPECT_NO_THROW(validateMap(t, "sym")) << s;
+    EXPECT_EQ(t.obstacles.size(), hard.obstacles.size());
+    for (size_t g = 0; g < hard.gates.size(); ++g) {
+      EXPECT_NEAR((t.gates[g].from - expectedImage(s, hard.gates[g].from)).norm(), 0.0, 1e-12);
+      EXPECT_NEAR((t.gates[g].to - expectedImage(s, hard.gates[g].to)).norm(), 0.0, 1e-12);
+    }
+    EXPECT_NEAR((t.goal.position - expectedImage(s, hard.goal.position)).norm(), 0.0, 1e-12);
+    // Clearance is invariant: the image of a point is as far from the walls as the point.
+    for (int i = 0; i < 500; ++i) {
+      const Vec2 p{ux(rng), uy(rng)};
+      ASSERT_NEAR(clearanceOf(t, expectedImage(s, p)), clearanceOf(hard, p), 1e-9) << s;
+    }
+    // The start headings turn with the room: the mid heading maps like a direction.
+    const double mid = 0.5 * (hard.start.yaw[0] + hard.start.yaw[1]);
+    const Vec2 dir = expectedImage(s, Vec2{4.0, 4.0} + Vec2{std::cos(mid), std::sin(mid)}) - Vec2{4.0, 4.0};
+    const double tmid = 0.5 * (t.start.yaw[0] + t.start.yaw[1]);
+    EXPECT_NEAR(std::abs(wrapAngle(tmid - std::atan2(dir.y(), dir.x()))), 0.0, 1e-9) << s;
+    EXPECT_NEAR(t.start.yaw[1] - t.start.yaw[0], hard.start.yaw[1] - hard.start.yaw[0], 1e-12);
+    EXPECT_GE(t.start.yaw[0], -M_PI);
+    EXPECT_LT(t.start.yaw[0], M_PI);
+  }
+  // Four quarter turns are the identity; a quarter turn puts the door in the top wall.
+  Map m = hard;
+  for (int i = 0; i < 4; ++i) m = transformMap(m, 1);
+  for (size_t i = 0; i < hard.obstacles.size(); ++i)
+    EXPECT_NEAR((m.obstacles[i].center - hard.obstacles[i].center).norm(), 0.0, 1e-12);
+  const Map q = transformMap(hard, 1);
+  EXPECT_NEAR(q.gates[1].from.y(), 8.0, 1e-12);
+  EXPECT_NEAR(q.goal.position.y(), 8.7, 1e-12);
+}
+
+TEST(MapGenerator, VariedMapsCoverEveryDoorWallAndStayValid) {
+  EXPECT_EQ(mapToYaml(variedMap(9)), mapToYaml(variedMap(9)));
+  EXPECT_NE(mapToYaml(variedMap(9)), mapToYaml(variedMap(10)));
+  int left = 0, right = 0, top = 0, bottom = 0;
+  for (uint64_t seed = 0; seed < 400; ++seed) {
+    const Map m = variedMap(seed);
+    ASSERT_NO_THROW(validateMap(m, "varied"));
+    const Vec2 g = m.goal.position;
+    left += g.x() < 0.0, right += g.x() > 8.0, bottom += g.y() < 0.0, top += g.y() > 8.0;
+    // The start region is always in the room, clear of the inner wall.
+    const Vec2 c{0.5 * (m.start.x[0] + m.start.x[1]), 0.5 * (m.start.y[0] + m.start.y[1])};
+    ASSERT_GT(clearanceOf(m, c), 0.4);
+  }
+  EXPECT_EQ(left + right + top + bottom, 400);
+  for (int n : {left, right, top, bottom}) EXPECT_GT(n, 60);
+  // Strength 0 is the plain randomised room, whatever the draw.
+  std::mt19937_64 a(3), b(3);
+  EXPECT_EQ(mapToYaml(sampleVariedRoom(a, 0.0, 2.5, 1.5)), mapToYaml(buildRoom(sampleRandomisedRoom(b, 0.0, 2.5, 1.5))));
+}
+
 }  // namespace
 }  // namespace fb
