@@ -133,6 +133,19 @@ void writeTrajectoryFigure(const std::vector<TrajectoryPanel>& panels, const std
   });
 }
 
+namespace {
+/// A bold title at height `title_y` and the two axes of the plot box (l, t)-(r, b), in black.
+void titleAndAxes(cairo_t* cr, const std::string& title, double title_y, double l, double t, double r, double b) {
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  text(cr, l, title_y, title, 13, true);
+  cairo_set_line_width(cr, 1);
+  cairo_move_to(cr, l, t);
+  cairo_line_to(cr, l, b);
+  cairo_line_to(cr, r, b);
+  cairo_stroke(cr);
+}
+}  // namespace
+
 void writeFormationErrorFigure(const std::vector<ErrorPanel>& panels, const std::filesystem::path& stem) {
   if (panels.empty()) return;
   const int cols = std::min<int>(3, panels.size()), rows = (panels.size() + cols - 1) / cols;
@@ -152,13 +165,7 @@ void writeFormationErrorFigure(const std::vector<ErrorPanel>& panels, const std:
       emax *= 1.1;
       auto X = [&](double x) { return l + (r - l) * x / tmax; };
       auto Y = [&](double y) { return b - (b - t) * y / emax; };
-      cairo_set_source_rgb(cr, 0, 0, 0);
-      text(cr, l, oy + 20, p.title, 13, true);
-      cairo_set_line_width(cr, 1);
-      cairo_move_to(cr, l, t);
-      cairo_line_to(cr, l, b);
-      cairo_line_to(cr, r, b);
-      cairo_stroke(cr);
+      titleAndAxes(cr, p.title, oy + 20, l, t, r, b);
       for (int i = 0; i <= 4; ++i) {
         const double yv = emax * i / 4, xv = tmax * i / 4;
         char buf[32];
@@ -204,13 +211,7 @@ void writeSuccessSweepFigure(const std::vector<SweepSeries>& series, const std::
     if (dmax == dmin) dmax = dmin + 1;
     auto X = [&](double d) { return l + (r - l) * (d - dmin) / (dmax - dmin); };
     auto Y = [&](double v) { return b - (b - t) * v; };
-    cairo_set_source_rgb(cr, 0, 0, 0);
-    text(cr, l, 24, title, 13, true);
-    cairo_set_line_width(cr, 1);
-    cairo_move_to(cr, l, t);
-    cairo_line_to(cr, l, b);
-    cairo_line_to(cr, r, b);
-    cairo_stroke(cr);
+    titleAndAxes(cr, title, 24, l, t, r, b);
     for (int i = 0; i <= 4; ++i) {
       char buf[32];
       std::snprintf(buf, sizeof buf, "%d%%", 25 * i);

@@ -54,7 +54,11 @@ std::string formatTable(const std::vector<RunSummary>& runs) {
     for (size_t i = 0; i < cells.size(); ++i) os << std::left << std::setw(widths[i]) << cells[i];
     os << "\n";
   };
-  const std::vector<int> w{26, 24, 22, 14, 20, 11, 15, 16, 12};
+  std::vector<int> w{26, 24, 22, 14, 20, 11, 15, 16, 12};
+  for (const auto& r : runs) {  // long labels (model paths) and map paths widen their columns
+    w[0] = std::max<int>(w[0], r.label.size() + 2);
+    w[1] = std::max<int>(w[1], r.maps.size() + std::to_string(r.delay).size() + 5);
+  }
   row({"Controller", "Maps (delay)", "Success % [95% CI]", "Collisions %", "leader/follow/pair", "Timeout %",
        "Avg Time (s)", "Final Dist (m)", "Decide (us)"}, w);
   for (const auto& r : runs) {

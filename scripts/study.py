@@ -23,7 +23,8 @@ import subprocess
 import sys
 import time
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+# The repository; FB_STUDY_ROOT points the study at another tree (the tests merge in a scratch folder).
+ROOT = os.environ.get("FB_STUDY_ROOT") or os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 FULL = "data/models/leader_per.pt"  # the paper's full system: PER, dueling, stacking, golden ratio, follower safety
 ABLATIONS = ["no-dueling", "no-per", "no-stacking", "no-golden-ratio", "no-follower-safety"]
 LEARNED = ["dqn:model=" + FULL] + ["dqn:model=data/models/ablations/%s.pt" % a for a in ABLATIONS]
@@ -88,6 +89,14 @@ def pm(mean, std, digits):
     return ("%." + str(digits) + "f ± %." + str(digits) + "f") % (mean, std)
 
 
+def short(label):
+    """A controller label with its model file reduced to the variant's name."""
+    m = re.match(r"dqn:model=(?:.*/)?([^/]+)\.pt$", label)
+    if not m:
+        return label
+    return "full system" if m.group(1) == os.path.splitext(os.path.basename(FULL))[0] else m.group(1)
+
+
 def label_of(r):
     """A short name: the ablation of a learned run, else its controller spec."""
     if r.get("model"):
@@ -110,12 +119,6 @@ def success_cells(r):
 PAPER_TABLE2 = {"full system": ("100.0", "0.0"), "no-dueling": ("71.2", "28.8"), "no-golden-ratio": ("0.0", "100.0"),
                 "no-per": ("100.0", "0.0"), "no-stacking": ("0.0", "100.0"), "no-follower-safety": ("0.0", "81.4")}
 PAPER_MAPS = {"easy": "100", "medium": "100", "hard": "100", "generalization": "74.0"}
-
-
-def paired_line(p, runs_by_label):
-    return "%s vs %s on %s%s: %d / %d, p = %.3g" % (p["a"], p["b"], p["maps"],
-                                                    " (delay %d)" % p["delay"] if p.get("group") == "delay-sweep" else "",
-                                                    p["a_only"], p["b_only"], p["mcnemar_p"])
 
 
 def tables(study):
@@ -157,12 +160,13 @@ def tables(study):
             cells.append(ci(rs[0]) + "; err %.2f" % rs[0]["formation_error_mean_m"] if rs else "")
         rows.append(cells)
     t["delay-sweep"] = table(rows, ["leader"] + ["delay %d: success %% [CI]; formation error m" % d for d in delays])
-    lines = []
+    rows = []
     for p in study["paired"]:
-        if p["group"] in ("ablations-hard", "ablations-generalization", "baselines-maps", "delay-sweep") and (
-                "leader_per" in p["a"] or p["group"] == "baselines-maps"):
-            lines.append("- " + paired_line(p, None))
-    t["paired"] = "\n".join(lines)
+        a, b = short(p["a"]), short(p["b"])
+        if "full system" in (a, b) or {a, b} in ({"ompl", "ompl:follower_aware=1"}, {"apf", "apf:waypoints=1"}):
+            rows.append([p["group"], p["maps"], str(p["delay"]), a, b, str(p["a_only"]), str(p["b_only"]),
+                         "%.2g" % p["mcnemar_p"]])
+    t["paired"] = table(rows, ["group", "map set", "delay", "A", "B", "A won, B lost", "B won, A lost", "McNemar p"])
     return t
 
 
@@ -203,8 +207,8 @@ def merge():
         with open(doc) as f:
             text = f.read()
         for key, body in tables(study).items():
-            text = re.sub(r"(<!-- study:%s -->\n).*?(\n<!-- /study:%s -->)" % (re.escape(key), re.escape(key)),
-                          lambda m: m.group(1) + body + m.group(2), text, flags=re.S)
+            text = re.sub(r"(<!-- study:%s -->\n)(?:.*?\n)?(<!-- /study:%s -->)" % (re.escape(key), re.escape(key)),
+                          lambda m: m.group(1) + body + "\n" + m.group(2), text, flags=re.S)
         tmp = doc + ".tmp"
         with open(tmp, "w") as f:
             f.write(text)
@@ -224,7 +228,7 @@ def main():
     for x in only:
         if x not in names:
             raise SystemExit("study: unknown group '%s' (known: %s)" % (x, ", ".join(names)))
-    if not os.path.exists(os.path.join(ROOT, "build", "bin", "compare")):
+    if not a.merge_only and not os.path.exists(os.path.join(ROOT, "build", "bin", "compare")):
         raise SystemExit("study: build/bin/compare is missing; run `make build` first")
     if not a.merge_only:
         for name, args, _ in GROUPS:

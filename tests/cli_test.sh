@@ -121,6 +121,29 @@ case "$case_name" in
     [ "$(wc -l <"$work/t/training.csv")" -gt 10 ] || fail "too few episodes logged"
     ls "$work/t" | grep -q '\.tmp' && fail "temporary checkpoint left behind"
     expect_error "--resume" "$bin/train_leader" "${args[@]}" ;;
+  study_merge)
+    # make study's merge: group summaries -> study.json with groups, commands and paired results,
+    # and the generated tables of RESULTS.md; groups not yet run are left out
+    mkdir -p "$work/r/build/study/full-maps" "$work/r/build/study/baselines-maps" "$work/r/docs"
+    "$bin/compare" --controllers apf:waypoints=1 --maps easy,hard --episodes 3 --out "$work/r/build/study/full-maps" --quiet >/dev/null || fail "compare"
+    "$bin/compare" --controllers apf,apf:waypoints=1 --maps easy --episodes 3 --out "$work/r/build/study/baselines-maps" --quiet >/dev/null || fail "compare"
+    printf 'intro\n<!-- study:full-maps -->\nstale\n<!-- /study:full-maps -->\n<!-- study:paired -->\n<!-- /study:paired -->\nend\n' >"$work/r/docs/RESULTS.md"
+    FB_STUDY_ROOT="$work/r" python3 scripts/study.py --merge-only 2>"$work/err" || { cat "$work/err"; fail "merge"; }
+    j="$work/r/data/results/study.json"
+    python3 - "$j" <<'PY' || fail "study.json content"
+import json, sys
+s = json.load(open(sys.argv[1]))
+assert s["format"] == "formation-bench-study/1"
+groups = [r["group"] for r in s["runs"]]
+assert groups == ["full-maps", "full-maps", "baselines-maps", "baselines-maps"], groups
+assert all(r["command"].startswith("compare --controllers ") and "--out" not in r["command"] for r in s["runs"])
+assert [(p["group"], p["a"], p["b"]) for p in s["paired"]] == [("baselines-maps", "apf", "apf:waypoints=1")], s["paired"]
+assert len(s["groups"]) >= 6
+PY
+    grep -q "stale" "$work/r/docs/RESULTS.md" && fail "table not refreshed"
+    grep -q "| hard | " "$work/r/docs/RESULTS.md" || fail "full-maps table"
+    grep -q "| baselines-maps | easy | 4 | apf | apf:waypoints=1 |" "$work/r/docs/RESULTS.md" || fail "paired table"
+    grep -q "ablations-hard has not run yet" "$work/err" || fail "missing groups not reported" ;;
   help)
     for c in compare train_leader make_maps; do "$bin/$c" --help | grep -q "usage:" || fail "$c --help"; done ;;
   *) fail "unknown case $case_name" ;;
