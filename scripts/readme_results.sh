@@ -5,13 +5,17 @@ set -euo pipefail
 bin=build/bin
 out=${1:-results}
 # The shipped leader on the fixed maps and on generalization maps.
-$bin/compare --controllers dqn --maps easy,medium,hard,generalization --episodes 500 --out "$out/dqn"
+$bin/compare --controllers dqn --maps easy,medium,hard,generalization,varied --episodes 500 --out "$out/dqn"
+$bin/compare --controllers dqn --model data/models/leader_last.pt --maps easy,medium,hard,generalization,varied --episodes 500 --out "$out/dqn_last"
+# The paper's full system, and the uniform-replay leader shipped before the varied curriculum.
+$bin/compare --controllers dqn --model data/models/leader_per.pt --maps easy,medium,hard,generalization --episodes 500 --out "$out/dqn_per"
+$bin/compare --controllers dqn --model data/models/ablations/no-per.pt --maps easy,medium,hard,generalization --episodes 500 --out "$out/no-per"
 # All leaders on hard, same 500 episodes.
-$bin/compare --controllers dqn,apf,apf:waypoints=1,ompl,ompl:follower_aware=1 --maps hard --episodes 500 --out "$out/hard"
+$bin/compare --controllers dqn:model=data/models/ablations/no-per.pt,apf,apf:waypoints=1,ompl,ompl:follower_aware=1 --maps hard --episodes 500 --out "$out/hard"
 # The OMPL leader by itself (follower and pair collisions do not end episodes).
 $bin/compare --controllers ompl,ompl:follower_aware=1 --maps hard --episodes 100 --leader-only --out "$out/ompl-leader-only"
-# Maps in other layouts (top door and two inner walls; left door and a block).
-$bin/compare --controllers dqn,apf:waypoints=1,ompl --maps data/maps/extra --episodes 100 --out "$out/extra"
+# Maps outside the training families (data/maps/extra).
+$bin/compare --controllers dqn,dqn:model=data/models/ablations/no-per.pt,apf:waypoints=1,ompl --maps data/maps/extra --episodes 100 --out "$out/extra"
 # Speed.
 $bin/bench_world --benchmark_min_time=1
 $bin/bench_learning
