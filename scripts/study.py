@@ -28,6 +28,8 @@ ROOT = os.environ.get("FB_STUDY_ROOT") or os.path.dirname(os.path.dirname(os.pat
 FULL = "data/models/leader_per.pt"  # the paper's full system: PER, dueling, stacking, golden ratio, follower safety
 ABLATIONS = ["no-dueling", "no-per", "no-stacking", "no-golden-ratio", "no-follower-safety"]
 LEARNED = ["dqn:model=" + FULL] + ["dqn:model=data/models/ablations/%s.pt" % a for a in ABLATIONS]
+LEARNED_LAST = ["dqn:model=" + FULL.replace(".pt", "_last.pt")] + \
+    ["dqn:model=data/models/ablations/%s_last.pt" % a for a in ABLATIONS]
 BASELINES = ["apf", "apf:waypoints=1", "ompl", "ompl:follower_aware=1"]
 FOUR_MAPS = "easy,medium,hard,generalization"
 
@@ -37,6 +39,8 @@ GROUPS = [
      "Table 2: the full system and each ablation on hard"),
     ("ablations-generalization", ["--controllers", ",".join(LEARNED), "--maps", "generalization", "--episodes", "500"],
      "Table 2's ablations on generalization maps"),
+    ("ablations-last-hard", ["--controllers", ",".join(LEARNED_LAST), "--maps", "hard", "--episodes", "500"],
+     "Table 2 with the networks at the end of training instead of the best validation models"),
     ("full-maps", ["--controllers", LEARNED[0], "--maps", FOUR_MAPS, "--episodes", "500"],
      "the full system on the fixed maps and on generalization"),
     ("baselines-maps", ["--controllers", ",".join([LEARNED[0]] + BASELINES), "--maps", FOUR_MAPS, "--episodes", "100"],
@@ -94,13 +98,18 @@ def short(label):
     m = re.match(r"dqn:model=(?:.*/)?([^/]+)\.pt$", label)
     if not m:
         return label
-    return "full system" if m.group(1) == os.path.splitext(os.path.basename(FULL))[0] else m.group(1)
+    name = m.group(1)
+    last = name.endswith("_last")
+    base = name[:-len("_last")] if last else name
+    base = "full system" if base == os.path.splitext(os.path.basename(FULL))[0] else base
+    return base + (" (last)" if last else "")
 
 
 def label_of(r):
     """A short name: the ablation of a learned run, else its controller spec."""
     if r.get("model"):
-        return "full system" if not r["ablation"] else ", ".join(r["ablation"])
+        name = "full system" if not r["ablation"] else ", ".join(r["ablation"])
+        return name + (" (last)" if r["model"]["path"].endswith("_last.pt") else "")
     return r["label"]
 
 
@@ -112,8 +121,10 @@ def table(rows, header):
 
 def success_cells(r):
     time_cell = pm(r["time_mean_s"], r["time_std_s"], 1) if r["success_rate"] > 0 else "–"
-    return [ci(r), pct(r["collision_rate"]), pct(r["timeout_rate"]), time_cell,
-            pm(r["final_dist_mean_m"], r["final_dist_std_m"], 2)]
+    split = "/".join(pct(r[k]) for k in ("leader_collision_rate", "follower_collision_rate", "pair_collision_rate"))
+    return [ci(r), "%s (%s)" % (pct(r["collision_rate"]), split), pct(r["timeout_rate"]), time_cell,
+            pm(r["final_dist_mean_m"], r["final_dist_std_m"], 2), "%.2f" % r["follower_min_clearance_mean_m"],
+            "%.2f" % r["follower_buffer_time_mean_s"]]
 
 
 PAPER_TABLE2 = {"full system": ("100.0", "0.0"), "no-dueling": ("71.2", "28.8"), "no-golden-ratio": ("0.0", "100.0"),
@@ -127,13 +138,15 @@ def tables(study):
     for r in runs:
         by.setdefault(r["group"], []).append(r)
     t = {}
-    hdr = ["leader", "success % [95% CI]", "paper", "collisions %", "timeouts %", "time s (mean ± sd)", "final dist m"]
-    for g, maps in (("ablations-hard", "hard"), ("ablations-generalization", "generalization")):
+    hdr = ["leader", "success % [95% CI]", "paper", "collisions % (L/F/P)", "timeouts %", "time s (mean ± sd)",
+           "final dist m", "follower min clearance m", "follower in 0.40 m buffer s"]
+    for g, maps in (("ablations-hard", "hard"), ("ablations-generalization", "generalization"),
+                    ("ablations-last-hard", "hard")):
         rows = []
         for r in by.get(g, []):
-            name = label_of(r)
+            name = label_of(r).replace(" (last)", "")
             paper = PAPER_TABLE2.get(name, ("", ""))[0] if maps == "hard" else {"full system": "74.0", "no-follower-safety": "0.0"}.get(name, "–")
-            rows.append([name, ci(r), paper] + success_cells(r)[1:])
+            rows.append([label_of(r), ci(r), paper] + success_cells(r)[1:])
         t[g] = table(rows, hdr)
     rows = []
     for r in by.get("full-maps", []):
@@ -163,7 +176,7 @@ def tables(study):
     rows = []
     for p in study["paired"]:
         a, b = short(p["a"]), short(p["b"])
-        if "full system" in (a, b) or {a, b} in ({"ompl", "ompl:follower_aware=1"}, {"apf", "apf:waypoints=1"}):
+        if a.startswith("full system") or b.startswith("full system") or {a, b} in ({"ompl", "ompl:follower_aware=1"}, {"apf", "apf:waypoints=1"}):
             rows.append([p["group"], p["maps"], str(p["delay"]), a, b, str(p["a_only"]), str(p["b_only"]),
                          "%.2g" % p["mcnemar_p"]])
     t["paired"] = table(rows, ["group", "map set", "delay", "A", "B", "A won, B lost", "B won, A lost", "McNemar p"])
