@@ -33,7 +33,7 @@ ControllerRegistry builtinControllers() {
          }});
   r.add({"ompl", "OMPL Reeds-Shepp plan (turning radius 0.5 m) tracked by pure pursuit",
          {{"planner", {"RRTstar", "any OMPL geometric planner (RRTstar, BITstar, PRMstar, RRTConnect, ...)"}},
-          {"time", {"10", "wall-clock safety cap per plan [s] (the iteration budget normally binds first)"}},
+          {"time", {"60", "wall-clock safety cap per plan [s]; the iteration budget binds first, so results do not depend on the machine's load"}},
           {"iterations", {"1000", "planner-loop budget per plan (deterministic)"}},
           {"radius", {"0.5", "turning radius [m]"}},
           {"margin", {"0.05", "clearance the leader keeps beyond its radius [m]"}},

@@ -17,7 +17,7 @@ namespace fb {
 
 struct PlannerSettings {
   std::string planner = "RRTstar";   ///< any name of omplPlannerNames()
-  double time_s = 10.0;              ///< wall-clock safety cap on one planning call
+  double time_s = 60.0;              ///< wall-clock safety cap on one planning call
   int64_t iterations = 1000;         ///< planner-loop budget (deterministic; binds before time_s)
   double turning_radius_m = 0.5;
   double robot_radius_m = 0.15;

@@ -43,6 +43,8 @@ GROUPS = [
      "Table 2 with the networks at the end of training instead of the best validation models"),
     ("full-maps", ["--controllers", LEARNED[0], "--maps", FOUR_MAPS, "--episodes", "500"],
      "the full system on the fixed maps and on generalization"),
+    ("full-extra", ["--controllers", LEARNED[0], "--maps", "data/maps/extra", "--episodes", "100"],
+     "the full system on the hand-drawn rooms outside its training family"),
     ("baselines-maps", ["--controllers", ",".join([LEARNED[0]] + BASELINES), "--maps", FOUR_MAPS, "--episodes", "100"],
      "APF and OMPL (plain, follower-aware) beside the full system on all four map sets"),
     ("delay-sweep", ["--controllers", ",".join([LEARNED[0], LEARNED[5]] + BASELINES), "--maps", "hard",
