@@ -76,7 +76,7 @@ int main(int argc, char** argv) {
     po::options_description desc("Options");
     desc.add_options()("help,h", "show this help")
         ("controllers", po::value<std::string>(&controllers)->default_value(controllers), "comma-separated controllers, each NAME or NAME:key=value,key=value")
-        ("maps", po::value<std::string>(&maps)->default_value(maps), "easy|medium|hard|generalization|FILE|DIR, or several separated by commas")
+        ("maps", po::value<std::string>(&maps)->default_value(maps), "easy|medium|hard|generalization|varied|FILE|DIR, or several separated by commas")
         ("episodes", po::value<int>(&episodes)->default_value(episodes), "episodes per controller and map set")
         ("seed", po::value<int64_t>(&seed_arg)->default_value(seed_arg), "seed of the episodes (starts, generalization maps)")
         ("delay", po::value<int>(&delay)->default_value(delay), "follower delay [decisions of 0.2 s]")
