@@ -25,7 +25,7 @@ test: build
 	@cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
 
 # The paper's study (scripts/study.py): every compare run of docs/RESULTS.md, merged into
-# data/results/study.json. About 90 minutes on 2 cores; an interrupted study continues.
+# data/results/study.json. About 35 minutes on 2 cores; an interrupted study continues.
 study: build
 	@python3 scripts/study.py
 

@@ -63,6 +63,13 @@ void checkWritable(const fs::path& out) {
 
 }  // namespace
 
+/// A controller's name in figures: a dqn's model by its file name, not its path.
+std::string figureLabel(const fb::ControllerSpec& spec) {
+  if (spec.name == "dqn" && spec.params.count("model"))
+    return "dqn " + std::filesystem::path(spec.params.at("model")).stem().string();
+  return spec.text;
+}
+
 int main(int argc, char** argv) {
   fb::configureTorchRuntime();
   namespace po = fb::cli::po;
@@ -207,7 +214,9 @@ int main(int argc, char** argv) {
     for (size_t i = 0; i < runs.size(); ++i) {
       if (sweep && runs[i].delay != delays.front()) continue;
       fb::TrajectoryPanel p;
-      p.title = runs[i].label + " - " + runs[i].maps;
+      p.title = figureLabel(specs[0]) + " - " + runs[i].maps;
+      for (const auto& spec : specs)
+        if (spec.text == runs[i].label) p.title = figureLabel(spec) + " - " + runs[i].maps;
       p.map = map_sets[0].map_for(0, fb::episodeSeed(seed, 0));
       for (const auto& set : map_sets)
         if (set.name == runs[i].maps) p.map = set.map_for(0, fb::episodeSeed(seed, 0));
@@ -250,7 +259,7 @@ int main(int argc, char** argv) {
         std::vector<fb::SweepSeries> sweep_series;
         for (const auto& spec : specs) {
           fb::SweepSeries ss;
-          ss.label = spec.text;
+          ss.label = figureLabel(spec);
           for (const auto& r : runs)
             if (r.label == spec.text && r.maps == set.name) {
               ss.delay.push_back(r.delay);

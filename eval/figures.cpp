@@ -209,7 +209,7 @@ void writeSuccessSweepFigure(const std::vector<SweepSeries>& series, const std::
     for (const auto& s : series)
       for (int d : s.delay) dmin = std::min(dmin, d), dmax = std::max(dmax, d);
     if (dmax == dmin) dmax = dmin + 1;
-    auto X = [&](double d) { return l + (r - l) * (d - dmin) / (dmax - dmin); };
+    auto X = [&](double d) { return l + 20 + (r - l - 40) * (d - dmin) / (dmax - dmin); };  // clear of the axis
     auto Y = [&](double v) { return b - (b - t) * v; };
     titleAndAxes(cr, title, 24, l, t, r, b);
     for (int i = 0; i <= 4; ++i) {
@@ -230,7 +230,7 @@ void writeSuccessSweepFigure(const std::vector<SweepSeries>& series, const std::
       text(cr, X(d) - 4, b + 14, buf, 10);
     }
     text(cr, (l + r) / 2 - 90, b + 32, "follower delay (decisions of 0.2 s)", 11);
-    text(cr, 8, t - 10, "success (95% interval)", 10);
+    text(cr, 8, b + 32, "success (95% interval)", 10);
     for (size_t k = 0; k < series.size(); ++k) {
       const SweepSeries& s = series[k];
       const double* col = kPalette[k % 8];
