@@ -115,13 +115,12 @@ Map transformMap(const Map& m, int symmetry, Vec2 c) {
   if (symmetry < 0 || symmetry > 7) throw std::invalid_argument("transformMap: symmetry must be in [0, 7]");
   const int k = symmetry % 4;
   const bool mirror = symmetry >= 4;
-  const double ck = std::cos(k * M_PI / 2), sk = std::sin(k * M_PI / 2);
+  static constexpr int kCos[4] = {1, 0, -1, 0}, kSin[4] = {0, 1, 0, -1};  // quarter turns, exactly
+  const int ck = kCos[k], sk = kSin[k];
   auto point = [&](Vec2 p) {
     Vec2 d = p - c;
     if (mirror) d.x() = -d.x();
-    // Quarter turns are exact: round away the 1e-16 of cos(pi/2).
-    const Vec2 r{std::round(ck) * d.x() - std::round(sk) * d.y(), std::round(sk) * d.x() + std::round(ck) * d.y()};
-    return Vec2(c + r);
+    return Vec2(c + Vec2{ck * d.x() - sk * d.y(), sk * d.x() + ck * d.y()});
   };
   auto heading = [&](double a) { return (mirror ? M_PI - a : a) + k * M_PI / 2; };
   auto corners = [&](std::array<double, 2> xs, std::array<double, 2> ys, std::array<double, 2>* xo,
