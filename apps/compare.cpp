@@ -131,6 +131,7 @@ int main(int argc, char** argv) {
     env.collision_backend = backend;
     env.follower_collisions = !leader_only;
     fb::validate(env);
+    for (const auto& set : map_sets) fb::checkStarts(set, env, seed);
     checkWritable(out);
 
     std::vector<fb::RunSummary> runs;

@@ -9,7 +9,7 @@
 #include <thread>
 #include <unistd.h>
 
-#include "learning/trainer.hpp"
+#include "world/seeding.hpp"
 #include "world/map_generator.hpp"
 
 namespace fb {
@@ -34,10 +34,11 @@ MapSet resolveMapSet(const std::string& spec, const std::filesystem::path& data_
     const fs::path file = data_dir / "maps" / (spec + ".yaml");
     auto map = std::make_shared<const Map>(fs::exists(file) ? loadMap(file) : buildRoom(fixedRoom(spec)));
     set.map_for = [map](int, uint64_t) { return *map; };
+    set.fixed_maps = 1;
   } else if (spec == "generalization") {
-    set.map_for = [](int, uint64_t seed) { return generalizationMap(splitmix64(seed ^ 0x6E6Full)); };
+    set.map_for = [](int, uint64_t seed) { return generalizationMap(episodeMapSeed(seed, 0x6E6Full)); };
   } else if (spec == "varied") {
-    set.map_for = [](int, uint64_t seed) { return variedMap(splitmix64(seed ^ 0x7A61ull)); };
+    set.map_for = [](int, uint64_t seed) { return variedMap(episodeMapSeed(seed, 0x7A61ull)); };
   } else if (fs::is_directory(spec)) {
     std::vector<fs::path> files;
     for (const auto& e : fs::directory_iterator(spec))
@@ -47,16 +48,24 @@ MapSet resolveMapSet(const std::string& spec, const std::filesystem::path& data_
     auto maps = std::make_shared<std::vector<Map>>();
     for (const auto& f : files) maps->push_back(loadMap(f));
     set.map_for = [maps](int i, uint64_t) { return (*maps)[i % maps->size()]; };
+    set.fixed_maps = static_cast<int>(maps->size());
   } else if (fs::exists(spec)) {
     auto map = std::make_shared<const Map>(loadMap(spec));
     set.map_for = [map](int, uint64_t) { return *map; };
+    set.fixed_maps = 1;
   } else {
     throw MapError(spec + ": no such map (give easy, medium, hard, generalization, varied, a map file or a folder of maps)");
   }
   return set;
 }
 
-uint64_t episodeSeed(uint64_t seed, int i) { return splitmix64(splitmix64(seed) + static_cast<uint64_t>(i)); }
+void checkStarts(const MapSet& set, const EnvSettings& settings, uint64_t seed) {
+  FormationEnv env(settings);
+  for (int i = 0; i < std::max(1, set.fixed_maps); ++i) {
+    const uint64_t s = episodeSeed(seed, i);
+    env.reset(set.map_for(i, s), s);
+  }
+}
 
 namespace {
 

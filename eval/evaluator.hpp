@@ -12,6 +12,7 @@
 #include "eval/registry.hpp"
 #include "eval/statistics.hpp"
 #include "world/formation_env.hpp"
+#include "world/seeding.hpp"
 
 namespace fb {
 
@@ -19,6 +20,7 @@ namespace fb {
 struct MapSet {
   std::string name;  ///< easy, medium, hard, generalization, or the file/folder given
   std::function<Map(int episode, uint64_t episode_seed)> map_for;
+  int fixed_maps = 0;  ///< how many maps a file or folder set cycles through (0: generated per episode)
 };
 
 /// easy|medium|hard (data/maps), generalization (one seeded map per episode), a map FILE, or a
@@ -29,8 +31,9 @@ MapSet resolveMapSet(const std::string& spec, const std::filesystem::path& data_
 /// The folder holding maps/ and models/: $FB_DATA_DIR, ./data, or next to the executable.
 std::filesystem::path findDataDir(const char* argv0);
 
-/// The seed of episode i of a run with seed `seed` (SplitMix64 of both).
-uint64_t episodeSeed(uint64_t seed, int i);
+/// Refuses (StartError, one line) a map set one of whose maps admits no fair start: draws the
+/// start of the first episode on each map of a file or folder set, and of episode 0 otherwise.
+void checkStarts(const MapSet& set, const EnvSettings& env, uint64_t seed);
 
 struct EpisodeResult {
   int index = 0;

@@ -152,15 +152,6 @@ double perBeta(const TrainSettings& s, double fraction) {
   return s.per_beta_start + (s.per_beta_end - s.per_beta_start) * std::clamp(fraction, 0.0, 1.0);
 }
 
-uint64_t splitmix64(uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
-
-uint64_t validationSeed(int i) { return splitmix64(0x56414C4944ull * 1000003ull + static_cast<uint64_t>(i)); }
-
 int greedySuccesses(QNetwork& net, int stack, const ActionTable& actions, const EnvSettings& es,
                     const std::function<Map(int)>& map_for, const std::function<uint64_t(int)>& seed_for,
                     int episodes) {

@@ -16,6 +16,7 @@
 #include "learning/curriculum.hpp"
 #include "learning/dqn_agent.hpp"
 #include "world/formation_env.hpp"
+#include "world/seeding.hpp"
 
 namespace fb {
 
@@ -95,10 +96,6 @@ double epsilonForEpisode(const TrainSettings& s, int64_t episode);
 /// PER's beta after `fraction` of the episodes: linear from per_beta_start to per_beta_end.
 double perBeta(const TrainSettings& s, double fraction);
 
-/// SplitMix64: the seed mixer used for every per-episode seed.
-uint64_t splitmix64(uint64_t x);
-/// Seeds of the validation episodes (a stream of its own, disjoint from compare's).
-uint64_t validationSeed(int i);
 
 struct TrainSummary {
   int64_t episodes_done = 0;

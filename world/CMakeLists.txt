@@ -3,6 +3,7 @@ add_library(fb_world
   map_generator.cpp
   robots.cpp
   formation_env.cpp
-  controller.cpp)
+  controller.cpp
+  seeding.cpp)
 target_include_directories(fb_world PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fb_world PUBLIC fb_collision yaml-cpp PRIVATE fb_warnings)

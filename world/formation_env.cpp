@@ -52,6 +52,8 @@ void validate(const EnvSettings& s) {
   FB_POSITIVE(s.position_scale_m);
   FB_POSITIVE(s.pair_scale_m);
   FB_POSITIVE(s.clearance_cap_m);
+  need(std::isfinite(s.fair_start_s) && s.fair_start_s >= 0 && s.fair_start_s <= 60, "fair_start_s",
+       "must be in [0, 60]");
   FB_POSITIVE(s.follower.d_des_m);
   FB_NONNEG(s.follower.kv_p);
   FB_NONNEG(s.follower.kv_d);
@@ -121,10 +123,33 @@ std::pair<Pose2, Pose2> FormationEnv::sampleStart(const Map& map, std::mt19937_6
       const double bearing = L.theta + M_PI + u(-M_PI / 2, M_PI / 2);
       Pose2 F{L.x + d * std::cos(bearing), L.y + d * std::sin(bearing),
               wrapAngle(L.theta + u(-0.5, 0.5))};
-      if (inBounds(F.position()) && world_->clearance({F.position(), r}, 0.1) > 0.0) return {L, F};
+      if (inBounds(F.position()) && world_->clearance({F.position(), r}, 0.1) > 0.0 && fairStart(map, L, F))
+        return {L, F};
     }
   }
-  throw std::runtime_error("map '" + map.name + "': no collision-free start found in the start region");
+  throw StartError("map '" + map.name +
+                   "': its start region admits no fair start (leader and follower clear of the map, and the "
+                   "follower collision-free for " + std::to_string(s_.fair_start_s).substr(0, 4) +
+                   " s behind a standing leader)");
+}
+
+bool FormationEnv::fairStart(const Map& map, const Pose2& leader, const Pose2& follower) {
+  if (s_.fair_start_s <= 0.0) return true;
+  setMap(map);
+  PdFollower pd(s_.follower);
+  PoseDelayLine line;
+  line.reset(leader, s_.follower.delay_decisions * s_.substeps);
+  Pose2 L = leader, F = follower;
+  const int steps = static_cast<int>(std::ceil(s_.fair_start_s / s_.physics_dt_s - 1e-9));
+  for (int k = 0; k < steps; ++k) {
+    const Command fc = pd.command(F, line.delayed(), s_.physics_dt_s);
+    L = integrateUnicycle(L, 0.0, 0.0, s_.physics_dt_s);
+    F = integrateUnicycle(F, fc.v, fc.w, s_.physics_dt_s);
+    line.push(L);
+    if (!inBounds(F.position()) || world_->clearance({F.position(), s_.robot_radius_m}, 0.1) <= 0.0) return false;
+    if ((L.position() - F.position()).norm() < s_.d_collision_m) return false;
+  }
+  return true;
 }
 
 Observation FormationEnv::reset(const Map& map, uint64_t seed) {

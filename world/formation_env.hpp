@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <memory>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,9 @@ struct EnvSettings {
   std::string collision_backend = "bullet";
   bool follower_collisions = true;   ///< false: follower and pair collisions do not end an episode
                                      ///< (to score a leader by itself, compare --leader-only)
+  double fair_start_s = 2.0;         ///< fair starts: a drawn start is kept only if, with the leader
+                                     ///< standing still, the follower stays collision-free (map, bounds
+                                     ///< and pair distance) this long; 0 turns the check off
   FollowerSettings follower;
   RewardSettings reward;
 };
@@ -107,6 +111,12 @@ struct LeaderView {
   double time_s = 0.0;
 };
 
+/// A map whose start region admits no fair start.
+class StartError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 class FormationEnv {
  public:
   explicit FormationEnv(EnvSettings settings = {});
@@ -142,8 +152,12 @@ class FormationEnv {
   const CollisionWorld& collisionWorld() const { return *world_; }
   Outcome outcome() const { return outcome_; }
 
-  /// Draws a start (leader in the map's start region, follower behind it) clear of the map.
+  /// Draws a fair start (leader in the map's start region, follower behind it, both clear of the
+  /// map, and fairStart() holds). Throws StartError when the start region admits none.
   std::pair<Pose2, Pose2> sampleStart(const Map& map, std::mt19937_64& rng);
+  /// Whether the follower stays clear of the map, the bounds and the leader for fair_start_s
+  /// while the leader stands still at `leader` (the same PD law and delay line as step()).
+  bool fairStart(const Map& map, const Pose2& leader, const Pose2& follower);
 
  private:
   void setMap(const Map& map);
