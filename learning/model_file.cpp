@@ -3,6 +3,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <cstring>
+#include <functional>
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
@@ -13,6 +15,9 @@
 
 namespace fb {
 namespace {
+
+constexpr const char* kChecksumPrefix = "fnv1a64:";
+constexpr int kObservationFeatures = 36;
 
 std::vector<float> exampleInput(int64_t n) {
   std::mt19937 rng(12345);
@@ -77,98 +82,189 @@ void saveModel(const std::filesystem::path& path, QNetwork& net, const ModelInfo
   h << YAML::Key << "example_input" << YAML::Value << YAML::Flow << x;
   h << YAML::Key << "expected_output" << YAML::Value << YAML::Flow << y;
   h << YAML::EndMap;
-  const std::string header = h.c_str();
+  const std::string body = std::string(h.c_str()) + w;
   std::ostringstream file;
-  file << kModelFormat << "\n" << header.size() << "\n" << header << w;
+  file << kModelFormat << "\n" << std::strlen(h.c_str()) << "\n" << kChecksumPrefix << fnv1a64(body) << "\n" << body;
   writeFileAtomically(path, file.str());
 }
 
-LoadedModel loadModel(const std::filesystem::path& path) {
-  const std::string src = path.string();
-  auto bad = [&](const std::string& what) -> ModelError { return ModelError(src + ": " + what); };
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw bad("cannot open model file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string bytes = ss.str();
+namespace {
 
-  const std::string magic = std::string(kModelFormat) + "\n";
-  if (bytes.compare(0, magic.size(), magic) != 0) throw bad(std::string("not a formation-bench model (expected '") + kModelFormat + "' on the first line)");
-  size_t pos = magic.size();
+using Fail = std::function<ModelError(const std::string&)>;
+
+/// The parts of a model file: the header text and the weights, checksum verified.
+struct ModelParts {
+  std::string header, weights, file_hash;
+};
+
+/// The next '\n'-terminated line from `pos` (at most `max` characters), or throws.
+std::string takeLine(const std::string& bytes, size_t& pos, size_t max, const Fail& bad, const char* what) {
   const size_t nl = bytes.find('\n', pos);
-  if (nl == std::string::npos) throw bad("truncated model file (no header)");
-  size_t header_len = 0;
-  try {
-    header_len = std::stoul(bytes.substr(pos, nl - pos));
-  } catch (...) {
-    throw bad("corrupt model header length");
-  }
+  if (nl == std::string::npos || nl - pos > max) throw bad(std::string("truncated or corrupt model file (") + what + ")");
+  std::string line = bytes.substr(pos, nl - pos);
   pos = nl + 1;
-  if (pos + header_len > bytes.size()) throw bad("truncated model file (header cut short)");
-  YAML::Node h;
-  try {
-    h = YAML::Load(bytes.substr(pos, header_len));
-  } catch (const YAML::Exception& e) {
-    throw bad("corrupt model header: " + e.msg);
-  }
-  const std::string weights = bytes.substr(pos + header_len);
+  return line;
+}
 
-  LoadedModel m;
-  ModelInfo& info = m.info;
-  try {
-    if (h["format"].as<std::string>() != kModelFormat) throw bad("wrong model format tag");
-    info.observation_size = h["observation_size"].as<int>();
-    info.stack = h["stack"].as<int>();
-    info.arch.inputs = h["inputs"].as<int64_t>();
-    const YAML::Node a = h["architecture"];
-    info.arch.dueling = a["dueling"].as<bool>();
-    info.arch.hidden = a["hidden"].as<int64_t>();
-    info.arch.layers = a["layers"].as<int64_t>();
-    info.arch.head = a["head"].as<int64_t>();
-    info.arch.actions = a["actions"].as<int64_t>();
-    info.actions.name = h["action_table"].as<std::string>();
-    for (const auto& c : h["actions"]) info.actions.actions.push_back({c[0].as<double>(), c[1].as<double>()});
-    for (const auto& s : h["ablations"]) info.ablations.push_back(s.as<std::string>());
-    for (const auto& kv : h["settings"]) info.settings[kv.first.as<std::string>()] = kv.second.as<std::string>();
-    if (h["weights_bytes"].as<size_t>() != weights.size())
-      throw bad("truncated or padded model file (weights are " + std::to_string(weights.size()) +
-                " bytes, header says " + h["weights_bytes"].as<std::string>() + ")");
-    if (h["weights_fnv1a64"].as<std::string>() != fnv1a64(weights)) throw bad("model weights fail their checksum (corrupt file)");
-  } catch (const YAML::Exception& e) {
-    throw bad("incomplete model header: " + e.msg);
+ModelParts splitModelFile(const std::string& bytes, const Fail& bad) {
+  const std::string magic = std::string(kModelFormat) + "\n";
+  if (bytes.compare(0, magic.size(), magic) != 0) {
+    if (bytes.rfind("formation-bench-model/1\n", 0) == 0)
+      throw bad("model file of the older format formation-bench-model/1 (its checksum covers the weights only); "
+                "convert it with scripts/upgrade_model.py");
+    throw bad(std::string("not a formation-bench model (expected '") + kModelFormat + "' on the first line)");
   }
-  if (info.observation_size != 36)
+  size_t pos = magic.size();
+  const std::string len_text = takeLine(bytes, pos, 12, bad, "header length");
+  if (len_text.empty() || len_text.find_first_not_of("0123456789") != std::string::npos)
+    throw bad("corrupt model header length '" + len_text.substr(0, 12) + "'");
+  const unsigned long long header_len = std::stoull(len_text);
+  const std::string sum = takeLine(bytes, pos, 64, bad, "checksum line");
+  if (sum.rfind(kChecksumPrefix, 0) != 0 || sum.size() != std::strlen(kChecksumPrefix) + 16)
+    throw bad("corrupt model checksum line");
+  if (header_len > bytes.size() - pos) throw bad("truncated model file (header cut short)");
+  const std::string body = bytes.substr(pos);
+  if (sum.substr(std::strlen(kChecksumPrefix)) != fnv1a64(body))
+    throw bad("model file fails its checksum (header or weights corrupt or truncated)");
+  return {body.substr(0, header_len), body.substr(header_len), "fnv1a64:" + fnv1a64(bytes)};
+}
+
+/// An integer field of the header within [lo, hi].
+int64_t intField(const YAML::Node& n, const std::string& name, int64_t lo, int64_t hi, const Fail& bad) {
+  if (!n || !n.IsScalar()) throw bad("model header lacks '" + name + "'");
+  int64_t v = 0;
+  try {
+    v = n.as<int64_t>();
+  } catch (const YAML::Exception&) {
+    throw bad("model header field '" + name + "' is not an integer");
+  }
+  if (v < lo || v > hi)
+    throw bad("model header field '" + name + "' is " + std::to_string(v) + ", outside [" + std::to_string(lo) + ", " +
+              std::to_string(hi) + "]");
+  return v;
+}
+
+void readArchitecture(const YAML::Node& h, ModelInfo& info, const Fail& bad) {
+  info.observation_size = static_cast<int>(intField(h["observation_size"], "observation_size", 1, 4096, bad));
+  if (info.observation_size != kObservationFeatures)
     throw bad("model expects " + std::to_string(info.observation_size) + " observation features; this world gives 36");
-  if (info.stack < 1 || info.arch.inputs != info.observation_size * info.stack)
+  info.stack = static_cast<int>(intField(h["stack"], "stack", 1, 16, bad));
+  info.arch.inputs = intField(h["inputs"], "inputs", 1, 4096 * 16, bad);
+  if (info.arch.inputs != int64_t{info.observation_size} * info.stack)
     throw bad("model input size does not match its observation size and stack depth");
-  if (info.actions.size() != info.arch.actions || info.actions.size() < 1)
-    throw bad("model action table does not match its output size");
-  for (const Command& c : info.actions.actions)
-    if (!std::isfinite(c.v) || !std::isfinite(c.w)) throw bad("model action table has a non-finite entry");
+  const YAML::Node a = h["architecture"];
+  if (!a || !a.IsMap()) throw bad("model header lacks 'architecture'");
+  info.arch.dueling = a["dueling"].as<bool>();
+  info.arch.hidden = intField(a["hidden"], "architecture.hidden", 1, 4096, bad);
+  info.arch.layers = intField(a["layers"], "architecture.layers", 1, 16, bad);
+  info.arch.head = intField(a["head"], "architecture.head", 1, 4096, bad);
+  info.arch.actions = intField(a["actions"], "architecture.actions", 1, 1024, bad);
+}
 
-  m.net = QNetwork(info.arch);
+void readActions(const YAML::Node& h, ModelInfo& info, const Fail& bad) {
+  info.actions.name = h["action_table"].as<std::string>();
+  ActionTable named;
+  try {
+    named = actionTable(info.actions.name);
+  } catch (const std::invalid_argument&) {
+    throw bad("model names an unknown action table '" + info.actions.name + "' (known: golden, even)");
+  }
+  const YAML::Node list = h["actions"];
+  if (!list || !list.IsSequence()) throw bad("model header lacks 'actions'");
+  for (const auto& c : list) {
+    if (!c.IsSequence() || c.size() != 2) throw bad("model action table entries must be [v, w] pairs");
+    info.actions.actions.push_back({c[0].as<double>(), c[1].as<double>()});
+  }
+  if (info.actions.size() != info.arch.actions) throw bad("model action table does not match its output size");
+  for (int i = 0; i < named.size(); ++i) {
+    const Command& got = info.actions.actions[i];
+    if (!(std::abs(got.v - named.actions[i].v) <= 1e-12 && std::abs(got.w - named.actions[i].w) <= 1e-12))
+      throw bad("model action " + std::to_string(i) + " differs from the '" + info.actions.name + "' table");
+  }
+}
+
+ModelInfo readHeader(const YAML::Node& h, const std::string& weights, const Fail& bad) {
+  if (!h.IsMap()) throw bad("model header is not a YAML map");
+  if (h["format"].as<std::string>() != kModelFormat) throw bad("wrong model format tag");
+  ModelInfo info;
+  readArchitecture(h, info, bad);
+  readActions(h, info, bad);
+  for (const auto& s : h["ablations"]) info.ablations.push_back(s.as<std::string>());
+  for (const auto& kv : h["settings"]) info.settings[kv.first.as<std::string>()] = kv.second.as<std::string>();
+  if (h["weights_bytes"].as<size_t>() != weights.size())
+    throw bad("truncated or padded model file (weights are " + std::to_string(weights.size()) + " bytes, header says " +
+              h["weights_bytes"].as<std::string>() + ")");
+  if (h["weights_fnv1a64"].as<std::string>() != fnv1a64(weights)) throw bad("model weights fail their checksum (corrupt file)");
+  return info;
+}
+
+QNetwork buildNetwork(const YAML::Node& h, const ModelInfo& info, const std::string& weights, const Fail& bad) {
+  QNetwork net(info.arch);
+  if (parameterCount(net) != intField(h["parameters"], "parameters", 1, int64_t{1} << 40, bad))
+    throw bad("model parameter count does not match its architecture");
   try {
     std::istringstream ws(weights);
-    torch::load(m.net, ws);
-  } catch (const c10::Error& e) {
+    torch::load(net, ws);
+  } catch (const c10::Error&) {
     throw bad("weights do not fit the recorded architecture");
   }
+  return net;
+}
+
+void selfCheck(const YAML::Node& h, const ModelInfo& info, QNetwork& net, const Fail& bad) {
   std::vector<float> x, y;
   try {
     x = h["example_input"].as<std::vector<float>>();
     y = h["expected_output"].as<std::vector<float>>();
-  } catch (const YAML::Exception& e) {
+  } catch (const YAML::Exception&) {
     throw bad("model header lacks its example input and output");
   }
   if (static_cast<int64_t>(x.size()) != info.arch.inputs || static_cast<int64_t>(y.size()) != info.arch.actions)
     throw bad("model example has the wrong size");
-  const std::vector<float> got = runExample(m.net, x);
+  const std::vector<float> got = runExample(net, x);
   for (size_t i = 0; i < y.size(); ++i)
     if (!(std::abs(got[i] - y[i]) <= 1e-4f * (1.0f + std::abs(y[i]))))
       throw bad("model fails its self-check (output " + std::to_string(i) + " is " + std::to_string(got[i]) +
                 ", expected " + std::to_string(y[i]) + ")");
-  info.hash = "fnv1a64:" + fnv1a64(bytes);
+}
+
+LoadedModel parseModel(const std::string& bytes, const Fail& bad) {
+  const ModelParts parts = splitModelFile(bytes, bad);
+  YAML::Node h;
+  LoadedModel m;
+  try {
+    h = YAML::Load(parts.header);
+    m.info = readHeader(h, parts.weights, bad);
+  } catch (const YAML::Exception& e) {
+    throw bad("corrupt or incomplete model header: " + e.msg);
+  }
+  m.net = buildNetwork(h, m.info, parts.weights, bad);
+  selfCheck(h, m.info, m.net, bad);
+  m.info.hash = parts.file_hash;
   return m;
+}
+
+}  // namespace
+
+LoadedModel loadModelFromBytes(const std::string& bytes, const std::string& source) {
+  const Fail bad = [&](const std::string& what) { return ModelError(source + ": " + what); };
+  try {
+    return parseModel(bytes, bad);
+  } catch (const ModelError&) {
+    throw;
+  } catch (const std::exception& e) {
+    std::string what = e.what();
+    what = what.substr(0, what.find('\n'));
+    throw bad("cannot load model: " + what);
+  }
+}
+
+LoadedModel loadModel(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ModelError(path.string() + ": cannot open model file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return loadModelFromBytes(ss.str(), path.string());
 }
 
 }  // namespace fb

@@ -1,8 +1,11 @@
 #pragma once
-// The leader model file: a magic line, a YAML header (format tag, observation size, stack depth,
-// action table, architecture, ablations, training settings, an example input with its expected
-// output, the weights' size and checksum), then the weights as a LibTorch archive. Loading checks
-// every part, so a truncated, foreign or mismatched file is refused with one clear line.
+// The leader model file: a magic line, the header's length, a checksum line (FNV-1a 64 of
+// everything after it: header and weights), a YAML header (format tag, observation size, stack
+// depth, action table, architecture, ablations, training settings, an example input with its
+// expected output, the weights' size and checksum), then the weights as a LibTorch archive.
+// Loading verifies the checksum, validates every field before building anything, compares the
+// action table with the named one and runs the example, so a truncated, edited, foreign or
+// mismatched file is refused with one clear line.
 #include <filesystem>
 #include <map>
 #include <stdexcept>
@@ -14,7 +17,7 @@
 
 namespace fb {
 
-inline constexpr const char* kModelFormat = "formation-bench-model/1";
+inline constexpr const char* kModelFormat = "formation-bench-model/2";
 
 class ModelError : public std::runtime_error {
  public:
@@ -40,6 +43,8 @@ struct LoadedModel {
 void saveModel(const std::filesystem::path& path, QNetwork& net, const ModelInfo& info);
 /// Loads and verifies a model; throws ModelError naming the file and the problem.
 LoadedModel loadModel(const std::filesystem::path& path);
+/// The same from the file's bytes; `source` names it in errors.
+LoadedModel loadModelFromBytes(const std::string& bytes, const std::string& source);
 
 /// 64-bit FNV-1a of a byte string, as 16 hex digits.
 std::string fnv1a64(const std::string& bytes);
