@@ -6,8 +6,8 @@
 namespace fb {
 
 void CollisionWorld::scan(const Vec2& origin, double heading_rad,
-                          std::span<const double> angles_rad, double max_range,
-                          std::span<double> out) const {
+                          const std::vector<double>& angles_rad, double max_range,
+                          std::vector<double>& out) const {
   for (size_t i = 0; i < angles_rad.size(); ++i) {
     const double a = heading_rad + angles_rad[i];
     out[i] = rayCast(origin, Vec2{std::cos(a), std::sin(a)}, max_range);

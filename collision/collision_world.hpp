@@ -4,7 +4,7 @@
 // extruded vertically so the 3-D libraries see walls.
 #include <limits>
 #include <memory>
-#include <span>
+#include <vector>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -37,8 +37,8 @@ class CollisionWorld {
 
   /// A fan of rays from `origin` at `angles_rad` relative to `heading_rad`; writes one range [m]
   /// per angle into `out` (same size as `angles_rad`).
-  virtual void scan(const Vec2& origin, double heading_rad, std::span<const double> angles_rad,
-                    double max_range, std::span<double> out) const;
+  virtual void scan(const Vec2& origin, double heading_rad, const std::vector<double>& angles_rad,
+                    double max_range, std::vector<double>& out) const;
 
   const std::vector<Box>& boxes() const { return boxes_; }
 

@@ -32,9 +32,9 @@ ControllerRegistry builtinControllers() {
            return std::make_unique<ApfController>(s);
          }});
   r.add({"ompl", "OMPL Reeds-Shepp plan (turning radius 0.5 m) tracked by pure pursuit",
-         {{"planner", {"RRTstar", "any OMPL geometric planner (RRTstar, BITstar, PRMstar, RRTConnect, ...)"}},
-          {"time", {"60", "wall-clock safety cap per plan [s]; the iteration budget binds first, so results do not depend on the machine's load"}},
-          {"iterations", {"1000", "planner-loop budget per plan (deterministic)"}},
+         {{"planner", {"RRTstar", "an OMPL geometric planner that can be seeded (RRTstar, RRTConnect, LazyPRMstar, FMT, ...; compare --help lists them)"}},
+          {"time", {"60", "wall-clock safety cap per plan [s]; the checks budget binds first, so results do not depend on the machine's load"}},
+          {"checks", {"1000", "budget per plan: termination-condition checks (once per main-loop pass; RRT*: one per sample)"}},
           {"radius", {"0.5", "turning radius [m]"}},
           {"margin", {"0.05", "clearance the leader keeps beyond its radius [m]"}},
           {"follower_aware", {"0", "1: the follower's virtual target must keep clearance too"}},
@@ -47,7 +47,7 @@ ControllerRegistry builtinControllers() {
            OmplSettings s;
            s.planner.planner = p.at("planner");
            s.planner.time_s = paramDouble(p, "ompl", "time", 1e-3, 600);
-           s.planner.iterations = paramInt(p, "ompl", "iterations", 1, 100000000);
+           s.planner.ptc_checks = paramInt(p, "ompl", "checks", 1, 100000000);
            s.planner.turning_radius_m = paramDouble(p, "ompl", "radius", 0.01, 10);
            s.planner.margin_m = paramDouble(p, "ompl", "margin", 0, 1);
            s.planner.follower_aware = paramBool(p, "ompl", "follower_aware");

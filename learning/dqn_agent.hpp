@@ -16,7 +16,8 @@ struct AgentSettings {
   double lr = 5e-4;           ///< Adam learning rate
   double grad_clip = 10.0;    ///< max gradient norm
   double tau = 0.005;         ///< Polyak rate of the target network
-  bool double_dqn = false;    ///< argmax by the online network (not in the paper)
+  bool double_dqn = true;     ///< argmax by the online network, value by the target (van Hasselt
+                              ///< 2016, as the dueling paper used); false: eq. 6's plain max
 };
 
 struct UpdateStats {

@@ -270,7 +270,64 @@ struct Slot {
   double eps = 1.0, ret = 0.0;
   int phase = 0, length = 0;
   std::string map_name;
+  std::string curriculum_rng;  ///< the curriculum generator before this episode's draw (re-derives its map)
 };
+
+std::string rngText(const std::mt19937_64& r) {
+  std::ostringstream os;
+  os << r;
+  return os.str();
+}
+
+torch::Tensor textTensor(const std::string& s) {
+  return torch::from_blob(const_cast<char*>(s.data()), {static_cast<int64_t>(s.size())}, torch::kUInt8).clone();
+}
+
+std::string readText(torch::serialize::InputArchive& ar, const std::string& key) {
+  torch::Tensor t;
+  ar.read(key, t);
+  return std::string(reinterpret_cast<const char*>(t.data_ptr<uint8_t>()), t.numel());
+}
+
+/// A slot's episode in flight, so that a resumed run continues it instead of dropping it.
+void writeSlot(torch::serialize::OutputArchive& ar, int i, const Slot& sl) {
+  const std::string k = "slot" + std::to_string(i) + "_";
+  const std::vector<double> env = sl.env->saveState();
+  ar.write(k + "env", torch::tensor(env, torch::kFloat64));
+  std::vector<float> st = sl.stack.values();
+  ar.write(k + "stack", torch::from_blob(st.data(), {static_cast<int64_t>(st.size())}).clone());
+  ar.write(k + "meta", torch::tensor({sl.index, int64_t{sl.phase}, int64_t{sl.length}}, torch::kInt64));
+  ar.write(k + "acc", torch::tensor({sl.eps, sl.ret}, torch::kFloat64));
+  ar.write(k + "crng", textTensor(sl.curriculum_rng));
+}
+
+/// Reads what writeSlot wrote; `map_of` re-derives the episode's map from the slot.
+void readSlot(torch::serialize::InputArchive& ar, int i, Slot& sl, const std::function<Map(Slot&)>& map_of) {
+  const std::string k = "slot" + std::to_string(i) + "_";
+  torch::Tensor env, st, meta, acc;
+  ar.read(k + "env", env);
+  ar.read(k + "stack", st);
+  ar.read(k + "meta", meta);
+  ar.read(k + "acc", acc);
+  sl.curriculum_rng = readText(ar, k + "crng");
+  auto m = meta.accessor<int64_t, 1>();
+  sl.index = m[0], sl.phase = static_cast<int>(m[1]), sl.length = static_cast<int>(m[2]);
+  auto a = acc.accessor<double, 1>();
+  sl.eps = a[0], sl.ret = a[1];
+  const Map map = map_of(sl);
+  sl.map_name = map.name;
+  sl.env->restoreState(map, std::vector<double>(env.data_ptr<double>(), env.data_ptr<double>() + env.numel()));
+  sl.stack.restore(std::vector<float>(st.data_ptr<float>(), st.data_ptr<float>() + st.numel()));
+}
+
+/// The training settings a model file records: all but the session controls (time limits),
+/// which do not change the network, so an interrupted and resumed run saves the same bytes.
+std::map<std::string, std::string> modelSettings(const TrainSettings& s) {
+  auto m = settingsAsText(s);
+  m.erase("max-minutes");
+  m.erase("checkpoint-minutes");
+  return m;
+}
 
 }  // namespace
 
@@ -320,6 +377,8 @@ TrainSummary Trainer::run() {
   double prior_wall = 0.0;
   std::deque<uint8_t> recent;
   int64_t csv_bytes = 0, val_bytes = 0;
+  bool resumed_slots = false;  // the checkpoint holds the episodes in flight of this very run
+  int64_t resumed_started = 0;
 
   if (resume_ && fs::exists(ckpt)) {
     torch::serialize::InputArchive ar;
@@ -346,6 +405,13 @@ TrainSummary Trainer::run() {
     readRng(ar, "rng_action", action_rng);
     readRng(ar, "rng_curriculum", curriculum_rng);
     copyWeights(agent.online(), actor);
+    torch::Tensor shape, st;
+    resumed_slots = ar.try_read("shape", shape) && shape[0].item<int64_t>() == s_.envs &&
+                    shape[1].item<int64_t>() == s_.episodes;
+    resumed_started = ar.try_read("started", st) ? st.item<int64_t>() : completed;
+    if (!resumed_slots)
+      std::cerr << "train_leader: --envs or --episodes differs from the checkpoint's run; new episodes start from index "
+                << resumed_started << " (a continuation, not an exact replay)\n";
     fs::resize_file(csv_path, csv_bytes, ec);
     fs::resize_file(val_path, val_bytes, ec);
     std::cerr << "train_leader: resuming " << out_.string() << " from its checkpoint at episode " << completed
@@ -375,6 +441,7 @@ TrainSummary Trainer::run() {
     sl.index = started++;
     Map map;
     double d_coll = 0.5;
+    sl.curriculum_rng = rngText(curriculum_rng);
     if (s_.curriculum) {
       EpisodeConfig cfg = curriculumEpisode(cs, sl.index, s_.episodes, curriculum_rng);
       sl.phase = cfg.phase;
@@ -391,13 +458,31 @@ TrainSummary Trainer::run() {
     sl.ret = 0.0;
     sl.length = 0;
   };
+  auto mapOf = [&](Slot& sl) {
+    if (!s_.curriculum) return fixed_map;
+    std::mt19937_64 r;
+    std::istringstream(sl.curriculum_rng) >> r;
+    EpisodeConfig cfg = curriculumEpisode(cs, sl.index, s_.episodes, r);
+    sl.env->setPairCollisionDistance(cfg.d_collision_m);
+    return cfg.map;
+  };
   for (auto& sl : slots) {
     sl.env = std::make_unique<FormationEnv>(es);
     sl.stack = FrameStack(d.stack);
-    startEpisode(sl);
+  }
+  if (resume_) started = std::max(started, resumed_started);
+  if (resumed_slots) {
+    torch::serialize::InputArchive ar;
+    ar.load_from(ckpt.string());
+    for (int i = 0; i < n; ++i) {
+      readSlot(ar, i, slots[i], mapOf);
+      if (slots[i].env->outcome() != Outcome::kRunning) startEpisode(slots[i]);  // ended with the run
+    }
+  } else {
+    for (auto& sl : slots) startEpisode(sl);
   }
 
-  const ModelInfo info{d.net, kObservationSize, d.stack, d.actions, parseAblations(s_.ablation), settingsAsText(s_), ""};
+  const ModelInfo info{d.net, kObservationSize, d.stack, d.actions, parseAblations(s_.ablation), modelSettings(s_), ""};
   double last_ckpt = 0.0;
   auto validateNow = [&]() {
     const int ve = static_cast<int>(s_.validation_episodes);
@@ -452,6 +537,9 @@ TrainSummary Trainer::run() {
     ar.write("rng_sample", rngTensor(sample_rng));
     ar.write("rng_action", rngTensor(action_rng));
     ar.write("rng_curriculum", rngTensor(curriculum_rng));
+    ar.write("started", torch::tensor({started}, torch::kInt64));
+    ar.write("shape", torch::tensor({int64_t{n}, s_.episodes}, torch::kInt64));
+    for (int i = 0; i < n; ++i) writeSlot(ar, i, slots[i]);
     const fs::path tmp = ckpt.string() + ".tmp";
     ar.save_to(tmp.string());
     fs::rename(tmp, ckpt);
@@ -498,7 +586,7 @@ TrainSummary Trainer::run() {
       std::copy(sl.stack.values().begin(), sl.stack.values().end(), t_next.begin() + i * in_dim);
       t_act[i] = a;
       t_rew[i] = static_cast<float>(r.reward);
-      t_term[i] = r.terminated;
+      t_term[i] = storedAsTerminal(r);
       sl.ret += r.reward;
       ++sl.length;
       if (r.terminated || r.truncated) ended.push_back({i, r.outcome});

@@ -39,7 +39,7 @@ struct TrainSettings {
   double lr = 5e-4;                ///< Adam learning rate
   double grad_clip = 10.0;         ///< gradient-norm clip
   double tau = 0.005;              ///< Polyak rate of the target network
-  bool double_dqn = true;          ///< double-DQN target (van Hasselt 2016), as the dueling paper used; 0: eq. 6's max
+  bool double_dqn = AgentSettings{}.double_dqn;  ///< double-DQN target (van Hasselt 2016), as the dueling paper used; 0: eq. 6's max
   int64_t buffer = 100000;         ///< replay capacity
   int64_t batch = 128;             ///< minibatch size
   double per_alpha = 0.6;          ///< PER prioritisation exponent
@@ -105,6 +105,10 @@ struct TrainSummary {
   double last_score = -1.0;
   double wall_s = 0.0;         ///< training time over all sessions
 };
+
+/// Whether a step is stored in replay as terminal (no bootstrap): successes and collisions are;
+/// time-limit truncations are not, since the state itself is not terminal.
+inline bool storedAsTerminal(const StepResult& r) { return r.terminated; }
 
 class Trainer {
  public:

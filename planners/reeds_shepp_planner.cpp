@@ -10,30 +10,20 @@
 #include <ompl/geometric/planners/est/EST.h>
 #include <ompl/geometric/planners/fmt/BFMT.h>
 #include <ompl/geometric/planners/fmt/FMT.h>
-#include <ompl/geometric/planners/informedtrees/ABITstar.h>
-#include <ompl/geometric/planners/informedtrees/AITstar.h>
-#include <ompl/geometric/planners/informedtrees/BITstar.h>
-#include <ompl/geometric/planners/kpiece/BKPIECE1.h>
-#include <ompl/geometric/planners/kpiece/KPIECE1.h>
 #include <ompl/geometric/planners/kpiece/LBKPIECE1.h>
 #include <ompl/geometric/planners/pdst/PDST.h>
 #include <ompl/geometric/planners/prm/LazyPRM.h>
 #include <ompl/geometric/planners/prm/LazyPRMstar.h>
-#include <ompl/geometric/planners/prm/PRM.h>
-#include <ompl/geometric/planners/prm/PRMstar.h>
 #include <ompl/geometric/planners/rrt/BiTRRT.h>
-#include <ompl/geometric/planners/rrt/InformedRRTstar.h>
 #include <ompl/geometric/planners/rrt/LBTRRT.h>
 #include <ompl/geometric/planners/rrt/RRT.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/geometric/planners/rrt/RRTXstatic.h>
 #include <ompl/geometric/planners/rrt/RRTsharp.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
-#include <ompl/geometric/planners/rrt/SORRTstar.h>
 #include <ompl/geometric/planners/rrt/TRRT.h>
 #include <ompl/geometric/planners/sbl/SBL.h>
 #include <ompl/geometric/planners/sst/SST.h>
-#include <ompl/geometric/planners/stride/STRIDE.h>
 #include <ompl/util/Console.h>
 
 #include <chrono>
@@ -86,7 +76,12 @@ class SeededSe2Sampler final : public ob::StateSampler {
   std::mt19937_64 rng_;
 };
 
-/// OMPL planners keep their own generator in a protected member; this seeds it.
+/// OMPL planners keep their own generator in a protected member; this seeds it. Planners without
+/// one draw only from the seeded state sampler (PLAIN below). Left out because no seed makes them
+/// repeatable: PRM and PRM* grow their roadmap in a second thread that races the solution check;
+/// BIT*, ABIT*, AIT*, Informed RRT* and SORRT* sample through informed samplers with generators
+/// of their own; KPIECE1, BKPIECE1 and STRIDE gave different plans from the same seed
+/// (tests/test_eval.cpp, EveryListedPlannerIsRepeatable).
 template <class P>
 class Seeded : public P {
  public:
@@ -105,15 +100,11 @@ const std::map<std::string, Alloc>& planners() {
 #define PLAIN(NAME, CLASS) {NAME, [](const ob::SpaceInformationPtr& si, uint32_t) { return std::make_shared<CLASS>(si); }}
   static const std::map<std::string, Alloc> m{
       SEEDED("RRTstar", og::RRTstar), SEEDED("RRT", og::RRT), SEEDED("RRTConnect", og::RRTConnect),
-      SEEDED("PRM", og::PRM), SEEDED("KPIECE1", og::KPIECE1), SEEDED("BKPIECE1", og::BKPIECE1),
       SEEDED("LBKPIECE1", og::LBKPIECE1), SEEDED("EST", og::EST), SEEDED("BiEST", og::BiEST),
       SEEDED("SBL", og::SBL), SEEDED("SST", og::SST), SEEDED("TRRT", og::TRRT),
-      SEEDED("LBTRRT", og::LBTRRT), SEEDED("PDST", og::PDST), SEEDED("STRIDE", og::STRIDE),
-      SEEDED("RRTXstatic", og::RRTXstatic),
-      PLAIN("PRMstar", og::PRMstar), PLAIN("LazyPRM", og::LazyPRM), PLAIN("LazyPRMstar", og::LazyPRMstar),
-      PLAIN("InformedRRTstar", og::InformedRRTstar), PLAIN("SORRTstar", og::SORRTstar),
-      PLAIN("RRTsharp", og::RRTsharp), PLAIN("BiTRRT", og::BiTRRT), PLAIN("BITstar", og::BITstar),
-      PLAIN("ABITstar", og::ABITstar), PLAIN("AITstar", og::AITstar), PLAIN("FMT", og::FMT),
+      SEEDED("LBTRRT", og::LBTRRT), SEEDED("PDST", og::PDST),
+      SEEDED("RRTXstatic", og::RRTXstatic), PLAIN("LazyPRM", og::LazyPRM), PLAIN("LazyPRMstar", og::LazyPRMstar),
+      SEEDED("RRTsharp", og::RRTsharp), PLAIN("BiTRRT", og::BiTRRT), PLAIN("FMT", og::FMT),
       PLAIN("BFMT", og::BFMT),
   };
 #undef SEEDED
@@ -139,7 +130,7 @@ ReedsSheppPlanner::ReedsSheppPlanner(const Map& map, PlannerSettings s) : map_(m
     if (!std::isfinite(v) || v <= 0) throw std::invalid_argument("ompl: time, turning radius, radius and resolution must be positive");
   for (double v : {s_.margin_m, s_.follower_offset_m, s_.follower_clearance_m, s_.follower_exempt_m})
     if (!std::isfinite(v) || v < 0) throw std::invalid_argument("ompl: margins and follower distances must be non-negative");
-  if (s_.iterations < 1) throw std::invalid_argument("ompl: iterations must be at least 1");
+  if (s_.ptc_checks < 1) throw std::invalid_argument("ompl: checks must be at least 1");
   ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
   world_ = makeCollisionWorld(s_.backend, map_.obstacles);
 }
@@ -210,7 +201,7 @@ PlanResult ReedsSheppPlanner::plan(const Pose2& start, uint32_t seed) {
   int64_t count = 0;
   const double cap = s_.time_s;
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
-  ob::PlannerTerminationCondition ptc([&] { return ++count > s_.iterations || elapsed() > cap; });
+  ob::PlannerTerminationCondition ptc([&] { return ++count > s_.ptc_checks || elapsed() > cap; });
   const ob::PlannerStatus st = planner->solve(ptc);
 
   PlanResult r;

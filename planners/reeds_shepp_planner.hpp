@@ -18,7 +18,12 @@ namespace fb {
 struct PlannerSettings {
   std::string planner = "RRTstar";   ///< any name of omplPlannerNames()
   double time_s = 60.0;              ///< wall-clock safety cap on one planning call
-  int64_t iterations = 1000;         ///< planner-loop budget (deterministic; binds before time_s)
+  /// The deterministic budget of one plan: how many times the planner may evaluate its
+  /// termination condition. OMPL planners evaluate it once per pass of their main loop (RRT*,
+  /// RRT, PRM: once per sample) and some also inside inner loops (BIT*-like batches, FMT*'s
+  /// expansion), so it equals the iteration count only for the simple tree planners. It binds
+  /// long before time_s, so plans do not depend on the machine's load.
+  int64_t ptc_checks = 1000;
   double turning_radius_m = 0.5;
   double robot_radius_m = 0.15;
   double margin_m = 0.05;            ///< extra clearance the leader's disc must keep

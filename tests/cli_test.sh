@@ -103,24 +103,52 @@ case "$case_name" in
     expect_error "--layouts" "$bin/train_leader" --curriculum --layouts sideways --out "$work/t" ;;
   compare_unknown_maps)
     # maps in other layouts: two inner walls, a door in the top wall, a door in the left wall
-    "$bin/compare" --controllers apf:waypoints=1,ompl:iterations=300 --maps data/maps/extra --episodes 2 --out "$work/o" --quiet >"$work/table" || fail "compare on extra maps"
+    "$bin/compare" --controllers apf:waypoints=1,ompl:checks=300 --maps data/maps/extra --episodes 2 --out "$work/o" --quiet >"$work/table" || fail "compare on extra maps"
     grep -q '"maps": "data/maps/extra"' "$work/o/summary.json" || fail "summary" ;;
   train_leader_kill_resume)
-    # kill -9 mid-run, then --resume: the log continues in sequence from the last checkpoint
-    args=(--maps easy --episodes 100000 --envs 4 --hidden 32 --head 16 --buffer 4000 --batch 32
-          --learning-starts 64 --validate-every 0 --checkpoint-minutes 0.03 --out "$work/t")
-    "$bin/train_leader" "${args[@]}" >/dev/null 2>&1 &
-    pid=$!
-    for _ in $(seq 1 100); do [ -s "$work/t/checkpoint.pt" ] && break; sleep 0.2; done
-    sleep 2
-    kill -9 $pid; wait $pid 2>/dev/null
-    [ -s "$work/t/checkpoint.pt" ] || fail "no checkpoint before the kill"
-    "$bin/train_leader" "${args[@]}" --max-minutes 0.05 --resume >"$work/out" 2>"$work/err" || { cat "$work/err"; fail "resume failed"; }
+    # A run stopped at a checkpoint (--max-minutes, SIGTERM, kill -9 after a checkpoint) and
+    # resumed gives the same training.csv, validation.csv and final network bytes as the same
+    # run uninterrupted: the episodes in flight, frame stacks, delay lines and generators are
+    # all in the checkpoint.
+    args=(--maps easy --episodes 240 --envs 4 --hidden 32 --head 16 --buffer 4000 --batch 32
+          --learning-starts 64 --validate-every 80 --validation-episodes 4)
+    "$bin/train_leader" "${args[@]}" --out "$work/ref" >/dev/null 2>&1 || fail "uninterrupted run"
+    full=$(wc -l <"$work/ref/training.csv")
+    same_as_ref() {  # $1: run folder, $2: how it was stopped
+      cmp -s "$work/ref/training.csv" "$1/training.csv" || fail "$2: training.csv differs from the uninterrupted run"
+      cmp -s "$work/ref/validation.csv" "$1/validation.csv" || fail "$2: validation.csv differs"
+      cmp -s "$work/ref/model_last.pt" "$1/model_last.pt" || fail "$2: model_last.pt differs"
+      cmp -s "$work/ref/model_best.pt" "$1/model_best.pt" || fail "$2: model_best.pt differs"
+    }
+    stopped_early() {  # $1: run folder, $2: how
+      [ "$(wc -l <"$1/training.csv")" -lt "$full" ] || fail "$2: the run was not interrupted (too fast a machine?)"
+    }
+    # 1. --max-minutes
+    "$bin/train_leader" "${args[@]}" --out "$work/a" --max-minutes 0.03 >/dev/null 2>&1 || fail "max-minutes run"
+    stopped_early "$work/a" "--max-minutes"
+    "$bin/train_leader" "${args[@]}" --out "$work/a" --resume >/dev/null 2>"$work/err" || { cat "$work/err"; fail "resume"; }
     grep -q "resuming" "$work/err" || fail "resume did not say so"
-    awk -F, 'NR>1 && $1!=NR-1{bad++} END{exit bad>0}' "$work/t/training.csv" || fail "training.csv out of sequence after resume"
-    [ "$(wc -l <"$work/t/training.csv")" -gt 10 ] || fail "too few episodes logged"
-    ls "$work/t" | grep -q '\.tmp' && fail "temporary checkpoint left behind"
-    expect_error "--resume" "$bin/train_leader" "${args[@]}" ;;
+    same_as_ref "$work/a" "--max-minutes"
+    # 2. SIGTERM
+    "$bin/train_leader" "${args[@]}" --out "$work/b" >/dev/null 2>&1 &
+    pid=$!
+    for _ in $(seq 1 100); do [ "$({ wc -l <"$work/b/training.csv"; } 2>/dev/null || echo 0)" -gt 20 ] && break; sleep 0.1; done
+    kill -TERM $pid; wait $pid || fail "SIGTERM: no clean stop"
+    stopped_early "$work/b" "SIGTERM"
+    "$bin/train_leader" "${args[@]}" --out "$work/b" --resume >/dev/null 2>&1 || fail "resume after SIGTERM"
+    same_as_ref "$work/b" "SIGTERM"
+    # 3. kill -9 after a checkpoint
+    "$bin/train_leader" "${args[@]}" --out "$work/c" --checkpoint-minutes 0.01 >/dev/null 2>&1 &
+    pid=$!
+    for _ in $(seq 1 100); do [ -s "$work/c/checkpoint.pt" ] && break; sleep 0.1; done
+    sleep 0.5
+    kill -9 $pid; wait $pid 2>/dev/null
+    [ -s "$work/c/checkpoint.pt" ] || fail "no checkpoint before the kill"
+    stopped_early "$work/c" "kill -9"
+    "$bin/train_leader" "${args[@]}" --out "$work/c" --resume >/dev/null 2>&1 || fail "resume after kill -9"
+    same_as_ref "$work/c" "kill -9"
+    ls "$work/c" | grep -q '\.tmp' && fail "temporary checkpoint left behind"
+    expect_error "--resume" "$bin/train_leader" "${args[@]}" --out "$work/c" ;;
   study_merge)
     # make study's merge: group summaries -> study.json with groups, commands and paired results,
     # and the generated tables of RESULTS.md; groups not yet run are left out

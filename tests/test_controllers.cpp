@@ -148,7 +148,7 @@ TEST(ReedsShepp, UnknownPlannerIsAnErrorListingTheKnownOnes) {
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("RRTstar"), std::string::npos);
-    EXPECT_NE(std::string(e.what()).find("BITstar"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("LazyPRMstar"), std::string::npos);
   }
 }
 

@@ -168,6 +168,61 @@ TEST(Env, GatesInOrderDriveWaypointIndicatorsAndBonus) {
   EXPECT_NEAR((env.waypoint() - Vec2(6.0, 2.0)).norm(), 0, 1e-12);
 }
 
+TEST(Env, CrossingTheSecondGateFirstCountsForNothing) {
+  Map m = openMap();
+  // The second gate lies before the first along the leader's way.
+  m.gates = {{"first", {3.0, 1.0}, {3.0, 3.0}, 10.0}, {"second", {2.05, 1.0}, {2.05, 3.0}, 20.0}};
+  FormationEnv env;
+  env.reset(m, {2.0, 2.0, 0}, {1.1, 2.0, 0});
+  StepResult r = env.step({0.5, 0.0});  // crosses "second" while "first" is due
+  EXPECT_DOUBLE_EQ(r.terms.gate_bonus, 0.0);
+  EXPECT_EQ(env.nextGate(), 0);
+  EXPECT_EQ(r.observation[9], 0.0f);
+  for (int i = 0; i < 10 && env.nextGate() == 0; ++i) r = env.step({0.5, 0.0});
+  EXPECT_EQ(env.nextGate(), 1);  // "first", at x = 3
+  EXPECT_DOUBLE_EQ(r.terms.gate_bonus, 10.0);
+}
+
+TEST(Env, TheGoalCountsOnlyAfterEveryGate) {
+  Map m = openMap();
+  m.goal = {{2.3, 2.0}, 0.3};  // reached at once, but the gate lies elsewhere
+  m.gates = {{"elsewhere", {5.0, 5.0}, {5.0, 6.0}, 10.0}};
+  FormationEnv env;
+  env.reset(m, {2.0, 2.0, 0}, {1.1, 2.0, 0});
+  const StepResult r = env.step({0.5, 0.0});
+  EXPECT_EQ(r.outcome, Outcome::kRunning);
+  EXPECT_DOUBLE_EQ(r.terms.terminal, 0.0);
+  m.gates.clear();
+  env.reset(m, {2.0, 2.0, 0}, {1.1, 2.0, 0});
+  EXPECT_EQ(env.step({0.5, 0.0}).outcome, Outcome::kSuccess);
+}
+
+TEST(Env, NoGateBonusInADecisionThatEndsInACollision) {
+  Map m = openMap();
+  m.obstacles.push_back({{2.29, 2.0}, {0.1, 2.0}, 0.0});  // face at x = 2.24, just beyond the gate
+  m.gates = {{"gate", {2.05, 1.0}, {2.05, 3.0}, 10.0}};
+  FormationEnv env;
+  env.reset(m, {2.0, 2.0, 0}, {1.1, 2.0, 0});
+  // One decision, x 2.0 -> 2.1: the gate is crossed in its second physics step, the disc
+  // touches the wall in its fourth.
+  const StepResult r = env.step({0.5, 0.0});
+  ASSERT_EQ(r.outcome, Outcome::kLeaderCollision);
+  EXPECT_EQ(env.nextGate(), 1);
+  EXPECT_DOUBLE_EQ(r.terms.gate_bonus, 0.0);
+  EXPECT_DOUBLE_EQ(r.terms.terminal, -10.0);
+}
+
+TEST(Env, FollowerSafetySeesTheEdgeOfTheBounds) {
+  // No obstacle near the follower, but the edge of the bounds (which ends an episode as a wall
+  // does) is 0.3 m away: inside the 0.40 m buffer.
+  Map m = openMap();
+  FormationEnv env;
+  env.reset(m, {2.0, 0.3, 0}, {1.1, 0.3, 0});
+  EXPECT_NEAR(env.followerObstacleDistance(), 0.3, 1e-9);
+  const StepResult r = env.step({0.0, 0.0});
+  EXPECT_DOUBLE_EQ(r.terms.follower_safety, -0.5);
+}
+
 TEST(Env, DelayedFollowerSeesThePoseOfTauDecisionsAgo) {
   EnvSettings s;
   s.follower.delay_decisions = 2;

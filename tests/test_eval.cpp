@@ -2,11 +2,13 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include "eval/evaluator.hpp"
 #include "eval/registry.hpp"
 #include "eval/report.hpp"
 #include "eval/statistics.hpp"
+#include "planners/reeds_shepp_planner.hpp"
 
 namespace fb {
 namespace {
@@ -111,7 +113,7 @@ TEST(Evaluator, ResultsDoNotDependOnTheThreadCount) {
   // OMPL too: planners and samplers are seeded per episode, the iteration budget binds.
   o.episodes = 3;
   o.threads = 1;
-  const ControllerSpec ompl = parseControllerSpec("ompl:time=60,iterations=400");
+  const ControllerSpec ompl = parseControllerSpec("ompl:time=60,checks=400");
   const auto p1 = runEpisodes(r, ompl, {}, maps, o);
   o.threads = 3;
   const auto p3 = runEpisodes(r, ompl, {}, maps, o);
@@ -122,30 +124,115 @@ TEST(Evaluator, ResultsDoNotDependOnTheThreadCount) {
   }
 }
 
-TEST(Evaluator, EpisodeMetricsAndSummary) {
-  const ControllerRegistry r = builtinControllers();
+/// A leader that drives a fixed arc: v 0.4 m/s, w 0.15 rad/s.
+struct Arc : Controller {
+  void reset(const Map&, const Pose2&, uint64_t) override {}
+  ControlOutput command(const LeaderView&) override { return {{0.4, 0.15}, ControlStatus::kOk}; }
+};
+
+ControllerRegistry withArc() {
+  ControllerRegistry r = builtinControllers();
+  r.add({"arc", "a fixed arc", {}, [](const Params&, const ControllerContext&) -> std::unique_ptr<Controller> {
+           return std::make_unique<Arc>();
+         }});
+  return r;
+}
+
+TEST(Evaluator, EpisodeMetricsMatchAnIndependentReplay) {
+  // The evaluator's per-episode metrics against the same episode replayed here, step by step,
+  // and the summary against statistics computed here from those episodes.
+  const ControllerRegistry r = withArc();
+  const MapSet maps = resolveMapSet("hard", "data");
   EvalOptions o;
   o.episodes = 6;
-  const auto res = runEpisodes(r, parseControllerSpec("apf:waypoints=1"), {}, resolveMapSet("easy", "data"), o);
+  o.threads = 2;
+  o.record_trajectories = 6;
+  const auto res = runEpisodes(r, parseControllerSpec("arc"), {}, maps, o);
+  std::vector<double> err_means;
+  for (const auto& e : res) {
+    FormationEnv env(o.env);
+    env.setFollowerDelay(o.delay);
+    const Map m = maps.map_for(e.index, episodeSeed(o.seed, e.index));
+    env.reset(m, episodeSeed(o.seed, e.index));
+    double path = 0, err_sum = 0, err_max = 0, fclear = env.followerClearance(), buffer_s = 0;
+    int n = 0;
+    StepResult st;
+    do {
+      const Vec2 before = env.leader().position();
+      st = env.step({0.4, 0.15});
+      ++n;
+      path += (env.leader().position() - before).norm();
+      const double err = std::abs(env.pairDistance() - 0.9);
+      err_sum += err, err_max = std::max(err_max, err);
+      fclear = std::min(fclear, env.followerClearance());
+      if (env.followerObstacleDistance() < 0.4) buffer_s += 0.2;
+    } while (!st.terminated && !st.truncated);
+    EXPECT_EQ(e.outcome, st.outcome);
+    EXPECT_EQ(e.decisions, n);
+    EXPECT_NEAR(e.time_s, 0.2 * n, 1e-12);
+    EXPECT_NEAR(e.leader_path_m, path, 1e-12);
+    EXPECT_NEAR(e.formation_err_mean_m, err_sum / n, 1e-12);
+    EXPECT_NEAR(e.formation_err_max_m, err_max, 1e-12);
+    EXPECT_NEAR(e.follower_min_clear_m, fclear, 1e-12);
+    EXPECT_NEAR(e.follower_buffer_s, buffer_s, 1e-9);
+    EXPECT_NEAR(e.final_dist_m, (env.leader().position() - m.goal.position).norm(), 1e-12);
+    ASSERT_EQ(e.leader_traj.size(), static_cast<size_t>(n) + 1);
+    EXPECT_EQ(e.leader_traj.back().x, env.leader().x);
+    err_means.push_back(e.formation_err_mean_m);
+  }
   const RunSummary s = summarize(res);
   EXPECT_EQ(s.episodes, 6);
-  int total = 0;
-  for (int c : s.counts) total += c;
-  EXPECT_EQ(total, 6);
-  for (const auto& e : res) {
-    EXPECT_GT(e.decisions, 0);
-    EXPECT_NEAR(e.time_s, 0.2 * e.decisions, 1e-9);
-    EXPECT_GE(e.formation_err_max_m, e.formation_err_mean_m);
-    EXPECT_GT(e.leader_path_m, 0.0);
-    if (e.outcome == Outcome::kSuccess) {
-      EXPECT_LE(e.final_dist_m, 0.3 + 1e-9);
-    }
-  }
-  EXPECT_FALSE(res[0].leader_traj.empty());  // the first episode is recorded
-  EXPECT_TRUE(res[1].leader_traj.empty());
+  double mean = 0;
+  for (double v : err_means) mean += v / 6;
+  EXPECT_NEAR(s.formation_err_m.mean, mean, 1e-12);
+  int collided = 0;
+  for (const auto& e : res) collided += e.outcome == Outcome::kLeaderCollision;
+  EXPECT_EQ(s.counts[1], collided);
+  EXPECT_EQ(s.counts[0], 0);
+  EXPECT_EQ(s.time_s.n, 0) << "time is averaged over successes only";
   const std::string json = summaryJson({s});
   EXPECT_NE(json.find("\"format\": \"formation-bench-summary/1\""), std::string::npos);
-  EXPECT_NE(json.find("\"success_rate\""), std::string::npos);
+}
+
+TEST(Evaluator, SummaryStatisticsAreHandComputed) {
+  std::vector<EpisodeResult> res(4);
+  const Outcome outcomes[4] = {Outcome::kSuccess, Outcome::kSuccess, Outcome::kTimeout, Outcome::kFollowerCollision};
+  const double times[4] = {10.0, 14.0, 80.0, 5.0};
+  for (int i = 0; i < 4; ++i) res[i].outcome = outcomes[i], res[i].time_s = times[i], res[i].final_dist_m = i;
+  const RunSummary s = summarize(res);
+  EXPECT_EQ(s.counts[0], 2);
+  EXPECT_EQ(s.counts[2], 1);
+  EXPECT_EQ(s.counts[4], 1);
+  EXPECT_DOUBLE_EQ(s.time_s.mean, 12.0);  // successes only
+  EXPECT_NEAR(s.time_s.std, std::sqrt(8.0), 1e-12);  // sample standard deviation of {10, 14}
+  EXPECT_DOUBLE_EQ(s.final_dist_m.mean, 1.5);
+  // Wilson 95% interval of 2 / 4: centre (p + z^2/2n) / (1 + z^2/n).
+  const double z = 1.959963984540054, n = 4, p = 0.5;
+  const double c = (p + z * z / (2 * n)) / (1 + z * z / n);
+  const double h = z * std::sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n);
+  EXPECT_NEAR(s.intervals[0].lo, c - h, 1e-9);
+  EXPECT_NEAR(s.intervals[0].hi, c + h, 1e-9);
+}
+
+TEST(Evaluator, TwoControllersMeetIdenticalStartsAndMaps) {
+  const ControllerRegistry r = withArc();
+  const MapSet maps = resolveMapSet("generalization", "data");
+  EvalOptions o;
+  o.episodes = 8;
+  o.record_trajectories = 8;
+  const auto a = runEpisodes(r, parseControllerSpec("arc"), {}, maps, o);
+  o.threads = 1;
+  const auto b = runEpisodes(r, parseControllerSpec("apf:waypoints=1"), {}, maps, o);
+  std::set<double> xs;
+  for (int i = 0; i < 8; ++i) {
+    EXPECT_EQ(a[i].seed, b[i].seed);
+    EXPECT_EQ(mapToYaml(maps.map_for(i, a[i].seed)), mapToYaml(maps.map_for(i, b[i].seed)));
+    EXPECT_EQ(a[i].leader_traj[0].x, b[i].leader_traj[0].x);
+    EXPECT_EQ(a[i].leader_traj[0].theta, b[i].leader_traj[0].theta);
+    EXPECT_EQ(a[i].follower_traj[0].y, b[i].follower_traj[0].y);
+    xs.insert(a[i].leader_traj[0].x);
+  }
+  EXPECT_EQ(xs.size(), 8u) << "episodes differ from each other";
 }
 
 TEST(Evaluator, MapSetsResolveAndRefuseBadInput) {
@@ -196,6 +283,39 @@ TEST(Report, PairedComparisonCountsDiscordantEpisodes) {
   EXPECT_NE(summaryJson({ra}).find("\"paired\": []}"), std::string::npos);
   EXPECT_EQ(jsonString("a\"b\\c\n"), "\"a\\\"b\\\\c\\n\"");
 }
+
+}  // namespace
+}  // namespace fb
+
+namespace fb {
+namespace {
+
+// Every planner `ompl:planner=` accepts is seeded per episode: the same episodes give the same
+// results whatever the thread count (a planner drawing from OMPL's unseeded global generator
+// would differ between the two runs, which draw those seeds in another order).
+class EveryListedPlannerIsRepeatable : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EveryListedPlannerIsRepeatable, SameResultsWithOneAndTwoThreads) {
+  const ControllerRegistry r = builtinControllers();
+  const MapSet maps = resolveMapSet("easy", "data");
+  EvalOptions o;
+  o.episodes = 2;
+  o.record_trajectories = 0;
+  const ControllerSpec spec = parseControllerSpec("ompl:planner=" + GetParam() + ",checks=1000");
+  o.threads = 1;
+  const auto one = runEpisodes(r, spec, {}, maps, o);
+  o.threads = 2;
+  const auto two = runEpisodes(r, spec, {}, maps, o);
+  for (int i = 0; i < o.episodes; ++i) {
+    EXPECT_EQ(one[i].outcome, two[i].outcome) << "episode " << i;
+    EXPECT_EQ(one[i].decisions, two[i].decisions) << "episode " << i;
+    EXPECT_EQ(one[i].plans, two[i].plans) << "episode " << i;
+    EXPECT_DOUBLE_EQ(one[i].leader_path_m, two[i].leader_path_m) << "episode " << i;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Ompl, EveryListedPlannerIsRepeatable, ::testing::ValuesIn(omplPlannerNames()),
+                         [](const auto& info) { return info.param; });
 
 }  // namespace
 }  // namespace fb

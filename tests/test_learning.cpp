@@ -1,8 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "learning/action_table.hpp"
@@ -14,6 +17,7 @@
 #include "learning/q_network.hpp"
 #include "learning/replay.hpp"
 #include "learning/trainer.hpp"
+#include "world/map_generator.hpp"
 
 namespace fb {
 namespace {
@@ -100,6 +104,29 @@ TEST(PrioritizedReplay, NewTransitionsEnterAtTheMaxPriority) {
   EXPECT_NEAR(r.tree().get(2), std::pow(0.5 + 1e-6, 0.6), 1e-9);
 }
 
+TEST(PrioritizedReplay, DefaultTdCapOfOneFlattensLargeErrors) {
+  // The trainer's default: |TD| capped at 1 before prioritising, so errors of 2 and 50 weigh
+  // the same and only errors below 1 are told apart.
+  PrioritizedReplay r(4, 1, 0.6);
+  const float o[1] = {0};
+  for (int i = 0; i < 4; ++i) r.add(o, 0, 0.0f, o, false);
+  r.updatePriorities({0, 1, 2, 3}, {0.25f, 0.5f, 2.0f, 50.0f});
+  const double p[4] = {std::pow(0.25 + 1e-6, 0.6), std::pow(0.5 + 1e-6, 0.6), std::pow(1.0 + 1e-6, 0.6),
+                       std::pow(1.0 + 1e-6, 0.6)};
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(r.tree().get(i), p[i], 1e-9) << i;
+  const double z = p[0] + p[1] + p[2] + p[3];
+  std::mt19937_64 rng(3);
+  std::vector<int> count(4, 0);
+  for (int k = 0; k < 4000; ++k)
+    for (int64_t i : r.sample(8, rng, 1.0).indices) ++count[i];
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(count[i] / 32000.0, p[i] / z, 0.01) << i;
+  // beta 1: w_i = (N P_i)^-1 / max_j (N P_j)^-1 = P_min / P_i over the batch.
+  const ReplayBatch b = r.sample(64, rng, 1.0);
+  double pmin = 1e9;
+  for (int64_t i : b.indices) pmin = std::min(pmin, p[i]);
+  for (int k = 0; k < 64; ++k) EXPECT_NEAR(b.weights[k].item<float>(), pmin / p[b.indices[k]], 1e-5);
+}
+
 TEST(UniformReplay, OverwritesOldestAndGathersRows) {
   UniformReplay r(3, 2);
   for (int i = 0; i < 5; ++i) {
@@ -149,6 +176,7 @@ TEST(Agent, TerminationsCutTheBootstrapTruncationsKeepIt) {
   o.inputs = 4, o.hidden = 8, o.head = 8, o.actions = 3;
   AgentSettings s;
   s.gamma = 0.9;
+  s.double_dqn = false;  // eq. 6's plain max
   DqnAgent agent(o, s);
   ReplayBatch b;
   b.obs = torch::randn({2, 4});
@@ -166,6 +194,70 @@ TEST(Agent, TerminationsCutTheBootstrapTruncationsKeepIt) {
   const UpdateStats st = agent.update(b);
   EXPECT_NEAR(st.td_abs[0], std::abs(1.0f - q[0].item<float>()), 1e-5);  // no bootstrap
   EXPECT_NEAR(st.td_abs[1], std::abs(1.0f + 0.9f * next_max[1].item<float>() - q[1].item<float>()), 1e-5);
+}
+
+TEST(Agent, DoubleDqnTargetTakesTheOnlineArgmaxAndTheTargetValue) {
+  torch::manual_seed(2);
+  QNetworkOptions o;
+  o.inputs = 4, o.hidden = 8, o.head = 8, o.actions = 5;
+  AgentSettings s;
+  ASSERT_TRUE(s.double_dqn) << "the agent's default is the trainer's (every shipped model used it)";
+  EXPECT_EQ(TrainSettings{}.double_dqn, s.double_dqn);
+  s.gamma = 0.8;
+  DqnAgent agent(o, s);
+  // Make the two networks disagree so the online argmax is not the target's argmax.
+  polyakUpdate(agent.online(), agent.target(), 1.0);
+  {
+    torch::NoGradGuard g;
+    for (auto& p : agent.target()->parameters()) p.add_(torch::randn_like(p));
+  }
+  ReplayBatch b;
+  b.obs = torch::randn({6, 4});
+  b.next_obs = torch::randn({6, 4});
+  b.actions = torch::randint(0, 5, {6, 1}, torch::kInt64);
+  b.rewards = torch::randn({6});
+  b.terminated = torch::zeros({6});
+  b.weights = torch::ones({6});
+  torch::Tensor q, online_next, target_next;
+  {
+    torch::NoGradGuard g;
+    q = agent.online()->forward(b.obs).gather(1, b.actions).squeeze(1);
+    online_next = agent.online()->forward(b.next_obs);
+    target_next = agent.target()->forward(b.next_obs);
+  }
+  const UpdateStats st = agent.update(b);
+  int disagree = 0;
+  for (int i = 0; i < 6; ++i) {
+    const int64_t a = online_next[i].argmax().item<int64_t>();
+    disagree += a != target_next[i].argmax().item<int64_t>();
+    const float y = b.rewards[i].item<float>() + 0.8f * target_next[i][a].item<float>();
+    EXPECT_NEAR(st.td_abs[i], std::abs(y - q[i].item<float>()), 1e-4) << i;
+  }
+  EXPECT_GT(disagree, 0) << "the test needs rows where double DQN and the plain max differ";
+}
+
+TEST(Trainer, TimeoutsAreStoredAsNonTerminal) {
+  StepResult timeout;
+  timeout.outcome = Outcome::kTimeout;
+  timeout.truncated = true;
+  EXPECT_FALSE(storedAsTerminal(timeout));
+  StepResult crash;
+  crash.outcome = Outcome::kLeaderCollision;
+  crash.terminated = true;
+  EXPECT_TRUE(storedAsTerminal(crash));
+  // And the world reports a time limit as a truncation, not a termination.
+  Map m;
+  m.bounds_max = {10, 10};
+  m.obstacles = {{{9.5, 9.5}, {0.2, 0.2}, 0.0}};
+  m.goal = {{8.0, 8.0}, 0.3};
+  EnvSettings es;
+  es.max_decisions = 3;
+  FormationEnv env(es);
+  env.reset(m, {2, 2, 0}, {1.1, 2, 0});
+  StepResult r;
+  for (int k = 0; k < 3; ++k) r = env.step({0.0, 0.0});
+  EXPECT_EQ(r.outcome, Outcome::kTimeout);
+  EXPECT_FALSE(storedAsTerminal(r));
 }
 
 TEST(Agent, PolyakMovesTheTargetByTau) {
@@ -323,24 +415,97 @@ TEST(ModelFile, RefusesTruncatedRandomAndMismatchedFiles) {
   const auto good = savedModel(dir);
   const std::string bytes = slurp(good);
   const auto p = dir / "bad.pt";
-  spit(p, bytes.substr(0, bytes.size() - 100));
-  expectModelRefused(p, "truncated");
-  spit(p, bytes.substr(0, 40));
-  expectModelRefused(p, "truncated");
+  // Truncated anywhere: in the magic line, the length, the checksum line, the header, the weights.
+  for (size_t cut : {size_t{10}, size_t{26}, size_t{40}, size_t{300}, size_t{3000}, bytes.size() / 2, bytes.size() - 1}) {
+    spit(p, bytes.substr(0, cut));
+    expectModelRefused(p, cut < 24 ? "not a formation-bench model" : "");
+  }
   std::mt19937 rng(5);
   std::string noise(5000, '\0');
   for (auto& c : noise) c = static_cast<char>(rng());
   spit(p, noise);
   expectModelRefused(p, "not a formation-bench model");
-  std::string mismatched = bytes;
-  mismatched.replace(mismatched.find("observation_size: 36"), 20, "observation_size: 40");
-  spit(p, mismatched);
-  expectModelRefused(p, "observation features");
   std::string corrupt = bytes;
   corrupt[corrupt.size() - 5000] ^= 0x5a;
   spit(p, corrupt);
   expectModelRefused(p, "checksum");
   expectModelRefused(dir / "missing.pt", "cannot open");
+  std::filesystem::remove_all(dir);
+}
+
+/// The model file with one header edit applied and its checksum line recomputed, so that only
+/// the field validation can catch it.
+std::string resealed(const std::string& bytes, const std::string& from, const std::string& to) {
+  const size_t l1 = bytes.find('\n'), l2 = bytes.find('\n', l1 + 1), l3 = bytes.find('\n', l2 + 1);
+  std::string header_len = bytes.substr(l1 + 1, l2 - l1 - 1);
+  std::string body = bytes.substr(l3 + 1);
+  const size_t at = body.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at == std::string::npos) return bytes;
+  body.replace(at, from.size(), to);
+  const size_t n = std::stoul(header_len) + to.size() - from.size();
+  return bytes.substr(0, l1 + 1) + std::to_string(n) + "\nfnv1a64:" + fnv1a64(body) + "\n" + body;
+}
+
+TEST(ModelFile, ChecksumCoversTheHeader) {
+  const auto dir = tempDir("model_hdr");
+  const std::string bytes = slurp(savedModel(dir));
+  const auto p = dir / "bad.pt";
+  std::string edited = bytes;
+  edited.replace(edited.find("episodes: 1"), 11, "episodes: 2");  // a setting, not validated otherwise
+  spit(p, edited);
+  expectModelRefused(p, "checksum");
+  std::string length = bytes;
+  length.replace(length.find('\n') + 1, 1, "-");
+  spit(p, length);
+  expectModelRefused(p, "header length");
+  std::filesystem::remove_all(dir);
+}
+
+TEST(ModelFile, EveryHeaderFieldIsValidatedBeforeAnythingIsBuilt) {
+  const auto dir = tempDir("model_fields");
+  const std::string bytes = slurp(savedModel(dir));
+  const auto p = dir / "bad.pt";
+  const std::vector<std::array<std::string, 3>> edits{
+      {"observation_size: 36", "observation_size: 40", "observation features"},
+      {"observation_size: 36", "observation_size: x", "not an integer"},
+      {"stack: 3", "stack: -3", "'stack' is -3"},
+      {"stack: 3", "stack: 2", "input size"},
+      {"inputs: 108", "inputs: 99999999999", "'inputs'"},
+      {"hidden: 256", "hidden: -256", "architecture.hidden"},
+      {"hidden: 256", "hidden: 255", "parameter count"},
+      {"head: 128", "head: 0", "architecture.head"},
+      {"layers: 3", "layers: -1", "architecture.layers"},
+      {"layers: 3", "layers: 4", "parameter count"},
+      {"dueling: true", "dueling: maybe", "header"},
+      {"actions: 40}", "actions: 41}", "action table does not match"},
+      {"action_table: golden", "action_table: random", "unknown action table"},
+      {"action_table: golden", "action_table: even", "differs from the 'even' table"},
+      {"[0.5, 1]", "[0.5, 0.9]", "action 39 differs"},
+      {"[0.5, 1]", "[0.5]", "[v, w] pairs"},
+      {"format: formation-bench-model/2", "format: formation-bench-model/9", "format tag"},
+      {"weights_bytes: ", "weights_bytes: 1", "padded"},
+      {"weights_fnv1a64: ", "weights_fnv1a64: 0", "weights fail"},
+      {"example_input: [", "example_input: [0.5, ", "example has the wrong size"},
+      {"expected_output: [", "expected_output: [", ""},
+      {"parameters: ", "parameters: 1", "parameter count"},
+  };
+  for (const auto& [from, to, fragment] : edits) {
+    if (from == to) continue;
+    SCOPED_TRACE(from + " -> " + to);
+    spit(p, resealed(bytes, from, to));
+    expectModelRefused(p, fragment);
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(ModelFile, OlderFormatIsRefusedWithTheWayToConvertIt) {
+  const auto dir = tempDir("model_v1");
+  std::string bytes = slurp(savedModel(dir));
+  bytes.replace(0, std::strlen(kModelFormat), "formation-bench-model/1");
+  const auto p = dir / "old.pt";
+  spit(p, bytes);
+  expectModelRefused(p, "upgrade_model.py");
   std::filesystem::remove_all(dir);
 }
 
@@ -359,6 +524,34 @@ TEST(DqnController, ActsGreedilyWithItsOwnFrameStack) {
   const int a = greedyActions(m.net, x)[0];
   EXPECT_DOUBLE_EQ(out.command.v, m.info.actions.actions[a].v);
   EXPECT_DOUBLE_EQ(out.command.w, m.info.actions.actions[a].w);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(DqnController, FrameStackBeyondTheFirstDecision) {
+  // Over a real episode the controller's input at decision k must be observations k-2, k-1, k
+  // (oldest first): its actions are compared with a stack kept here.
+  const auto dir = tempDir("model_stack");
+  const auto path = savedModel(dir);
+  DqnController c(path);
+  LoadedModel m = loadModel(path);
+  FormationEnv env;
+  const Map hard = buildRoom(fixedRoom("hard"));
+  FrameStack fs(3);
+  fs.reset(env.reset(hard, 5));
+  c.reset(hard, env.leader(), 5);
+  torch::Tensor x = torch::empty({1, 108});
+  std::set<int> seen;
+  for (int k = 0; k < 40; ++k) {
+    const ControlOutput out = c.command(env.view());
+    std::copy(fs.values().begin(), fs.values().end(), x.data_ptr<float>());
+    const int a = greedyActions(m.net, x)[0];
+    seen.insert(a);
+    ASSERT_DOUBLE_EQ(out.command.v, m.info.actions.actions[a].v) << "decision " << k;
+    ASSERT_DOUBLE_EQ(out.command.w, m.info.actions.actions[a].w) << "decision " << k;
+    const StepResult r = env.step(out.command);
+    if (r.terminated || r.truncated) break;
+    fs.push(r.observation);
+  }
   std::filesystem::remove_all(dir);
 }
 
@@ -429,6 +622,40 @@ TEST(Trainer, CheckpointRoundTripAndResume) {
   EXPECT_EQ(rows, 40);
   EXPECT_EQ(last, 40);
   EXPECT_NO_THROW(loadModel(out / "model_last.pt"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Trainer, CurriculumThroughRunFollowsItsPhases) {
+  const auto dir = tempDir("curriculum_run");
+  TrainSettings s = tinySettings(openMapFile(dir));
+  s.curriculum = true;
+  s.episodes = 40;
+  s.max_decisions = 30;
+  Trainer(s, dir / "run", false).run();
+  std::ifstream csv(dir / "run" / "training.csv");
+  std::string line;
+  std::getline(csv, line);
+  int rows = 0;
+  std::set<int64_t> starts;
+  while (std::getline(csv, line)) {
+    std::stringstream ss(line);
+    std::string episode, start, phase, eps, outcome, ret, length, map;
+    std::getline(ss, episode, ','), std::getline(ss, start, ','), std::getline(ss, phase, ',');
+    std::getline(ss, eps, ','), std::getline(ss, outcome, ','), std::getline(ss, ret, ',');
+    std::getline(ss, length, ','), std::getline(ss, map, ',');
+    const int64_t i = std::stoll(start);
+    starts.insert(i);
+    const int expected = i < 10 ? 1 : i < 30 ? 2 : 3;  // phase ends at 25% and 75% of 40
+    EXPECT_EQ(std::stoi(phase), expected) << line;
+    if (expected == 1) {
+      EXPECT_EQ(map, "easy") << line;  // the widened easy room
+    }
+    EXPECT_NE(map, "open") << "the curriculum, not --maps, chooses the rooms";
+    EXPECT_LE(std::stoi(length), 30);
+    ++rows;
+  }
+  EXPECT_EQ(rows, 40);
+  EXPECT_EQ(starts.size(), 40u) << "every start index used once";
   std::filesystem::remove_all(dir);
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <stdexcept>
 
 namespace fb {
@@ -101,6 +102,11 @@ void FormationEnv::setMap(const Map& map) {
   map_ = map;
 }
 
+double FormationEnv::boundsDistance(const Vec2& p) const {
+  return std::min({p.x() - map_.bounds_min.x(), map_.bounds_max.x() - p.x(), p.y() - map_.bounds_min.y(),
+                   map_.bounds_max.y() - p.y()});
+}
+
 bool FormationEnv::inBounds(const Vec2& p) const {
   const double r = s_.robot_radius_m;
   return p.x() - r >= map_.bounds_min.x() && p.x() + r <= map_.bounds_max.x() &&
@@ -173,6 +179,41 @@ Observation FormationEnv::reset(const Map& map, const Pose2& leader, const Pose2
   return observe();
 }
 
+std::vector<double> FormationEnv::saveState() const {
+  std::vector<double> v{leader_.x, leader_.y, leader_.theta, follower_.x, follower_.y, follower_.theta,
+                        last_cmd_.v, last_cmd_.w, double(decision_), double(next_gate_), double(static_cast<int>(outcome_)),
+                        follower_obs_m_, leader_clear_m_, follower_clear_m_, s_.d_collision_m,
+                        double(s_.follower.delay_decisions)};
+  for (double x : pd_.state()) v.push_back(x);
+  v.insert(v.end(), lidar_m_.begin(), lidar_m_.end());
+  v.insert(v.end(), obs_.begin(), obs_.end());
+  for (const Pose2& p : delay_line_.poses()) v.insert(v.end(), {p.x, p.y, p.theta});
+  return v;
+}
+
+void FormationEnv::restoreState(const Map& map, const std::vector<double>& v) {
+  constexpr size_t kFixed = 19;
+  const size_t head = kFixed + lidar_m_.size() + obs_.size();
+  if (v.size() < head + 3 || (v.size() - head) % 3 != 0) throw std::invalid_argument("not a saved environment state");
+  setFollowerDelay(static_cast<int>(v[15]));
+  setMap(map);
+  leader_ = {v[0], v[1], v[2]};
+  follower_ = {v[3], v[4], v[5]};
+  last_cmd_ = {v[6], v[7]};
+  decision_ = static_cast<int>(v[8]);
+  next_gate_ = static_cast<int>(v[9]);
+  outcome_ = static_cast<Outcome>(static_cast<int>(v[10]));
+  follower_obs_m_ = v[11], leader_clear_m_ = v[12], follower_clear_m_ = v[13];
+  setPairCollisionDistance(v[14]);
+  pd_.setState({v[16], v[17], v[18]});
+  size_t k = kFixed;
+  for (double& x : lidar_m_) x = v[k++];
+  for (float& x : obs_) x = static_cast<float>(v[k++]);
+  std::deque<Pose2> poses;
+  for (; k < v.size(); k += 3) poses.push_back({v[k], v[k + 1], v[k + 2]});
+  delay_line_.restore(std::move(poses));
+}
+
 Vec2 FormationEnv::waypoint() const {
   if (next_gate_ < static_cast<int>(map_.gates.size())) return map_.gates[next_gate_].midpoint();
   return map_.goal.position;
@@ -180,7 +221,8 @@ Vec2 FormationEnv::waypoint() const {
 
 Observation FormationEnv::observe() {
   world_->scan(leader_.position(), leader_.theta, lidar_angles_, s_.lidar_range_m, lidar_m_);
-  follower_obs_m_ = world_->clearance({follower_.position(), 0.0}, s_.clearance_cap_m);
+  follower_obs_m_ = std::min(world_->clearance({follower_.position(), 0.0}, s_.clearance_cap_m),
+                             boundsDistance(follower_.position()));
 
   Observation o{};
   const double c = std::cos(leader_.theta), sn = std::sin(leader_.theta);
@@ -253,8 +295,9 @@ StepResult FormationEnv::step(Command cmd) {
       outcome_ = Outcome::kFollowerCollision;
     } else if (s_.follower_collisions && pairDistance() < s_.d_collision_m) {
       outcome_ = Outcome::kPairCollision;
-    } else if ((leader_.position() - map_.goal.position).norm() <= map_.goal.tolerance_m) {
-      outcome_ = Outcome::kSuccess;
+    } else if (next_gate_ == static_cast<int>(map_.gates.size()) &&
+               (leader_.position() - map_.goal.position).norm() <= map_.goal.tolerance_m) {
+      outcome_ = Outcome::kSuccess;  // the goal counts only after every gate, in order
     }
   }
   ++decision_;
@@ -279,6 +322,7 @@ StepResult FormationEnv::step(Command cmd) {
     t.terminal = rw.goal_reward;
   } else if (outcome_ != Outcome::kRunning) {
     t.terminal = -rw.collision_penalty;
+    t.gate_bonus = 0.0;  // a gate crossed in a decision that ends in a collision earns nothing
   } else if (decision_ >= s_.max_decisions) {
     outcome_ = Outcome::kTimeout;
     t.terminal = -rw.timeout_penalty;

@@ -141,7 +141,8 @@ class FormationEnv {
   int nextGate() const { return next_gate_; }
   Vec2 waypoint() const;
   double pairDistance() const { return (leader_.position() - follower_.position()).norm(); }
-  /// Centre distance of the follower to the map, capped at clearance_cap_m.
+  /// Centre distance of the follower to the map (obstacles and the edge of the bounds, which
+  /// end an episode as walls do), capped at clearance_cap_m.
   double followerObstacleDistance() const { return follower_obs_m_; }
   /// Smallest rim clearance of each robot over the decision just taken (capped).
   double leaderClearance() const { return leader_clear_m_; }
@@ -151,6 +152,14 @@ class FormationEnv {
   LeaderView view() const;
   const CollisionWorld& collisionWorld() const { return *world_; }
   Outcome outcome() const { return outcome_; }
+
+  /// The episode's whole dynamic state as numbers (poses, last command, counters, follower and
+  /// delay-line memory, sensors, pair-collision distance and delay), for training checkpoints:
+  /// restoreState(map, saveState()) on any env of the same settings continues the episode
+  /// exactly as this one would.
+  std::vector<double> saveState() const;
+  /// Throws std::invalid_argument when `state` is not a saved state of these settings.
+  void restoreState(const Map& map, const std::vector<double>& state);
 
   /// Draws a fair start (leader in the map's start region, follower behind it, both clear of the
   /// map, and fairStart() holds). Throws StartError when the start region admits none.
@@ -163,6 +172,8 @@ class FormationEnv {
   void setMap(const Map& map);
   Observation observe();
   bool inBounds(const Vec2& p) const;
+  /// Distance of a point to the edge of the map's bounds (negative outside).
+  double boundsDistance(const Vec2& p) const;
 
   EnvSettings s_;
   Map map_;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace fb {
 
@@ -51,6 +52,12 @@ Command PdFollower::command(const Pose2& self, const Pose2& leader_seen, double 
 void PoseDelayLine::reset(const Pose2& initial, int delay_steps) {
   delay_ = std::max(0, delay_steps);
   buffer_.assign(static_cast<size_t>(delay_) + 1, initial);
+}
+
+void PoseDelayLine::restore(std::deque<Pose2> poses) {
+  if (poses.empty()) throw std::invalid_argument("a delay line holds at least one pose");
+  buffer_ = std::move(poses);
+  delay_ = static_cast<int>(buffer_.size()) - 1;
 }
 
 void PoseDelayLine::push(const Pose2& p) {

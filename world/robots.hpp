@@ -1,6 +1,7 @@
 #pragma once
 // Unicycle kinematics and the follower of SPEC section 3: a PD law on the virtual target behind
 // the leader, fed the leader's pose through a communication delay.
+#include <array>
 #include <deque>
 
 #include "collision/geometry.hpp"
@@ -48,6 +49,9 @@ class PdFollower {
   /// The saturated command for the follower at `self`, tracking the target of `leader_seen`.
   Command command(const Pose2& self, const Pose2& leader_seen, double dt_s);
   const FollowerSettings& settings() const { return s_; }
+  /// The memory of the derivative terms (has_prev, e_x, e_t), for checkpoints.
+  std::array<double, 3> state() const { return {has_prev_ ? 1.0 : 0.0, prev_ex_, prev_et_}; }
+  void setState(const std::array<double, 3>& st) { has_prev_ = st[0] != 0.0, prev_ex_ = st[1], prev_et_ = st[2]; }
 
  private:
   FollowerSettings s_;
@@ -63,6 +67,9 @@ class PoseDelayLine {
   void push(const Pose2& p);
   const Pose2& delayed() const { return buffer_.front(); }
   int delaySteps() const { return delay_; }
+  /// The remembered poses, oldest first (delaySteps() + 1 of them), for checkpoints.
+  const std::deque<Pose2>& poses() const { return buffer_; }
+  void restore(std::deque<Pose2> poses);
 
  private:
   std::deque<Pose2> buffer_;
