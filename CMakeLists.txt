@@ -2,6 +2,11 @@ cmake_minimum_required(VERSION 3.22)
 project(formation_bench VERSION 0.1.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
+if(FB_FUZZ)
+  # clang 14 cannot compile LibTorch 1.13's headers as C++20 (std::vector<c10::IValue> of an
+  # incomplete type); the code is C++17-clean, so the fuzz build uses C++17.
+  set(CMAKE_CXX_STANDARD 17)
+endif()
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
@@ -13,6 +18,20 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(FB_WERROR "Treat warnings as errors" ON)
 option(FB_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FB_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(FB_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FB_FUZZ "Build the libFuzzer targets (clang; implies the sanitizers and coverage)" OFF)
+
+if(FB_SANITIZE OR FB_FUZZ)
+  # Applied to every target of the project; third-party libraries stay as Debian built them.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(FB_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "FB_FUZZ needs clang++ (libFuzzer): configure with CXX=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 # --- third-party packages, all from Debian 12 -------------------------------------------------
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -43,6 +62,9 @@ add_subdirectory(planners)
 add_subdirectory(eval)
 add_subdirectory(apps)
 
+if(FB_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 if(FB_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

@@ -13,6 +13,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev libcairo2-dev
   python3
+  clang libclang-rt-14-dev
 )
 
 missing=()

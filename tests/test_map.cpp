@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "world/map.hpp"
 #include "world/map_generator.hpp"
@@ -259,6 +260,26 @@ TEST(MapGenerator, VariedMapsCoverEveryDoorWallAndStayValid) {
   // Strength 0 is the plain randomised room, whatever the draw.
   std::mt19937_64 a(3), b(3);
   EXPECT_EQ(mapToYaml(sampleVariedRoom(a, 0.0, 2.5, 1.5)), mapToYaml(buildRoom(sampleRandomisedRoom(b, 0.0, 2.5, 1.5))));
+}
+
+}  // namespace
+}  // namespace fb
+
+namespace fb {
+namespace {
+
+// Inputs the fuzzer found (fuzz/regressions/map): each must be refused with a MapError, never
+// another exception.
+TEST(MapFile, FuzzRegressionsAreRefusedWithAMapError) {
+  int n = 0;
+  for (const auto& e : std::filesystem::directory_iterator("fuzz/regressions/map")) {
+    std::ifstream in(e.path(), std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    EXPECT_THROW(parseMap(ss.str(), e.path().string()), MapError) << e.path();
+    ++n;
+  }
+  EXPECT_GE(n, 1);
 }
 
 }  // namespace

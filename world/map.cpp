@@ -64,15 +64,25 @@ std::string fmt(const Vec2& p) {
 
 }  // namespace
 
+namespace {
+Map mapFromYaml(const YAML::Node& root, const std::string& src);
+}  // namespace
+
 Map parseMap(const std::string& text, const std::string& src) {
-  YAML::Node root;
+  // Any yaml-cpp error, while loading or while reading a node of an unexpected kind (a scalar
+  // where a mapping belongs, say), becomes a MapError naming the file and the line.
   try {
-    root = YAML::Load(text);
+    return mapFromYaml(YAML::Load(text), src);
   } catch (const YAML::Exception& e) {
     std::ostringstream os;
-    os << src << ":" << e.mark.line + 1 << ": malformed YAML: " << e.msg;
+    os << src << ":" << e.mark.line + 1 << ": malformed map: " << e.msg;
     throw MapError(os.str());
   }
+}
+
+namespace {
+
+Map mapFromYaml(const YAML::Node& root, const std::string& src) {
   if (!root.IsMap()) throw MapError(src + ": not a map file (expected a YAML mapping)");
   const YAML::Node tag = require(src, root, "format", "the file");
   if (!tag.IsScalar() || tag.as<std::string>() != kMapFormat)
@@ -138,6 +148,8 @@ Map parseMap(const std::string& text, const std::string& src) {
   if (!problem.empty()) fail(src, root[section], problem);
   return m;
 }
+
+}  // namespace
 
 std::string findMapProblem(const Map& m, std::string* section) {
   auto at = [&](const char* where, std::string what) {
