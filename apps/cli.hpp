@@ -41,17 +41,25 @@ inline po::variables_map parse(int argc, char** argv, const po::options_descript
 }
 
 /// Runs a command's body and maps exceptions to one line on stderr and an exit code.
+/// An error message folded onto one line (a file's bytes may put line breaks into it).
+inline std::string oneLine(std::string s) {
+  for (char& c : s)
+    if (c == '\n' || c == '\r') c = ' ';
+  while (!s.empty() && s.back() == ' ') s.pop_back();
+  return s;
+}
+
 inline int run(const std::string& name, const std::function<int()>& body) {
   try {
     return body();
   } catch (const UsageError& e) {
-    std::cerr << name << ": error: " << e.what() << "\n";
+    std::cerr << name << ": error: " << oneLine(e.what()) << "\n";
     return 2;
   } catch (const std::invalid_argument& e) {
-    std::cerr << name << ": error: " << e.what() << "\n";
+    std::cerr << name << ": error: " << oneLine(e.what()) << "\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << name << ": error: " << e.what() << "\n";
+    std::cerr << name << ": error: " << oneLine(e.what()) << "\n";
     return 1;
   }
 }

@@ -13,6 +13,7 @@
 #include "apps/cli.hpp"
 #include "eval/evaluator.hpp"
 #include "eval/figures.hpp"
+#include "eval/ompl_log.hpp"
 #include "eval/report.hpp"
 #include "learning/dqn_controller.hpp"
 #include "learning/runtime.hpp"
@@ -75,6 +76,7 @@ int main(int argc, char** argv) {
   namespace po = fb::cli::po;
   return fb::cli::run("compare", [&] {
     std::string controllers = "dqn,apf,ompl", maps = "hard", delays_text, model, out = "results", backend = "bullet";
+    std::string ompl_log;
     int episodes = 500, delay = 4, threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     int trajectories = 3;
     int64_t seed_arg = 1;
@@ -93,6 +95,7 @@ int main(int argc, char** argv) {
         ("threads", po::value<int>(&threads)->default_value(threads), "worker threads (results do not depend on it)")
         ("backend", po::value<std::string>(&backend)->default_value(backend), "collision backend of the world: bullet|fcl")
         ("trajectories", po::value<int>(&trajectories)->default_value(trajectories), "episodes drawn per run in trajectories.png")
+        ("ompl-log", po::value<std::string>(&ompl_log), "also write OMPL benchmark logs (one .log per map set and delay) into this folder, for ompl_benchmark_statistics and Planner Arena")
         ("leader-only", po::bool_switch(&leader_only), "score the leader by itself: follower and pair collisions do not end episodes")
         ("quiet", po::bool_switch(&quiet), "no progress on stderr");
     fb::cli::parse(argc, argv, desc,
@@ -133,6 +136,7 @@ int main(int argc, char** argv) {
     fb::validate(env);
     for (const auto& set : map_sets) fb::checkStarts(set, env, seed);
     checkWritable(out);
+    if (!ompl_log.empty()) checkWritable(ompl_log);
 
     std::vector<fb::RunSummary> runs;
     std::vector<std::vector<fb::EpisodeResult>> all;
@@ -280,6 +284,11 @@ int main(int argc, char** argv) {
       }
     }
     fb::writeFileAtomically(fs::path(out) / "summary.json", fb::summaryJson(runs, paired));
+    if (!ompl_log.empty()) {
+      std::string line = "compare";
+      for (int a = 1; a < argc; ++a) line += std::string(" ") + argv[a];
+      fb::writeOmplLogs(ompl_log, runs, all, {line, wall, env.max_decisions * env.substeps * env.physics_dt_s});
+    }
     std::cerr << "compare: " << runs.size() << " runs in " << static_cast<int>(wall) << " s; wrote " << out
               << "/{summary.json, episodes.csv, trajectories.png, trajectories.svg" << (sweep ? ", formation_error.{png,svg}, success_vs_delay*.{png,svg}" : "")
               << "}\n";

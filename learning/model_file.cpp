@@ -247,7 +247,12 @@ LoadedModel parseModel(const std::string& bytes, const Fail& bad) {
 }  // namespace
 
 LoadedModel loadModelFromBytes(const std::string& bytes, const std::string& source) {
-  const Fail bad = [&](const std::string& what) { return ModelError(source + ": " + what); };
+  const Fail bad = [&](const std::string& what) {
+    std::string line = source + ": " + what;  // one line, whatever the file's bytes put in `what`
+    for (char& c : line)
+      if (c == '\n' || c == '\r') c = ' ';
+    return ModelError(line);
+  };
   try {
     return parseModel(bytes, bad);
   } catch (const ModelError&) {

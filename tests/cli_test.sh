@@ -149,6 +149,40 @@ case "$case_name" in
     same_as_ref "$work/c" "kill -9"
     ls "$work/c" | grep -q '\.tmp' && fail "temporary checkpoint left behind"
     expect_error "--resume" "$bin/train_leader" "${args[@]}" --out "$work/c" ;;
+  compare_ompl_log)
+    # OMPL benchmark logs -> Debian's ompl_benchmark_statistics -> the SQLite database of
+    # Planner Arena: one experiment per map set and delay, one planner config per controller,
+    # one run per episode carrying the values of episodes.csv.
+    command -v ompl_benchmark_statistics >/dev/null || fail "ompl_benchmark_statistics missing (Debian package ompl-demos)"
+    "$bin/compare" --controllers apf:waypoints=1,ompl:checks=300 --maps easy,hard --episodes 3 --out "$work/o" \
+      --ompl-log "$work/logs" --quiet >/dev/null || fail "compare --ompl-log"
+    [ "$(ls "$work/logs" | wc -l)" -eq 2 ] || fail "one log per map set and delay expected"
+    ompl_benchmark_statistics "$work"/logs/*.log -d "$work/b.db" >/dev/null || fail "ompl_benchmark_statistics refused the logs"
+    python3 - "$work/b.db" "$work/o/episodes.csv" <<'PY' || fail "database content"
+import csv, sqlite3, sys
+db = sqlite3.connect(sys.argv[1])
+q = lambda s: db.execute(s).fetchall()
+exps = q("SELECT id, name, version, runcount, maps, delay FROM experiments ORDER BY id")
+assert [(e[4], e[5]) for e in exps] == [("easy", 4), ("hard", 4)], exps
+assert all(e[2] == "OMPL 1.5.2" and e[3] == 3 for e in exps), exps
+planners = q("SELECT name FROM plannerConfigs ORDER BY id")
+assert [p[0] for p in planners] == ["apf:waypoints=1", "ompl:checks=300"], planners
+status = [r[0] for r in q("SELECT description FROM enums WHERE name = 'status' ORDER BY value")]
+rows = q("""SELECT e.maps, p.name, r.episode, r.seed, r.status, r.solved, r.decisions, r.episode_time,
+                   r.final_distance, r.solution_length, r.formation_error_mean, r.follower_min_clearance, r.plans
+            FROM runs r JOIN experiments e ON r.experimentid = e.id JOIN plannerConfigs p ON r.plannerid = p.id""")
+assert len(rows) == 12, len(rows)
+got = {(r[0], r[1], r[2]): r for r in rows}
+close = lambda a, b: abs(float(a) - float(b)) <= 1e-5 * max(1.0, abs(float(b)))
+for e in csv.DictReader(open(sys.argv[2])):
+    r = got[(e["maps"], e["label"], int(e["episode"]))]
+    assert str(r[3]) == e["seed"], (r, e)
+    assert status[r[4]] == e["outcome"] and r[5] == (e["outcome"] == "success"), (r, e)
+    assert r[6] == int(e["decisions"]) and r[12] == int(e["plans"]), (r, e)
+    for v, k in zip(r[7:12], ["time_s", "final_dist_m", "leader_path_m", "formation_err_mean_m", "follower_min_clear_m"]):
+        assert close(v, e[k]), (k, v, e[k])
+PY
+    ;;
   study_merge)
     # make study's merge: group summaries -> study.json with groups, commands and paired results,
     # and the generated tables of RESULTS.md; groups not yet run are left out

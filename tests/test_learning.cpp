@@ -705,3 +705,33 @@ TEST(Trainer, LearnsToReachTheGoalOnASmallOpenMap) {
 
 }  // namespace
 }  // namespace fb
+
+namespace fb {
+namespace {
+
+// Inputs the fuzzer found (fuzz/regressions/model, in the fuzz target's encoding: an odd first
+// byte means "put a correct checksum line in front"): each is refused with a one-line ModelError.
+TEST(ModelFile, FuzzRegressionsAreRefusedOnOneLine) {
+  int n = 0;
+  for (const auto& e : std::filesystem::directory_iterator("fuzz/regressions/model")) {
+    const std::string raw = slurp(e.path());
+    ASSERT_FALSE(raw.empty());
+    std::string bytes = raw.substr(1);
+    if (raw[0] & 1) {
+      const size_t nl = bytes.find('\n');
+      const std::string body = nl == std::string::npos ? "" : bytes.substr(nl + 1);
+      bytes = std::string(kModelFormat) + "\n" + bytes.substr(0, nl) + "\nfnv1a64:" + fnv1a64(body) + "\n" + body;
+    }
+    try {
+      loadModelFromBytes(bytes, e.path().string());
+      ADD_FAILURE() << e.path() << " was accepted";
+    } catch (const ModelError& err) {
+      EXPECT_EQ(std::string(err.what()).find('\n'), std::string::npos) << e.path();
+    }
+    ++n;
+  }
+  EXPECT_GE(n, 1);
+}
+
+}  // namespace
+}  // namespace fb

@@ -1,0 +1,180 @@
+#include "eval/ompl_log.hpp"
+
+#include <ompl/config.h>
+#include <unistd.h>
+
+#include <cctype>
+#include <cmath>
+#include <chrono>
+#include <ctime>
+#include <iomanip>
+#include <map>
+#include <sstream>
+#include <thread>
+
+#include "world/map.hpp"
+
+namespace fb {
+namespace {
+
+/// One per-run property: its name and SQL type as the log declares it, and its value.
+struct Property {
+  const char* name;
+  const char* type;
+  std::string (*value)(const RunSummary&, const EpisodeResult&);
+};
+
+std::string real(double v) {
+  if (!std::isfinite(v)) return "";
+  std::ostringstream os;
+  os << std::setprecision(17) << v;
+  return os.str();
+}
+
+/// A value on one line with no "; " separators inside.
+std::string field(std::string s) {
+  for (char& c : s)
+    if (c == ';' || c == '\n' || c == '\r') c = ',';
+  return s;
+}
+
+int statusIndex(Outcome o) {
+  for (size_t k = 0; k < kOutcomes.size(); ++k)
+    if (kOutcomes[k] == o) return static_cast<int>(k);
+  return -1;
+}
+
+/// The run properties, sorted by name as OMPL sorts them. `time` is the controller's compute
+/// (planning plus every decision), the planner-benchmark meaning of time.
+const std::vector<Property>& properties() {
+  static const std::vector<Property> p{
+      {"decision time mean", "REAL", [](const RunSummary&, const EpisodeResult& e) { return real(e.decision_us_mean * 1e-6); }},
+      {"decisions", "INTEGER", [](const RunSummary&, const EpisodeResult& e) { return std::to_string(e.decisions); }},
+      {"episode", "INTEGER", [](const RunSummary&, const EpisodeResult& e) { return std::to_string(e.index); }},
+      {"episode time", "REAL", [](const RunSummary&, const EpisodeResult& e) { return real(e.time_s); }},
+      {"failure", "VARCHAR(64)", [](const RunSummary&, const EpisodeResult& e) { return field(e.failure); }},
+      {"final distance", "REAL", [](const RunSummary&, const EpisodeResult& e) { return real(e.final_dist_m); }},
+      {"follower buffer time", "REAL", [](const RunSummary&, const EpisodeResult& e) { return real(e.follower_buffer_s); }},
+      {"follower min clearance", "REAL", [](const RunSummary&, const EpisodeResult& e) { return real(e.follower_min_clear_m); }},
+      {"follower path length", "REAL", [](const RunSummary&, const EpisodeResult& e) { return real(e.follower_path_m); }},
+      {"formation error max", "REAL", [](const RunSummary&, const EpisodeResult& e) { return real(e.formation_err_max_m); }},
+      {"formation error mean", "REAL", [](const RunSummary&, const EpisodeResult& e) { return real(e.formation_err_mean_m); }},
+      {"leader min clearance", "REAL", [](const RunSummary&, const EpisodeResult& e) { return real(e.leader_min_clear_m); }},
+      {"map", "VARCHAR(512)", [](const RunSummary&, const EpisodeResult& e) { return field(e.map_name); }},
+      {"planning time", "REAL", [](const RunSummary&, const EpisodeResult& e) { return real(e.planning_s); }},
+      {"plans", "INTEGER", [](const RunSummary&, const EpisodeResult& e) { return std::to_string(e.plans); }},
+      {"seed", "INTEGER", [](const RunSummary&, const EpisodeResult& e) { return std::to_string(e.seed); }},
+      {"solution length", "REAL", [](const RunSummary&, const EpisodeResult& e) { return real(e.leader_path_m); }},
+      {"solved", "BOOLEAN", [](const RunSummary&, const EpisodeResult& e) { return std::string(e.outcome == Outcome::kSuccess ? "1" : "0"); }},
+      {"status", "ENUM", [](const RunSummary&, const EpisodeResult& e) { return std::to_string(statusIndex(e.outcome)); }},
+      {"time", "REAL", [](const RunSummary&, const EpisodeResult& e) {
+         return real(e.planning_s + e.decision_us_mean * 1e-6 * e.decisions);
+       }},
+  };
+  return p;
+}
+
+std::string hostName() {
+  char buf[256] = {0};
+  if (gethostname(buf, sizeof buf - 1) != 0 || !buf[0]) return "UNKNOWN";
+  return buf;
+}
+
+std::string cpuInfo() {
+  std::ostringstream os;
+  os << "formation-bench " << std::thread::hardware_concurrency() << " hardware threads\n";
+  return os.str();
+}
+
+std::string startTime(double wall_s) {
+  const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now()) -
+                        static_cast<std::time_t>(wall_s);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  std::ostringstream os;
+  os << std::put_time(&tm, "%Y-%b-%d %H:%M:%S");
+  return os.str();
+}
+
+void writePlanner(std::ostream& out, const RunSummary& r, const std::vector<EpisodeResult>& res) {
+  out << field(r.label) << "\n";
+  std::map<std::string, std::string> common(r.params.begin(), r.params.end());
+  common.emplace("controller", r.controller);
+  if (r.learned) common.emplace("model_hash", r.model_hash);
+  out << common.size() << " common properties\n";
+  for (const auto& [k, v] : common) out << field(k) << " = " << field(v) << "\n";
+  out << properties().size() << " properties for each run\n";
+  for (const Property& p : properties()) out << p.name << " " << p.type << "\n";
+  out << res.size() << " runs\n";
+  for (const EpisodeResult& e : res) {
+    for (const Property& p : properties()) out << p.value(r, e) << "; ";
+    out << "\n";
+  }
+  out << ".\n";
+}
+
+}  // namespace
+
+std::string omplVersion() {
+  std::ostringstream os;
+  os << OMPL_MAJOR_VERSION << "." << OMPL_MINOR_VERSION << "." << OMPL_PATCH_VERSION;
+  return os.str();
+}
+
+std::string safeName(const std::string& s) {
+  std::string out = s;
+  for (char& ch : out)
+    if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '-') ch = '_';
+  return out;
+}
+
+std::string omplBenchmarkLog(const std::vector<RunSummary>& runs, const std::vector<std::vector<EpisodeResult>>& results,
+                             const std::vector<size_t>& which, const OmplLogContext& ctx) {
+  const RunSummary& first = runs.at(which.at(0));
+  std::ostringstream out;
+  out << "OMPL version " << omplVersion() << "\n";
+  out << "Experiment " << safeName(first.maps) << "_delay" << first.delay << "\n";
+  out << "5 experiment properties\n";
+  out << "bench VARCHAR(128) = formation-bench " << FB_VERSION << "\n";
+  out << "maps VARCHAR(512) = " << field(first.maps) << "\n";
+  out << "delay INTEGER = " << first.delay << "\n";
+  out << "episodes INTEGER = " << first.episodes << "\n";
+  out << "leader_only BOOLEAN = " << (first.leader_only ? 1 : 0) << "\n";
+  out << "Running on " << hostName() << "\n";
+  out << "Starting at " << startTime(ctx.wall_s) << "\n";
+  out << "<<<|\n" << field(ctx.command) << "\n|>>>\n";
+  out << "<<<|\n" << cpuInfo() << "|>>>\n";
+  out << first.seed << " is the random seed\n";
+  out << ctx.episode_limit_s << " seconds per run\n";
+  out << "0 MB per run\n";
+  out << first.episodes << " runs per planner\n";
+  out << real(ctx.wall_s) << " seconds spent to collect the data\n";
+  out << "1 enum type\nstatus";
+  for (Outcome o : kOutcomes) out << "|" << outcomeName(o);
+  out << "\n" << which.size() << " planners\n";
+  for (size_t i : which) writePlanner(out, runs[i], results[i]);
+  return out.str();
+}
+
+std::vector<std::filesystem::path> writeOmplLogs(const std::filesystem::path& dir, const std::vector<RunSummary>& runs,
+                                                 const std::vector<std::vector<EpisodeResult>>& results,
+                                                 const OmplLogContext& ctx) {
+  std::vector<std::pair<std::string, int>> keys;
+  std::map<std::pair<std::string, int>, std::vector<size_t>> groups;
+  for (size_t i = 0; i < runs.size(); ++i) {
+    const auto key = std::make_pair(runs[i].maps, runs[i].delay);
+    if (!groups.count(key)) keys.push_back(key);
+    groups[key].push_back(i);
+  }
+  std::vector<std::filesystem::path> written;
+  for (const auto& key : keys) {
+    std::ostringstream name;
+    name << safeName(key.first) << "_delay" << key.second << ".log";
+    const auto path = dir / name.str();
+    writeFileAtomically(path, omplBenchmarkLog(runs, results, groups[key], ctx));
+    written.push_back(path);
+  }
+  return written;
+}
+
+}  // namespace fb
