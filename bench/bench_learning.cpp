@@ -5,6 +5,7 @@
 #include <random>
 
 #include "learning/dqn_agent.hpp"
+#include "learning/greedy_network.hpp"
 #include "learning/runtime.hpp"
 
 namespace {
@@ -38,21 +39,41 @@ void BM_DqnUpdate(benchmark::State& state) {
 }
 BENCHMARK(BM_DqnUpdate)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
+// Acting: the Eigen forward (GreedyNetwork, what the dqn controller and the trainer's actor use)
+// beside the LibTorch path it replaced, in the same run.
 void BM_DqnAct(benchmark::State& state) {
+  fb::QNetwork net(fb::QNetworkOptions{});
+  fb::GreedyNetwork fast(net);
+  std::vector<float> x(108, 0.3f);
+  for (auto _ : state) benchmark::DoNotOptimize(fast.greedy(x.data()));
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_DqnAct)->Unit(benchmark::kMicrosecond);
+
+void BM_DqnActTorch(benchmark::State& state) {
   fb::QNetwork net(fb::QNetworkOptions{});
   torch::Tensor x = torch::rand({1, 108});
   for (auto _ : state) benchmark::DoNotOptimize(fb::greedyActions(net, x));
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_DqnAct)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DqnActTorch)->Unit(benchmark::kMicrosecond);
 
 void BM_DqnAct12(benchmark::State& state) {
+  fb::QNetwork net(fb::QNetworkOptions{});
+  fb::GreedyNetwork fast(net);
+  std::vector<float> x(12 * 108, 0.3f);
+  for (auto _ : state) benchmark::DoNotOptimize(fast.greedy(x.data(), 12));
+  state.SetItemsProcessed(state.iterations() * 12);
+}
+BENCHMARK(BM_DqnAct12)->Unit(benchmark::kMicrosecond);
+
+void BM_DqnAct12Torch(benchmark::State& state) {
   fb::QNetwork net(fb::QNetworkOptions{});
   torch::Tensor x = torch::rand({12, 108});
   for (auto _ : state) benchmark::DoNotOptimize(fb::greedyActions(net, x));
   state.SetItemsProcessed(state.iterations() * 12);
 }
-BENCHMARK(BM_DqnAct12)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DqnAct12Torch)->Unit(benchmark::kMicrosecond);
 
 void BM_ReplaySampleAndUpdate(benchmark::State& state) {
   auto replay = filledReplay(state.range(0) == 1);

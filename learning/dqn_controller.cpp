@@ -8,7 +8,7 @@ DqnController::DqnController(const LoadedModel& m) : info_(m.info), net_(m.info.
   QNetwork src = m.net;
   copyWeights(src, net_);
   net_->eval();
-  input_ = torch::empty({1, info_.arch.inputs});
+  fast_.load(net_);
 }
 
 void DqnController::reset(const Map&, const Pose2&, uint64_t) { fresh_ = true; }
@@ -20,9 +20,7 @@ ControlOutput DqnController::command(const LeaderView& view) {
   } else {
     stack_.push(view.features);
   }
-  torch::NoGradGuard g;
-  std::copy(stack_.values().begin(), stack_.values().end(), input_.data_ptr<float>());
-  const int64_t a = net_->forward(input_).argmax(1).item<int64_t>();
+  const int a = fast_.greedy(stack_.values().data());
   return {info_.actions.actions[a], ControlStatus::kOk};
 }
 

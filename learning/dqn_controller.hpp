@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "learning/frame_stack.hpp"
+#include "learning/greedy_network.hpp"
 #include "learning/model_file.hpp"
 #include "world/controller.hpp"
 
@@ -21,9 +22,9 @@ class DqnController final : public Controller {
  private:
   ModelInfo info_;
   QNetwork net_{nullptr};
+  GreedyNetwork fast_;  ///< the decisions: LibTorch-free forward of net_
   FrameStack stack_;
   bool fresh_ = true;
-  torch::Tensor input_;
 };
 
 }  // namespace fb

@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "learning/frame_stack.hpp"
+#include "learning/greedy_network.hpp"
 #include "learning/model_file.hpp"
 #include "world/map_generator.hpp"
 
@@ -155,16 +156,14 @@ double perBeta(const TrainSettings& s, double fraction) {
 int greedySuccesses(QNetwork& net, int stack, const ActionTable& actions, const EnvSettings& es,
                     const std::function<Map(int)>& map_for, const std::function<uint64_t(int)>& seed_for,
                     int episodes) {
-  torch::NoGradGuard g;
+  GreedyNetwork fast(net);  // the same decision path as the dqn controller of compare
   FormationEnv env(es);
   FrameStack fs(stack);
-  torch::Tensor input = torch::empty({1, static_cast<int64_t>(stack) * kObservationSize});
   int ok = 0;
   for (int i = 0; i < episodes; ++i) {
     fs.reset(env.reset(map_for(i), seed_for(i)));
     for (;;) {
-      std::copy(fs.values().begin(), fs.values().end(), input.data_ptr<float>());
-      const int64_t a = net->forward(input).argmax(1).item<int64_t>();
+      const int a = fast.greedy(fs.values().data());
       const StepResult r = env.step(actions.actions[a]);
       fs.push(r.observation);
       if (r.terminated || r.truncated) {
@@ -546,6 +545,8 @@ TrainSummary Trainer::run() {
   };
 
   Worker learner;
+  // The actor's batch of n decisions stays on LibTorch: at batch 12 its OpenBLAS GEMM beats the
+  // Eigen forward (BM_DqnAct12 against BM_DqnAct12Torch), which wins at batch 1 only.
   torch::Tensor obs_batch = torch::empty({n, in_dim});
   std::vector<float> t_obs(n * in_dim), t_next(n * in_dim), t_rew(n);
   std::vector<int> t_act(n);

@@ -13,6 +13,7 @@
 #include "learning/dqn_agent.hpp"
 #include "learning/dqn_controller.hpp"
 #include "learning/frame_stack.hpp"
+#include "learning/greedy_network.hpp"
 #include "learning/model_file.hpp"
 #include "learning/q_network.hpp"
 #include "learning/replay.hpp"
@@ -731,6 +732,93 @@ TEST(ModelFile, FuzzRegressionsAreRefusedOnOneLine) {
     ++n;
   }
   EXPECT_GE(n, 1);
+}
+
+}  // namespace
+}  // namespace fb
+
+namespace fb {
+namespace {
+
+/// Max relative difference of the fast forward's Q-values from LibTorch's over `x` ([n, in]),
+/// and the number of argmax disagreements that are not exact ties within 1e-5.
+std::pair<double, int> compareForward(QNetwork& net, const std::vector<float>& x, int n) {
+  GreedyNetwork fast(net);
+  torch::NoGradGuard g;
+  net->eval();
+  const torch::Tensor in = torch::from_blob(const_cast<float*>(x.data()), {n, fast.inputs()});
+  const torch::Tensor ref = net->forward(in).contiguous();
+  std::vector<float> q(static_cast<size_t>(n) * fast.actions());
+  fast.qValues(x.data(), n, q.data());
+  const std::vector<int> a = fast.greedy(x.data(), n);
+  const float* r = ref.data_ptr<float>();
+  double worst = 0;
+  int wrong = 0;
+  for (int i = 0; i < n; ++i) {
+    int best = 0;
+    for (int k = 0; k < fast.actions(); ++k) {
+      const float rv = r[i * fast.actions() + k], fv = q[i * fast.actions() + k];
+      worst = std::max(worst, std::abs(double(fv) - rv) / (1.0 + std::abs(rv)));
+      if (rv > r[i * fast.actions() + best]) best = k;
+    }
+    if (a[i] != best && std::abs(r[i * fast.actions() + a[i]] - r[i * fast.actions() + best]) > 1e-5f) ++wrong;
+  }
+  return {worst, wrong};
+}
+
+TEST(GreedyNetwork, MatchesLibTorchOnRandomObservations) {
+  for (bool dueling : {true, false}) {
+    torch::manual_seed(dueling ? 4 : 5);
+    QNetworkOptions o;
+    o.dueling = dueling;
+    QNetwork net(o);
+    std::mt19937 rng(6);
+    std::uniform_real_distribution<float> u(-1.5f, 1.5f);
+    const int n = 50000;
+    std::vector<float> x(static_cast<size_t>(n) * o.inputs);
+    for (auto& v : x) v = u(rng);
+    const auto [worst, wrong] = compareForward(net, x, n);
+    EXPECT_LE(worst, 1e-4) << "dueling " << dueling;
+    EXPECT_EQ(wrong, 0) << "dueling " << dueling;
+  }
+}
+
+TEST(GreedyNetwork, MatchesTheShippedModelOnRecordedObservations) {
+  // Observations of real hard and generalization episodes driven by the shipped leader.
+  LoadedModel m = loadModel("data/models/leader.pt");
+  GreedyNetwork fast(m.net);
+  FormationEnv env;
+  FrameStack fs(m.info.stack);
+  std::vector<float> x;
+  const Map hard = buildRoom(fixedRoom("hard"));
+  for (int ep = 0; static_cast<int64_t>(x.size()) < 50000 * fast.inputs(); ++ep) {
+    const Map map = ep % 2 ? hard : generalizationMap(static_cast<uint64_t>(ep));
+    fs.reset(env.reset(map, static_cast<uint64_t>(ep)));
+    for (;;) {
+      x.insert(x.end(), fs.values().begin(), fs.values().end());
+      const StepResult r = env.step(m.info.actions.actions[fast.greedy(fs.values().data())]);
+      if (r.terminated || r.truncated) break;
+      fs.push(r.observation);
+    }
+  }
+  const int n = static_cast<int>(x.size() / fast.inputs());
+  const auto [worst, wrong] = compareForward(m.net, x, n);
+  EXPECT_LE(worst, 1e-4);
+  EXPECT_EQ(wrong, 0);
+  EXPECT_GE(n, 50000);
+}
+
+TEST(GreedyNetwork, FollowsOtherArchitectures) {
+  torch::manual_seed(7);
+  QNetworkOptions o;
+  o.inputs = 36, o.hidden = 17, o.layers = 2, o.head = 9, o.actions = 5;
+  QNetwork net(o);
+  std::vector<float> x(36 * 300);
+  std::mt19937 rng(8);
+  for (auto& v : x) v = std::uniform_real_distribution<float>(-2, 2)(rng);
+  const auto [worst, wrong] = compareForward(net, x, 300);
+  EXPECT_LE(worst, 1e-4);
+  EXPECT_EQ(wrong, 0);
 }
 
 }  // namespace
