@@ -96,21 +96,45 @@ std::string startTime(double wall_s) {
   return os.str();
 }
 
-void writePlanner(std::ostream& out, const RunSummary& r, const std::vector<EpisodeResult>& res) {
-  out << field(r.label) << "\n";
+BenchmarkExperiment::Planner plannerOf(const RunSummary& r, const std::vector<EpisodeResult>& res) {
+  BenchmarkExperiment::Planner p;
+  p.name = field(r.label);
   std::map<std::string, std::string> common(r.params.begin(), r.params.end());
   common.emplace("controller", r.controller);
   if (r.learned) common.emplace("model_hash", r.model_hash);
-  out << common.size() << " common properties\n";
-  for (const auto& [k, v] : common) out << field(k) << " = " << field(v) << "\n";
-  out << properties().size() << " properties for each run\n";
-  for (const Property& p : properties()) out << p.name << " " << p.type << "\n";
-  out << res.size() << " runs\n";
+  for (const auto& [k, v] : common) p.common.emplace_back(field(k), field(v));
   for (const EpisodeResult& e : res) {
-    for (const Property& p : properties()) out << p.value(r, e) << "; ";
-    out << "\n";
+    std::vector<std::string> values;
+    for (const Property& prop : properties()) values.push_back(prop.value(r, e));
+    p.runs.push_back(std::move(values));
   }
-  out << ".\n";
+  return p;
+}
+
+BenchmarkExperiment experimentOf(const std::vector<RunSummary>& runs, const std::vector<std::vector<EpisodeResult>>& results,
+                                 const std::vector<size_t>& which, const OmplLogContext& ctx) {
+  const RunSummary& first = runs.at(which.at(0));
+  BenchmarkExperiment e;
+  std::ostringstream name;
+  name << safeName(first.maps) << "_delay" << first.delay;
+  e.name = name.str();
+  e.host = hostName();
+  e.date = ctx.start_time.empty() ? startTime(ctx.wall_s) : ctx.start_time;
+  e.setup = field(ctx.command) + "\n";
+  e.cpuinfo = cpuInfo();
+  e.seed = std::to_string(first.seed);
+  e.time_limit_s = ctx.episode_limit_s;
+  e.total_s = ctx.wall_s;
+  e.runs_per_planner = first.episodes;
+  e.properties = {{"bench VARCHAR(128)", std::string("formation-bench ") + FB_VERSION},
+                  {"maps VARCHAR(512)", field(first.maps)},
+                  {"delay INTEGER", std::to_string(first.delay)},
+                  {"episodes INTEGER", std::to_string(first.episodes)},
+                  {"leader_only BOOLEAN", first.leader_only ? "1" : "0"}};
+  for (const Property& p : properties()) e.run_properties.emplace_back(p.name, p.type);
+  for (Outcome o : kOutcomes) e.status_values.push_back(outcomeName(o));
+  for (size_t i : which) e.planners.push_back(plannerOf(runs[i], results[i]));
+  return e;
 }
 
 }  // namespace
@@ -128,37 +152,9 @@ std::string safeName(const std::string& s) {
   return out;
 }
 
-std::string omplBenchmarkLog(const std::vector<RunSummary>& runs, const std::vector<std::vector<EpisodeResult>>& results,
-                             const std::vector<size_t>& which, const OmplLogContext& ctx) {
-  const RunSummary& first = runs.at(which.at(0));
-  std::ostringstream out;
-  out << "OMPL version " << omplVersion() << "\n";
-  out << "Experiment " << safeName(first.maps) << "_delay" << first.delay << "\n";
-  out << "5 experiment properties\n";
-  out << "bench VARCHAR(128) = formation-bench " << FB_VERSION << "\n";
-  out << "maps VARCHAR(512) = " << field(first.maps) << "\n";
-  out << "delay INTEGER = " << first.delay << "\n";
-  out << "episodes INTEGER = " << first.episodes << "\n";
-  out << "leader_only BOOLEAN = " << (first.leader_only ? 1 : 0) << "\n";
-  out << "Running on " << hostName() << "\n";
-  out << "Starting at " << startTime(ctx.wall_s) << "\n";
-  out << "<<<|\n" << field(ctx.command) << "\n|>>>\n";
-  out << "<<<|\n" << cpuInfo() << "|>>>\n";
-  out << first.seed << " is the random seed\n";
-  out << ctx.episode_limit_s << " seconds per run\n";
-  out << "0 MB per run\n";
-  out << first.episodes << " runs per planner\n";
-  out << real(ctx.wall_s) << " seconds spent to collect the data\n";
-  out << "1 enum type\nstatus";
-  for (Outcome o : kOutcomes) out << "|" << outcomeName(o);
-  out << "\n" << which.size() << " planners\n";
-  for (size_t i : which) writePlanner(out, runs[i], results[i]);
-  return out.str();
-}
-
-std::vector<std::filesystem::path> writeOmplLogs(const std::filesystem::path& dir, const std::vector<RunSummary>& runs,
-                                                 const std::vector<std::vector<EpisodeResult>>& results,
-                                                 const OmplLogContext& ctx) {
+std::vector<BenchmarkExperiment> benchmarkExperiments(const std::vector<RunSummary>& runs,
+                                                      const std::vector<std::vector<EpisodeResult>>& results,
+                                                      const OmplLogContext& ctx) {
   std::vector<std::pair<std::string, int>> keys;
   std::map<std::pair<std::string, int>, std::vector<size_t>> groups;
   for (size_t i = 0; i < runs.size(); ++i) {
@@ -166,12 +162,52 @@ std::vector<std::filesystem::path> writeOmplLogs(const std::filesystem::path& di
     if (!groups.count(key)) keys.push_back(key);
     groups[key].push_back(i);
   }
+  OmplLogContext fixed = ctx;
+  if (fixed.start_time.empty()) fixed.start_time = startTime(ctx.wall_s);  // one date for all
+  std::vector<BenchmarkExperiment> out;
+  for (const auto& key : keys) out.push_back(experimentOf(runs, results, groups[key], fixed));
+  return out;
+}
+
+std::string omplBenchmarkLog(const BenchmarkExperiment& e) {
+  std::ostringstream out;
+  out << "OMPL version " << omplVersion() << "\n";
+  out << "Experiment " << e.name << "\n";
+  out << e.properties.size() << " experiment properties\n";
+  for (const auto& [k, v] : e.properties) out << k << " = " << v << "\n";
+  out << "Running on " << e.host << "\n";
+  out << "Starting at " << e.date << "\n";
+  out << "<<<|\n" << e.setup << "|>>>\n";
+  out << "<<<|\n" << e.cpuinfo << "|>>>\n";
+  out << e.seed << " is the random seed\n";
+  out << real(e.time_limit_s) << " seconds per run\n";
+  out << "0 MB per run\n";
+  out << e.runs_per_planner << " runs per planner\n";
+  out << real(e.total_s) << " seconds spent to collect the data\n";
+  out << "1 enum type\nstatus";
+  for (const auto& v : e.status_values) out << "|" << v;
+  out << "\n" << e.planners.size() << " planners\n";
+  for (const auto& p : e.planners) {
+    out << p.name << "\n" << p.common.size() << " common properties\n";
+    for (const auto& [k, v] : p.common) out << k << " = " << v << "\n";
+    out << e.run_properties.size() << " properties for each run\n";
+    for (const auto& [name, type] : e.run_properties) out << name << " " << type << "\n";
+    out << p.runs.size() << " runs\n";
+    for (const auto& run : p.runs) {
+      for (const auto& v : run) out << v << "; ";
+      out << "\n";
+    }
+    out << ".\n";
+  }
+  return out.str();
+}
+
+std::vector<std::filesystem::path> writeOmplLogs(const std::filesystem::path& dir,
+                                                 const std::vector<BenchmarkExperiment>& experiments) {
   std::vector<std::filesystem::path> written;
-  for (const auto& key : keys) {
-    std::ostringstream name;
-    name << safeName(key.first) << "_delay" << key.second << ".log";
-    const auto path = dir / name.str();
-    writeFileAtomically(path, omplBenchmarkLog(runs, results, groups[key], ctx));
+  for (const auto& e : experiments) {
+    const auto path = dir / (e.name + ".log");
+    writeFileAtomically(path, omplBenchmarkLog(e));
     written.push_back(path);
   }
   return written;

@@ -14,7 +14,7 @@ PACKAGES=(
   libyaml-cpp-dev libcairo2-dev
   python3
   clang libclang-rt-14-dev
-  ompl-demos sqlite3
+  ompl-demos sqlite3 libsqlite3-dev
 )
 
 missing=()

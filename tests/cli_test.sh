@@ -44,7 +44,15 @@ case "$case_name" in
     sed 's/tolerance: 0.3/tolerance: -1/' data/maps/hard.yaml >"$work/neg.yaml"
     expect_error "positive" "$bin/compare" --controllers apf --maps "$work/neg.yaml" --out "$work/o"
     mkdir -p "$work/empty"
-    expect_error "no \*.yaml" "$bin/compare" --controllers apf --maps "$work/empty" --out "$work/o" ;;
+    expect_error "no \*.yaml" "$bin/compare" --controllers apf --maps "$work/empty" --out "$work/o"
+    # A start region that admits no fair start (the follower would reverse into the bottom wall
+    # behind a leader standing 0.8 m above it), alone and inside a folder of good maps.
+    sed 's/leader: {x: \[1, 7\], y: \[1, 2\], yaw: \[[0-9.]*, [0-9.]*\]}/leader: {x: [1, 7], y: [0.8, 0.8], yaw: [1.5708, 1.5708]}/' \
+      data/maps/hard.yaml >"$work/unfair.yaml"
+    grep -q "y: \[0.8, 0.8\]" "$work/unfair.yaml" || fail "test map not edited"
+    expect_error "fair start" "$bin/compare" --controllers apf --maps "$work/unfair.yaml" --episodes 2 --out "$work/o"
+    mkdir -p "$work/set" && cp data/maps/easy.yaml "$work/unfair.yaml" "$work/set/"
+    expect_error "fair start" "$bin/compare" --controllers apf --maps "$work/set" --episodes 2 --out "$work/o" ;;
   compare_bad_model)
     head -c 3000 /dev/urandom >"$work/random.pt"
     expect_error "not a formation-bench model" "$bin/compare" --controllers dqn --model "$work/random.pt" --out "$work/o"
@@ -155,7 +163,7 @@ case "$case_name" in
     # one run per episode carrying the values of episodes.csv.
     command -v ompl_benchmark_statistics >/dev/null || fail "ompl_benchmark_statistics missing (Debian package ompl-demos)"
     "$bin/compare" --controllers apf:waypoints=1,ompl:checks=300 --maps easy,hard --episodes 3 --out "$work/o" \
-      --ompl-log "$work/logs" --quiet >/dev/null || fail "compare --ompl-log"
+      --ompl-log "$work/logs" --sqlite "$work/direct.db" --quiet >/dev/null || fail "compare --ompl-log --sqlite"
     [ "$(ls "$work/logs" | wc -l)" -eq 2 ] || fail "one log per map set and delay expected"
     ompl_benchmark_statistics "$work"/logs/*.log -d "$work/b.db" >/dev/null || fail "ompl_benchmark_statistics refused the logs"
     python3 - "$work/b.db" "$work/o/episodes.csv" <<'PY' || fail "database content"
@@ -181,6 +189,20 @@ for e in csv.DictReader(open(sys.argv[2])):
     assert r[6] == int(e["decisions"]) and r[12] == int(e["plans"]), (r, e)
     for v, k in zip(r[7:12], ["time_s", "final_dist_m", "leader_path_m", "formation_err_mean_m", "follower_min_clear_m"]):
         assert close(v, e[k]), (k, v, e[k])
+PY
+    # compare --sqlite writes the same database directly: same tables, columns and values.
+    python3 - "$work/b.db" "$work/direct.db" <<'PY' || fail "--sqlite differs from ompl_benchmark_statistics"
+import sqlite3, sys
+a, b = sqlite3.connect(sys.argv[1]), sqlite3.connect(sys.argv[2])
+for table in ["experiments", "plannerConfigs", "enums", "runs", "progress"]:
+    ca = [c[1:3] for c in a.execute("PRAGMA table_info(%s)" % table)]
+    cb = [c[1:3] for c in b.execute("PRAGMA table_info(%s)" % table)]
+    assert ca == cb, (table, ca, cb)
+    ra = a.execute("SELECT * FROM %s ORDER BY 1, 2" % table).fetchall()
+    rb = b.execute("SELECT * FROM %s ORDER BY 1, 2" % table).fetchall()
+    assert ra == rb, (table, [x for x in zip(ra, rb) if x[0] != x[1]][:2])
+    if table == "runs":
+        assert len(ra) == 12, len(ra)
 PY
     ;;
   study_merge)
