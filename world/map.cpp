@@ -71,12 +71,21 @@ Map mapFromYaml(const YAML::Node& root, const std::string& src);
 Map parseMap(const std::string& text, const std::string& src) {
   // Any yaml-cpp error, while loading or while reading a node of an unexpected kind (a scalar
   // where a mapping belongs, say), becomes a MapError naming the file and the line.
-  try {
-    return mapFromYaml(YAML::Load(text), src);
-  } catch (const YAML::Exception& e) {
+  auto error = [&](const YAML::Exception& e, const char* what) {
     std::ostringstream os;
-    os << src << ":" << e.mark.line + 1 << ": malformed map: " << e.msg;
-    throw MapError(os.str());
+    os << src << ":" << e.mark.line + 1 << ": " << what << ": " << e.msg;
+    return MapError(os.str());
+  };
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw error(e, "malformed YAML");
+  }
+  try {
+    return mapFromYaml(root, src);
+  } catch (const YAML::Exception& e) {
+    throw error(e, "malformed map");
   }
 }
 
