@@ -4,8 +4,18 @@
 #include "eval/registry.hpp"
 #include "learning/dqn_controller.hpp"
 #include "planners/ompl_controller.hpp"
+#include "planners/reeds_shepp_planner.hpp"
 
 namespace fb {
+namespace {
+
+std::string plannerList() {
+  std::string out;
+  for (const auto& n : omplPlannerNames()) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+}  // namespace
 
 ControllerRegistry builtinControllers() {
   ControllerRegistry r;
@@ -32,7 +42,7 @@ ControllerRegistry builtinControllers() {
            return std::make_unique<ApfController>(s);
          }});
   r.add({"ompl", "OMPL Reeds-Shepp plan (turning radius 0.5 m) tracked by pure pursuit",
-         {{"planner", {"RRTstar", "an OMPL geometric planner that can be seeded (RRTstar, RRTConnect, LazyPRMstar, FMT, ...; compare --help lists them)"}},
+         {{"planner", {"RRTstar", "an OMPL geometric planner that can be seeded: " + plannerList()}},
           {"time", {"60", "wall-clock safety cap per plan [s]; the checks budget binds first, so results do not depend on the machine's load"}},
           {"checks", {"1000", "budget per plan: termination-condition checks (once per main-loop pass; RRT*: one per sample)"}},
           {"radius", {"0.5", "turning radius [m]"}},
