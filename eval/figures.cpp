@@ -11,6 +11,17 @@
 namespace fb {
 namespace {
 
+/// One letter per outcome name, for the trajectory captions.
+char outcomeCode(const std::string& name) {
+  if (name == "success") return 'S';
+  if (name == "leader_collision") return 'L';
+  if (name == "follower_collision") return 'F';
+  if (name == "pair_collision") return 'P';
+  if (name == "timeout") return 'T';
+  return '?';
+}
+
+
 using Draw = std::function<void(cairo_t*)>;
 
 void render(const std::filesystem::path& stem, int w, int h, const Draw& draw) {
@@ -55,7 +66,7 @@ void writeTrajectoryFigure(const std::vector<TrajectoryPanel>& panels, const std
   if (panels.empty()) return;
   const int cols = std::min<int>(4, panels.size()), rows = (panels.size() + cols - 1) / cols;
   const double pw = 340, ph = 330, margin = 20, title_h = 24;
-  render(stem, static_cast<int>(cols * pw), static_cast<int>(rows * ph + 30), [&](cairo_t* cr) {
+  render(stem, static_cast<int>(cols * pw), static_cast<int>(rows * ph + (cols == 1 ? 78 : 46)), [&](cairo_t* cr) {
     cairo_set_source_rgb(cr, 1, 1, 1);
     cairo_paint(cr);
     for (size_t k = 0; k < panels.size(); ++k) {
@@ -124,12 +135,19 @@ void writeTrajectoryFigure(const std::vector<TrajectoryPanel>& panels, const std
         }
       }
       cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
-      std::string outcomes;
-      for (const auto& o : p.outcomes) outcomes += (outcomes.empty() ? "" : ", ") + o;
-      text(cr, ox + margin, oy + ph - 4, outcomes.substr(0, 60), 10);
+      // One letter per drawn episode, in the order of their colours, so that it always fits.
+      std::string outcomes = "outcomes:";
+      for (const auto& o : p.outcomes) outcomes += std::string(" ") + outcomeCode(o);
+      text(cr, ox + margin, oy + ph - 4, outcomes, 10);
     }
     cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
-    text(cr, 10, rows * ph + 20, "leader solid, follower dashed; dot = start, green circle = goal, dashed green = gates", 11);
+    // The legend in lines that fit the figure's width (about 55 characters per panel).
+    const std::vector<std::string> legend =
+        cols == 1 ? std::vector<std::string>{"leader solid, follower dashed, dot = start;", "green circle = goal, dashed green = gates;",
+                                             "outcomes: S success, T timeout, L / F / P", "leader / follower / pair collision"}
+                  : std::vector<std::string>{"leader solid, follower dashed, dot = start; green circle = goal, dashed green = gates;",
+                                             "outcomes: S success, T timeout, L / F / P leader / follower / pair collision"};
+    for (size_t i = 0; i < legend.size(); ++i) text(cr, 10, rows * ph + 18 + 16 * i, legend[i], 11);
   });
 }
 
