@@ -4,6 +4,7 @@
 
 #include "world/formation_env.hpp"
 #include "world/map_generator.hpp"
+#include "world/seeding.hpp"
 
 namespace fb {
 namespace {
@@ -316,6 +317,24 @@ TEST(Env, CommandsAreSaturatedByTheWorld) {
   env.reset(openMap(), {2, 2, 0}, {1.1, 2, 0});
   env.step({3.0, 0.0});
   EXPECT_NEAR(env.leader().x, 2.1, 1e-12);  // 0.5 m/s for 0.2 s
+}
+
+}  // namespace
+}  // namespace fb
+
+namespace fb {
+namespace {
+
+TEST(Seeding, EvaluationAndValidationStreamsAreDisjointByTheirTopBit) {
+  for (uint64_t run : {0ull, 1ull, 7ull, 123456789ull})
+    for (int i = 0; i < 2000; ++i) {
+      ASSERT_EQ(episodeSeed(run, i) >> 63, 0u);
+      ASSERT_EQ(episodeMapSeed(episodeSeed(run, i), 0x6E6Full) >> 63, 0u);
+    }
+  for (int i = 0; i < 300000; i += 7) ASSERT_EQ(validationSeed(i) >> 63, 1u);
+  EXPECT_NE(episodeSeed(1, 0), episodeSeed(1, 1));
+  EXPECT_NE(episodeSeed(1, 0), episodeSeed(2, 0));
+  EXPECT_EQ(episodeSeed(1, 5), episodeSeed(1, 5));
 }
 
 }  // namespace
