@@ -40,7 +40,6 @@ inline po::variables_map parse(int argc, char** argv, const po::options_descript
   return vm;
 }
 
-/// Runs a command's body and maps exceptions to one line on stderr and an exit code.
 /// An error message folded onto one line (a file's bytes may put line breaks into it).
 inline std::string oneLine(std::string s) {
   for (char& c : s)
@@ -49,6 +48,7 @@ inline std::string oneLine(std::string s) {
   return s;
 }
 
+/// Runs a command's body and maps exceptions to one line on stderr and an exit code.
 inline int run(const std::string& name, const std::function<int()>& body) {
   try {
     return body();

@@ -4,7 +4,6 @@
 // extruded vertically so the 3-D libraries see walls.
 #include <limits>
 #include <memory>
-#include <vector>
 #include <string>
 #include <string_view>
 #include <vector>

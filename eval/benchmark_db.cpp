@@ -80,19 +80,13 @@ std::string column(const std::string& name) {
   return c;
 }
 
-std::string number(double v) {
-  std::ostringstream os;
-  os << std::setprecision(17) << v;
-  return os.str();
-}
-
 /// Planner configurations already stored, by (name, settings): the script reuses their rows.
 using ConfigIds = std::map<std::pair<std::string, std::string>, int64_t>;
 
 void writeExperiment(Db& db, const BenchmarkExperiment& e, std::vector<std::string>& run_columns, ConfigIds& configs) {
   std::vector<std::string> cols{"name", "totaltime", "timelimit", "memorylimit", "runcount", "version",
                                 "hostname", "cpuinfo", "date", "seed", "setup"};
-  std::vector<std::string> vals{e.name, number(e.total_s), number(e.time_limit_s), "0", std::to_string(e.runs_per_planner),
+  std::vector<std::string> vals{e.name, benchmarkNumber(e.total_s), benchmarkNumber(e.time_limit_s), "0", std::to_string(e.runs_per_planner),
                                 "OMPL " + omplVersion(), e.host, e.cpuinfo, e.date, e.seed, e.setup};
   for (const auto& [k, v] : e.properties) cols.push_back(k.substr(0, k.find(' '))), vals.push_back(v);
   const int64_t experiment = db.insert("experiments", cols, vals);

@@ -24,12 +24,6 @@ struct Property {
   std::string (*value)(const RunSummary&, const EpisodeResult&);
 };
 
-std::string real(double v) {
-  if (!std::isfinite(v)) return "";
-  std::ostringstream os;
-  os << std::setprecision(17) << v;
-  return os.str();
-}
 
 /// A value on one line with no "; " separators inside.
 std::string field(std::string s) {
@@ -48,27 +42,27 @@ int statusIndex(Outcome o) {
 /// (planning plus every decision), the planner-benchmark meaning of time.
 const std::vector<Property>& properties() {
   static const std::vector<Property> p{
-      {"decision time mean", "REAL", [](const RunSummary&, const EpisodeResult& e) { return real(e.decision_us_mean * 1e-6); }},
+      {"decision time mean", "REAL", [](const RunSummary&, const EpisodeResult& e) { return benchmarkNumber(e.decision_us_mean * 1e-6); }},
       {"decisions", "INTEGER", [](const RunSummary&, const EpisodeResult& e) { return std::to_string(e.decisions); }},
       {"episode", "INTEGER", [](const RunSummary&, const EpisodeResult& e) { return std::to_string(e.index); }},
-      {"episode time", "REAL", [](const RunSummary&, const EpisodeResult& e) { return real(e.time_s); }},
+      {"episode time", "REAL", [](const RunSummary&, const EpisodeResult& e) { return benchmarkNumber(e.time_s); }},
       {"failure", "VARCHAR(64)", [](const RunSummary&, const EpisodeResult& e) { return field(e.failure); }},
-      {"final distance", "REAL", [](const RunSummary&, const EpisodeResult& e) { return real(e.final_dist_m); }},
-      {"follower buffer time", "REAL", [](const RunSummary&, const EpisodeResult& e) { return real(e.follower_buffer_s); }},
-      {"follower min clearance", "REAL", [](const RunSummary&, const EpisodeResult& e) { return real(e.follower_min_clear_m); }},
-      {"follower path length", "REAL", [](const RunSummary&, const EpisodeResult& e) { return real(e.follower_path_m); }},
-      {"formation error max", "REAL", [](const RunSummary&, const EpisodeResult& e) { return real(e.formation_err_max_m); }},
-      {"formation error mean", "REAL", [](const RunSummary&, const EpisodeResult& e) { return real(e.formation_err_mean_m); }},
-      {"leader min clearance", "REAL", [](const RunSummary&, const EpisodeResult& e) { return real(e.leader_min_clear_m); }},
+      {"final distance", "REAL", [](const RunSummary&, const EpisodeResult& e) { return benchmarkNumber(e.final_dist_m); }},
+      {"follower buffer time", "REAL", [](const RunSummary&, const EpisodeResult& e) { return benchmarkNumber(e.follower_buffer_s); }},
+      {"follower min clearance", "REAL", [](const RunSummary&, const EpisodeResult& e) { return benchmarkNumber(e.follower_min_clear_m); }},
+      {"follower path length", "REAL", [](const RunSummary&, const EpisodeResult& e) { return benchmarkNumber(e.follower_path_m); }},
+      {"formation error max", "REAL", [](const RunSummary&, const EpisodeResult& e) { return benchmarkNumber(e.formation_err_max_m); }},
+      {"formation error mean", "REAL", [](const RunSummary&, const EpisodeResult& e) { return benchmarkNumber(e.formation_err_mean_m); }},
+      {"leader min clearance", "REAL", [](const RunSummary&, const EpisodeResult& e) { return benchmarkNumber(e.leader_min_clear_m); }},
       {"map", "VARCHAR(512)", [](const RunSummary&, const EpisodeResult& e) { return field(e.map_name); }},
-      {"planning time", "REAL", [](const RunSummary&, const EpisodeResult& e) { return real(e.planning_s); }},
+      {"planning time", "REAL", [](const RunSummary&, const EpisodeResult& e) { return benchmarkNumber(e.planning_s); }},
       {"plans", "INTEGER", [](const RunSummary&, const EpisodeResult& e) { return std::to_string(e.plans); }},
       {"seed", "INTEGER", [](const RunSummary&, const EpisodeResult& e) { return std::to_string(e.seed); }},
-      {"solution length", "REAL", [](const RunSummary&, const EpisodeResult& e) { return real(e.leader_path_m); }},
+      {"solution length", "REAL", [](const RunSummary&, const EpisodeResult& e) { return benchmarkNumber(e.leader_path_m); }},
       {"solved", "BOOLEAN", [](const RunSummary&, const EpisodeResult& e) { return std::string(e.outcome == Outcome::kSuccess ? "1" : "0"); }},
       {"status", "ENUM", [](const RunSummary&, const EpisodeResult& e) { return std::to_string(statusIndex(e.outcome)); }},
       {"time", "REAL", [](const RunSummary&, const EpisodeResult& e) {
-         return real(e.planning_s + e.decision_us_mean * 1e-6 * e.decisions);
+         return benchmarkNumber(e.planning_s + e.decision_us_mean * 1e-6 * e.decisions);
        }},
   };
   return p;
@@ -139,6 +133,13 @@ BenchmarkExperiment experimentOf(const std::vector<RunSummary>& runs, const std:
 
 }  // namespace
 
+std::string benchmarkNumber(double v) {
+  if (!std::isfinite(v)) return "";
+  std::ostringstream os;
+  os << std::setprecision(17) << v;
+  return os.str();
+}
+
 std::string omplVersion() {
   std::ostringstream os;
   os << OMPL_MAJOR_VERSION << "." << OMPL_MINOR_VERSION << "." << OMPL_PATCH_VERSION;
@@ -180,10 +181,10 @@ std::string omplBenchmarkLog(const BenchmarkExperiment& e) {
   out << "<<<|\n" << e.setup << "|>>>\n";
   out << "<<<|\n" << e.cpuinfo << "|>>>\n";
   out << e.seed << " is the random seed\n";
-  out << real(e.time_limit_s) << " seconds per run\n";
+  out << benchmarkNumber(e.time_limit_s) << " seconds per run\n";
   out << "0 MB per run\n";
   out << e.runs_per_planner << " runs per planner\n";
-  out << real(e.total_s) << " seconds spent to collect the data\n";
+  out << benchmarkNumber(e.total_s) << " seconds spent to collect the data\n";
   out << "1 enum type\nstatus";
   for (const auto& v : e.status_values) out << "|" << v;
   out << "\n" << e.planners.size() << " planners\n";

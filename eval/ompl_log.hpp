@@ -57,6 +57,9 @@ std::vector<std::filesystem::path> writeOmplLogs(const std::filesystem::path& di
 /// the tables, columns and values ompl_benchmark_statistics writes from the same logs.
 void writeBenchmarkDatabase(const std::filesystem::path& path, const std::vector<BenchmarkExperiment>& experiments);
 
+/// A number as both formats write it: 17 significant digits, "" when not finite.
+std::string benchmarkNumber(double v);
+
 /// A file-name-safe form of a map set's name (a map set may be a path).
 std::string safeName(const std::string& s);
 

@@ -52,7 +52,8 @@ void GreedyNetwork::affine(const Linear& l, const Columns& in, Columns& out) {
   out.colwise() += l.b;
 }
 
-void GreedyNetwork::forward() {
+void GreedyNetwork::forward(const float* x, int n) {
+  x_ = Eigen::Map<const Columns>(x, o_.inputs, n);  // row-major [n, inputs] = column-major [inputs, n]
   const Columns* in = &x_;
   for (size_t i = 0; i < trunk_.size(); ++i) {
     affine(trunk_[i], *in, h_);
@@ -81,14 +82,12 @@ void GreedyNetwork::forward() {
 }
 
 void GreedyNetwork::qValues(const float* x, int n, float* q) {
-  x_ = Eigen::Map<const Columns>(x, o_.inputs, n);  // row-major [n, inputs] = column-major [inputs, n]
-  forward();
+  forward(x, n);
   Eigen::Map<Columns>(q, o_.actions, n) = q_;
 }
 
 std::vector<int> GreedyNetwork::greedy(const float* x, int n) {
-  x_ = Eigen::Map<const Columns>(x, o_.inputs, n);
-  forward();
+  forward(x, n);
   std::vector<int> out(n);
   for (int c = 0; c < n; ++c) {
     Eigen::Index best = 0;

@@ -1,6 +1,6 @@
 #pragma once
-// A LibTorch-free greedy forward pass of the Q-network (Eigen, fp32), for acting: the dqn
-// controller's decisions and the trainer's actor. Built from a QNetwork's weights, it computes
+// A LibTorch-free greedy forward pass of the Q-network (Eigen, fp32), for batch-1 acting: the
+// dqn controller's decisions and train_leader's validation episodes. Built from a QNetwork's weights, it computes
 // the same layers (Linear, LayerNorm with eps 1e-5, ReLU; value and advantage heads combined by
 // eq. 5) without LibTorch's per-call dispatch, which dominates a batch-1 decision.
 #include <Eigen/Core>
@@ -35,8 +35,8 @@ class GreedyNetwork {
   struct Norm {
     Vector gamma, beta;
   };
-  /// Q-values of the columns of x_ into q_ ([actions, n]).
-  void forward();
+  /// Q-values of `n` inputs (row-major [n, inputs]) into q_ ([actions, n]).
+  void forward(const float* x, int n);
   static void affine(const Linear& l, const Columns& in, Columns& out);
 
   QNetworkOptions o_;

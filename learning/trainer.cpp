@@ -236,17 +236,25 @@ class Worker {
   std::thread thread_;
 };
 
-torch::Tensor rngTensor(const std::mt19937_64& r) {
+std::string rngText(const std::mt19937_64& r) {
   std::ostringstream os;
   os << r;
-  const std::string s = os.str();
+  return os.str();
+}
+
+torch::Tensor textTensor(const std::string& s) {
   return torch::from_blob(const_cast<char*>(s.data()), {static_cast<int64_t>(s.size())}, torch::kUInt8).clone();
 }
-void readRng(torch::serialize::InputArchive& ar, const std::string& key, std::mt19937_64& r) {
+
+std::string readText(torch::serialize::InputArchive& ar, const std::string& key) {
   torch::Tensor t;
   ar.read(key, t);
-  std::istringstream is(std::string(reinterpret_cast<const char*>(t.data_ptr<uint8_t>()), t.numel()));
-  is >> r;
+  return std::string(reinterpret_cast<const char*>(t.data_ptr<uint8_t>()), t.numel());
+}
+
+torch::Tensor rngTensor(const std::mt19937_64& r) { return textTensor(rngText(r)); }
+void readRng(torch::serialize::InputArchive& ar, const std::string& key, std::mt19937_64& r) {
+  std::istringstream(readText(ar, key)) >> r;
 }
 
 Map resolveTrainingMap(const std::string& spec) {
@@ -271,22 +279,6 @@ struct Slot {
   std::string map_name;
   std::string curriculum_rng;  ///< the curriculum generator before this episode's draw (re-derives its map)
 };
-
-std::string rngText(const std::mt19937_64& r) {
-  std::ostringstream os;
-  os << r;
-  return os.str();
-}
-
-torch::Tensor textTensor(const std::string& s) {
-  return torch::from_blob(const_cast<char*>(s.data()), {static_cast<int64_t>(s.size())}, torch::kUInt8).clone();
-}
-
-std::string readText(torch::serialize::InputArchive& ar, const std::string& key) {
-  torch::Tensor t;
-  ar.read(key, t);
-  return std::string(reinterpret_cast<const char*>(t.data_ptr<uint8_t>()), t.numel());
-}
 
 /// A slot's episode in flight, so that a resumed run continues it instead of dropping it.
 void writeSlot(torch::serialize::OutputArchive& ar, int i, const Slot& sl) {
@@ -379,35 +371,35 @@ TrainSummary Trainer::run() {
   bool resumed_slots = false;  // the checkpoint holds the episodes in flight of this very run
   int64_t resumed_started = 0;
 
+  torch::serialize::InputArchive saved;  // the checkpoint, read once; its slots are restored below
   if (resume_ && fs::exists(ckpt)) {
-    torch::serialize::InputArchive ar;
-    ar.load_from(ckpt.string());
+    saved.load_from(ckpt.string());
     torch::serialize::InputArchive a_online, a_target, a_opt;
-    ar.read("online", a_online);
-    ar.read("target", a_target);
-    ar.read("optimizer", a_opt);
+    saved.read("online", a_online);
+    saved.read("target", a_target);
+    saved.read("optimizer", a_opt);
     agent.online()->load(a_online);
     agent.target()->load(a_target);
     agent.optimizer().load(a_opt);
-    replay->load(ar);
+    replay->load(saved);
     torch::Tensor c, sc, rc;
-    ar.read("counters", c);
-    ar.read("scores", sc);
-    ar.read("recent", rc);
+    saved.read("counters", c);
+    saved.read("scores", sc);
+    saved.read("recent", rc);
     auto ca = c.accessor<int64_t, 1>();
     completed = ca[0], vector_steps = ca[1], updates = ca[2], transitions = ca[3];
     csv_bytes = ca[4], val_bytes = ca[5], sum.best_episode = ca[6];
     auto sa = sc.accessor<double, 1>();
     sum.best_score = sa[0], sum.last_score = sa[1], prior_wall = sa[2];
     for (int64_t i = 0; i < rc.numel(); ++i) recent.push_back(rc.data_ptr<uint8_t>()[i]);
-    readRng(ar, "rng_sample", sample_rng);
-    readRng(ar, "rng_action", action_rng);
-    readRng(ar, "rng_curriculum", curriculum_rng);
+    readRng(saved, "rng_sample", sample_rng);
+    readRng(saved, "rng_action", action_rng);
+    readRng(saved, "rng_curriculum", curriculum_rng);
     copyWeights(agent.online(), actor);
     torch::Tensor shape, st;
-    resumed_slots = ar.try_read("shape", shape) && shape[0].item<int64_t>() == s_.envs &&
+    resumed_slots = saved.try_read("shape", shape) && shape[0].item<int64_t>() == s_.envs &&
                     shape[1].item<int64_t>() == s_.episodes;
-    resumed_started = ar.try_read("started", st) ? st.item<int64_t>() : completed;
+    resumed_started = saved.try_read("started", st) ? st.item<int64_t>() : completed;
     if (!resumed_slots)
       std::cerr << "train_leader: --envs or --episodes differs from the checkpoint's run; new episodes start from index "
                 << resumed_started << " (a continuation, not an exact replay)\n";
@@ -471,10 +463,8 @@ TrainSummary Trainer::run() {
   }
   if (resume_) started = std::max(started, resumed_started);
   if (resumed_slots) {
-    torch::serialize::InputArchive ar;
-    ar.load_from(ckpt.string());
     for (int i = 0; i < n; ++i) {
-      readSlot(ar, i, slots[i], mapOf);
+      readSlot(saved, i, slots[i], mapOf);
       if (slots[i].env->outcome() != Outcome::kRunning) startEpisode(slots[i]);  // ended with the run
     }
   } else {

@@ -129,7 +129,7 @@ std::pair<Pose2, Pose2> FormationEnv::sampleStart(const Map& map, std::mt19937_6
       const double bearing = L.theta + M_PI + u(-M_PI / 2, M_PI / 2);
       Pose2 F{L.x + d * std::cos(bearing), L.y + d * std::sin(bearing),
               wrapAngle(L.theta + u(-0.5, 0.5))};
-      if (inBounds(F.position()) && world_->clearance({F.position(), r}, 0.1) > 0.0 && fairStart(map, L, F))
+      if (inBounds(F.position()) && world_->clearance({F.position(), r}, 0.1) > 0.0 && followerStaysClear(L, F))
         return {L, F};
     }
   }
@@ -140,8 +140,12 @@ std::pair<Pose2, Pose2> FormationEnv::sampleStart(const Map& map, std::mt19937_6
 }
 
 bool FormationEnv::fairStart(const Map& map, const Pose2& leader, const Pose2& follower) {
-  if (s_.fair_start_s <= 0.0) return true;
   setMap(map);
+  return followerStaysClear(leader, follower);
+}
+
+bool FormationEnv::followerStaysClear(const Pose2& leader, const Pose2& follower) const {
+  if (s_.fair_start_s <= 0.0) return true;
   PdFollower pd(s_.follower);
   PoseDelayLine line;
   line.reset(leader, s_.follower.delay_decisions * s_.substeps);

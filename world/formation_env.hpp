@@ -172,6 +172,8 @@ class FormationEnv {
   void setMap(const Map& map);
   Observation observe();
   bool inBounds(const Vec2& p) const;
+  /// fairStart() on the current map (sampleStart has set it once for all its candidates).
+  bool followerStaysClear(const Pose2& leader, const Pose2& follower) const;
   /// Distance of a point to the edge of the map's bounds (negative outside).
   double boundsDistance(const Vec2& p) const;
 
