@@ -93,7 +93,27 @@ case "$case_name" in
     [ "$(grep -h -A0 '^goal' "$work/v"/*.yaml | grep -vc 'position: \[8.7')" -ge 3 ] || fail "varied maps keep the door in the right wall"
     "$bin/compare" --controllers apf:waypoints=1 --maps "$work/v" --episodes 8 --out "$work/o" --quiet >/dev/null || fail "varied maps do not load"
     rm -rf "$work/o"
-    expect_error "--layout" "$bin/make_maps" --count 2 --layout diagonal --out "$work/d" ;;
+    expect_error "--family" "$bin/make_maps" --count 2 --layout diagonal --out "$work/d"
+    expect_error "--family" "$bin/make_maps" --count 2 --family diagonal --out "$work/d" ;;
+  make_maps_suite)
+    # suite rooms: deterministic, an index ordered by difficulty, loadable and describable
+    "$bin/make_maps" --family suite --count 6 --seed 11 --out "$work/s1" 2>"$work/log" || fail "make_maps --family suite"
+    "$bin/make_maps" --family suite --count 6 --seed 11 --out "$work/s2" 2>/dev/null || fail "make_maps --family suite"
+    diff -r "$work/s1" "$work/s2" >/dev/null || fail "same seed, different suite rooms"
+    grep -q "a tilted inner wall" "$work/log" || fail "feature shares not printed"
+    [ "$(ls "$work/s1"/*.yaml | wc -l)" -eq 6 ] && [ "$(wc -l <"$work/s1/index.csv")" -eq 7 ] || fail "6 rooms and an index expected"
+    awk -F, 'NR > 2 && $13 < prev { exit 1 } NR > 1 { prev = $13 }' "$work/s1/index.csv" || fail "index not ordered by difficulty"
+    "$bin/make_maps" --describe "$work/s1" --csv "$work/d.csv" >"$work/out" || fail "--describe a folder"
+    [ "$(grep -c 'difficulty ' "$work/out")" -eq 6 ] && [ "$(wc -l <"$work/d.csv")" -eq 7 ] || fail "six descriptions expected"
+    "$bin/make_maps" --describe data/maps/hard.yaml | grep -q "narrowest_passage_m *1.0000" || fail "hard's narrowest passage is its 1 m door"
+    # a map whose gap is closed has no reference path: one line, non-zero exit, no CSV
+    sed 's/^obstacles:/obstacles:\n  - {center: [4.0, 4.0], size: [2.2, 0.1], yaw: 0}/' data/maps/hard.yaml >"$work/closed.yaml"
+    expect_error "no reference path" "$bin/make_maps" --describe "$work/closed.yaml" --csv "$work/c.csv"
+    [ ! -e "$work/c.csv" ] || fail "CSV written for a map without a reference path"
+    printf 'format: formation-bench-map/1\nname: [\n' >"$work/bad.yaml"
+    expect_error "malformed YAML" "$bin/make_maps" --describe "$work/bad.yaml"
+    expect_error "no such map" "$bin/make_maps" --describe "$work/none.yaml"
+    expect_error "--csv" "$bin/make_maps" --count 2 --csv "$work/x.csv" --out "$work/d" ;;
   compare_models_side_by_side)
     # one dqn per model file: labels, model paths, ablations and a paired comparison in summary.json
     "$bin/compare" --controllers dqn,dqn:model=data/models/ablations/no-dueling.pt --maps easy --episodes 3 --out "$work/o" --quiet >"$work/table" || fail "two models"

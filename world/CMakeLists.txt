@@ -4,6 +4,9 @@ add_library(fb_world
   robots.cpp
   formation_env.cpp
   controller.cpp
-  seeding.cpp)
+  seeding.cpp
+  descriptors.cpp
+  difficulty_norm.cpp
+  suite_generator.cpp)
 target_include_directories(fb_world PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fb_world PUBLIC fb_collision yaml-cpp PRIVATE fb_warnings)
