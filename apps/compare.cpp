@@ -11,9 +11,11 @@
 #include <iostream>
 #include <mutex>
 #include <sstream>
+#include <set>
 #include <thread>
 
 #include "apps/cli.hpp"
+#include "eval/difficulty.hpp"
 #include "eval/evaluator.hpp"
 #include "eval/figures.hpp"
 #include "eval/ompl_log.hpp"
@@ -88,7 +90,7 @@ Args parseArgs(int argc, char** argv, const fb::ControllerRegistry& registry) {
   po::options_description desc("Options");
   desc.add_options()("help,h", "show this help")
       ("controllers", po::value<std::string>(&a.controllers)->default_value(a.controllers), "comma-separated controllers, each NAME or NAME:key=value,key=value")
-      ("maps", po::value<std::string>(&a.maps)->default_value(a.maps), "easy|medium|hard|generalization|varied|FILE|DIR, or several separated by commas")
+      ("maps", po::value<std::string>(&a.maps)->default_value(a.maps), "easy|medium|hard|generalization (or paper)|varied|suite|FILE|DIR, or several separated by commas")
       ("episodes", po::value<int>(&a.episodes)->default_value(a.episodes), "episodes per controller and map set")
       ("seed", po::value<int64_t>(&a.seed)->default_value(a.seed), "seed of the episodes (starts, generalization maps)")
       ("delay", po::value<int>(&a.delay)->default_value(a.delay), "follower delay [decisions of 0.2 s]")
@@ -103,7 +105,7 @@ Args parseArgs(int argc, char** argv, const fb::ControllerRegistry& registry) {
       ("leader-only", po::bool_switch(&a.leader_only), "score the leader by itself: follower and pair collisions do not end episodes")
       ("quiet", po::bool_switch(&a.quiet), "no progress on stderr");
   fb::cli::parse(argc, argv, desc,
-                 "usage: compare --controllers dqn,apf,ompl [--maps easy|medium|hard|generalization|FILE|DIR] [--episodes 500]\n"
+                 "usage: compare --controllers dqn,apf,ompl [--maps easy|medium|hard|generalization|varied|suite|FILE|DIR] [--episodes 500]\n"
                  "               [--seed 1] [--delay 4 | --delays 0,2,4,6,8] [--model FILE] [--out DIR]\n\ncontrollers:\n" +
                      registry.describe());
   if (a.seed < 0) throw fb::cli::UsageError("--seed must be non-negative");
@@ -204,7 +206,8 @@ fb::RunSummary describeRun(const Args& a, const Plan& p, size_t c, const fb::Map
 /// Every controller on every map set and delay; fills runs and their episodes.
 void runAll(const Args& a, const Plan& p, const fb::ControllerRegistry& registry, std::vector<fb::RunSummary>& runs,
             std::vector<std::vector<fb::EpisodeResult>>& all) {
-  for (const auto& set : p.map_sets)
+  for (const auto& set : p.map_sets) {
+    const auto descriptors = fb::describeEpisodes(set, a.episodes, p.seed, a.threads);
     for (int d : p.delays)
       for (size_t c = 0; c < p.specs.size(); ++c) {
         fb::EvalOptions o;
@@ -217,9 +220,11 @@ void runAll(const Args& a, const Plan& p, const fb::ControllerRegistry& registry
         o.record_formation_series = p.sweep;
         if (!a.quiet) o.progress = progressPrinter(p.specs[c].text + " on " + set.name + " (delay " + std::to_string(d) + ")");
         std::vector<fb::EpisodeResult> res = fb::runEpisodes(registry, p.specs[c], p.ctx, set, o);
+        fb::attachDescriptors(res, descriptors, p.env.v_max_mps);
         runs.push_back(describeRun(a, p, c, set, d, res));
         all.push_back(std::move(res));
       }
+  }
 }
 
 void printResults(const std::vector<fb::RunSummary>& runs, const std::vector<fb::PairedRecord>& paired, bool sweep) {
@@ -287,31 +292,68 @@ void writeSweepFigures(const Args& a, const Plan& p, const std::vector<fb::RunSu
   for (const auto& spec : p.specs)
     for (const auto& set : p.map_sets) {
       fb::ErrorPanel panel;
-      panel.title = spec.text + " - " + set.name;
+      panel.title = figureLabel(spec) + " - " + set.name;
       for (size_t i = 0; i < runs.size(); ++i)
         if (runs[i].label == spec.text && runs[i].maps == set.name) panel.series.push_back(meanErrorSeries(runs[i], all[i]));
       ep.push_back(std::move(panel));
     }
   fb::writeFormationErrorFigure(ep, out / "formation_error");
   for (const auto& set : p.map_sets) {
-    std::vector<fb::SweepSeries> sweep_series;
+    std::vector<fb::SuccessCurve> curves;
     for (const auto& spec : p.specs) {
-      fb::SweepSeries ss;
-      ss.label = figureLabel(spec);
+      fb::SuccessCurve c;
+      c.label = figureLabel(spec);
       for (const auto& r : runs)
         if (r.label == spec.text && r.maps == set.name) {
-          ss.delay.push_back(r.delay);
-          ss.success.push_back(r.rate(0));
-          ss.lo.push_back(r.intervals[0].lo);
-          ss.hi.push_back(r.intervals[0].hi);
+          c.x.push_back(r.delay);
+          c.success.push_back(r.rate(0));
+          c.lo.push_back(r.intervals[0].lo);
+          c.hi.push_back(r.intervals[0].hi);
         }
-      sweep_series.push_back(std::move(ss));
+      curves.push_back(std::move(c));
     }
     const std::string stem = p.map_sets.size() == 1 ? "success_vs_delay" : "success_vs_delay_" + fb::safeName(set.name);
-    fb::writeSuccessSweepFigure(sweep_series, "success against follower delay - " + set.name + " (" +
-                                                  std::to_string(a.episodes) + " episodes each)",
-                                out / stem);
+    fb::writeSuccessFigure(curves,
+                           {"success against follower delay - " + set.name + " (" + std::to_string(a.episodes) + " episodes each)",
+                            "follower delay (decisions of 0.2 s)", {}},
+                           out / stem);
   }
+}
+
+/// success_vs_difficulty*.png/.svg for each map set whose episodes span several difficulty bins
+/// (the first delay of a sweep). Returns the stems written.
+std::vector<std::string> writeDifficultyFigures(const Args& a, const Plan& p, const std::vector<fb::RunSummary>& runs,
+                                                const fs::path& out) {
+  std::vector<std::string> stems;
+  for (const auto& set : p.map_sets) {
+    std::vector<fb::SuccessCurve> curves;
+    std::set<int> bins;
+    for (size_t i = 0; i < runs.size(); ++i) {
+      if (runs[i].maps != set.name || runs[i].delay != p.delays.front()) continue;
+      fb::SuccessCurve c;
+      c.label = figureLabel(p.specs[i % p.specs.size()]);
+      for (const auto& b : runs[i].by_difficulty) {
+        c.x.push_back(b.bin + 1);
+        c.success.push_back(double(b.successes) / b.episodes);
+        c.lo.push_back(b.interval.lo);
+        c.hi.push_back(b.interval.hi);
+        bins.insert(b.bin);
+      }
+      curves.push_back(std::move(c));
+    }
+    if (bins.size() < 2) continue;
+    std::vector<std::pair<int, std::string>> ticks;
+    for (int b = 0; b < fb::kDifficultyBins; ++b) ticks.push_back({b + 1, fb::difficultyBinLabel(b)});
+    const std::string stem =
+        p.map_sets.size() == 1 ? "success_vs_difficulty" : "success_vs_difficulty_" + fb::safeName(set.name);
+    fb::writeSuccessFigure(curves,
+                           {"success by map difficulty - " + set.name + " (" + std::to_string(a.episodes) +
+                                " episodes each, delay " + std::to_string(p.delays.front()) + ")",
+                            "difficulty bin (quintiles of the suite's difficulty index)", ticks},
+                           out / stem);
+    stems.push_back(stem);
+  }
+  return stems;
 }
 
 }  // namespace
@@ -336,6 +378,7 @@ int main(int argc, char** argv) {
     fb::writeFileAtomically(out / "episodes.csv", fb::episodesCsv(runs, all));
     if (a.trajectories > 0) writeTrajectories(p, runs, all, out);
     if (p.sweep) writeSweepFigures(a, p, runs, all, out);
+    const std::vector<std::string> difficulty_stems = writeDifficultyFigures(a, p, runs, out);
     fb::writeFileAtomically(out / "summary.json", fb::summaryJson(runs, paired));
     if (!a.ompl_log.empty() || !a.sqlite.empty()) {
       std::string line = "compare";
@@ -347,7 +390,8 @@ int main(int argc, char** argv) {
     }
     std::cerr << "compare: " << runs.size() << " runs in " << static_cast<int>(wall) << " s; wrote " << a.out
               << "/{summary.json, episodes.csv, trajectories.png, trajectories.svg"
-              << (p.sweep ? ", formation_error.{png,svg}, success_vs_delay*.{png,svg}" : "") << "}\n";
+              << (p.sweep ? ", formation_error.{png,svg}, success_vs_delay*.{png,svg}" : "")
+              << (difficulty_stems.empty() ? "" : ", success_vs_difficulty*.{png,svg}") << "}\n";
     return 0;
   });
 }

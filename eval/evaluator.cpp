@@ -9,6 +9,7 @@
 #include <thread>
 #include <unistd.h>
 
+#include "eval/difficulty.hpp"
 #include "world/seeding.hpp"
 #include "world/map_generator.hpp"
 
@@ -35,7 +36,10 @@ MapSet resolveMapSet(const std::string& spec, const std::filesystem::path& data_
     auto map = std::make_shared<const Map>(fs::exists(file) ? loadMap(file) : buildRoom(fixedRoom(spec)));
     set.map_for = [map](int, uint64_t) { return *map; };
     set.fixed_maps = 1;
-  } else if (spec == "generalization") {
+  } else if (spec == "suite") {
+    set = resolveMapSet((data_dir / "maps" / "suite").string(), data_dir);
+    set.name = spec;
+  } else if (spec == "generalization" || spec == "paper") {
     set.map_for = [](int, uint64_t seed) { return generalizationMap(episodeMapSeed(seed, 0x6E6Full)); };
   } else if (spec == "varied") {
     set.map_for = [](int, uint64_t seed) { return variedMap(episodeMapSeed(seed, 0x7A61ull)); };
@@ -54,7 +58,7 @@ MapSet resolveMapSet(const std::string& spec, const std::filesystem::path& data_
     set.map_for = [map](int, uint64_t) { return *map; };
     set.fixed_maps = 1;
   } else {
-    throw MapError(spec + ": no such map (give easy, medium, hard, generalization, varied, a map file or a folder of maps)");
+    throw MapError(spec + ": no such map (give easy, medium, hard, generalization (or paper), varied, suite, a map file or a folder of maps)");
   }
   return set;
 }
@@ -160,7 +164,7 @@ std::vector<EpisodeResult> runEpisodes(const ControllerRegistry& registry, const
 RunSummary summarize(const std::vector<EpisodeResult>& results) {
   RunSummary s;
   s.episodes = static_cast<int>(results.size());
-  std::vector<double> time, fd, fe, fem, lp, fp, lc, fc, fb_s, us, plan;
+  std::vector<double> time, fd, fe, fem, lp, fp, lc, fc, fb_s, us, plan, score;
   std::map<std::string, int> failures;
   for (const auto& r : results) {
     for (int k = 0; k < 5; ++k)
@@ -178,7 +182,10 @@ RunSummary summarize(const std::vector<EpisodeResult>& results) {
     plan.push_back(r.planning_s);
     s.decision_us_max = std::max(s.decision_us_max, r.decision_us_max);
     if (!r.failure.empty()) ++failures[r.failure];
+    if (std::isfinite(r.score)) score.push_back(r.score);
   }
+  if (!score.empty()) s.score_mean = meanStd(score).mean;
+  s.by_difficulty = byDifficulty(results);
   for (int k = 0; k < 5; ++k) s.intervals[k] = wilsonInterval(s.counts[k], s.episodes);
   s.time_s = meanStd(time);
   s.final_dist_m = meanStd(fd);

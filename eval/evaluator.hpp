@@ -3,6 +3,8 @@
 // (map, seed), with the same follower, delay and time limit. Episodes run in parallel; each
 // episode's result depends only on its index, never on the thread that ran it.
 #include <array>
+#include <cmath>
+#include <optional>
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -11,6 +13,7 @@
 
 #include "eval/registry.hpp"
 #include "eval/statistics.hpp"
+#include "world/descriptors.hpp"
 #include "world/formation_env.hpp"
 #include "world/seeding.hpp"
 
@@ -53,6 +56,15 @@ struct EpisodeResult {
   int plans = 0;
   std::vector<Pose2> leader_traj, follower_traj;  ///< when recorded
   std::vector<float> formation_err_series;        ///< per decision, when recorded
+  std::optional<MapDescriptors> map_descriptors;  ///< of the episode's map, when described
+  double score = std::nan("");                    ///< BARN-style score, when described
+};
+
+/// Success among the episodes of one difficulty bin.
+struct DifficultyBinStats {
+  int bin = 0;
+  int episodes = 0, successes = 0;
+  Interval interval;
 };
 
 struct EvalOptions {
@@ -90,6 +102,8 @@ struct RunSummary {
       leader_min_clear_m, follower_min_clear_m, follower_buffer_s, decision_us, planning_s;
   double decision_us_max = 0.0;
   std::vector<std::pair<std::string, int>> failures;  ///< reason -> episodes
+  double score_mean = std::nan("");          ///< over the described episodes
+  std::vector<DifficultyBinStats> by_difficulty;  ///< bins with episodes, easiest first
   std::string command;
   double rate(int k) const { return episodes ? double(counts[k]) / episodes : 0.0; }
 };

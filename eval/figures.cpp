@@ -50,11 +50,75 @@ void render(const std::filesystem::path& stem, int w, int h, const Draw& draw) {
   std::filesystem::rename(svg_tmp, svg);
 }
 
-void text(cairo_t* cr, double x, double y, const std::string& s, double size = 12, bool bold = false) {
+void font(cairo_t* cr, double size, bool bold) {
   cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
   cairo_set_font_size(cr, size);
+}
+
+void text(cairo_t* cr, double x, double y, const std::string& s, double size = 12, bool bold = false) {
+  font(cr, size, bold);
   cairo_move_to(cr, x, y);
   cairo_show_text(cr, s.c_str());
+}
+
+/// Text measurement before a figure's size is known, on a scratch surface.
+class Measure {
+ public:
+  Measure() : surface_(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1)), cr_(cairo_create(surface_)) {}
+  ~Measure() {
+    cairo_destroy(cr_);
+    cairo_surface_destroy(surface_);
+  }
+  Measure(const Measure&) = delete;
+  Measure& operator=(const Measure&) = delete;
+  double width(const std::string& s, double size, bool bold = false) const {
+    font(cr_, size, bold);
+    cairo_text_extents_t e;
+    cairo_text_extents(cr_, s.c_str(), &e);
+    return e.x_advance;
+  }
+  /// `s` in lines no wider than `max_w`: broken at spaces, and a word too long for a line
+  /// (a path) broken after a '/' or, failing that, anywhere.
+  std::vector<std::string> wrap(const std::string& s, double size, bool bold, double max_w) const {
+    std::vector<std::string> words, lines;
+    std::string w;
+    for (char c : s) {
+      w += c;
+      if (c == ' ') words.push_back(w), w.clear();
+    }
+    if (!w.empty()) words.push_back(w);
+    std::string line;
+    for (std::string word : words) {
+      while (width(line + word, size, bold) > max_w) {
+        if (!line.empty()) {
+          lines.push_back(trimmed(line)), line.clear();
+          continue;
+        }
+        size_t cut = word.size() - 1;  // the longest prefix that fits, after a '/' if there is one
+        while (cut > 1 && width(word.substr(0, cut), size, bold) > max_w) --cut;
+        const size_t slash = word.substr(0, cut).find_last_of('/');
+        if (slash != std::string::npos && slash > cut / 2) cut = slash + 1;
+        lines.push_back(word.substr(0, cut));
+        word = word.substr(cut);
+      }
+      line += word;
+    }
+    if (!trimmed(line).empty()) lines.push_back(trimmed(line));
+    return lines;
+  }
+
+ private:
+  static std::string trimmed(std::string s) {
+    while (!s.empty() && s.back() == ' ') s.pop_back();
+    return s;
+  }
+  cairo_surface_t* surface_;
+  cairo_t* cr_;
+};
+
+/// Lines of text from (x, y) down, `step` apart.
+void lines(cairo_t* cr, double x, double y, const std::vector<std::string>& ls, double size, bool bold, double step) {
+  for (size_t i = 0; i < ls.size(); ++i) text(cr, x, y + step * i, ls[i], size, bold);
 }
 
 const double kPalette[][3] = {{0.12, 0.47, 0.71}, {1.0, 0.5, 0.05}, {0.17, 0.63, 0.17}, {0.84, 0.15, 0.16},
@@ -64,20 +128,39 @@ const double kPalette[][3] = {{0.12, 0.47, 0.71}, {1.0, 0.5, 0.05}, {0.17, 0.63,
 
 void writeTrajectoryFigure(const std::vector<TrajectoryPanel>& panels, const std::filesystem::path& stem) {
   if (panels.empty()) return;
-  const int cols = std::min<int>(4, panels.size()), rows = (panels.size() + cols - 1) / cols;
-  const double pw = 340, ph = 330, margin = 20, title_h = 24;
-  render(stem, static_cast<int>(cols * pw), static_cast<int>(rows * ph + (cols == 1 ? 78 : 46)), [&](cairo_t* cr) {
+  // One scale for every panel, so rooms of different sizes compare: up to 40 px per metre, and
+  // the largest room's longer side at most 520 px.
+  Vec2 extent{1.0, 1.0};
+  for (const auto& p : panels) extent = extent.cwiseMax(p.map.bounds_max - p.map.bounds_min + Vec2(0.4, 0.4));
+  const double px_per_m = std::min(40.0, 520.0 / extent.maxCoeff());
+  const double margin = 20;
+  const double pw = std::max(340.0, extent.x() * px_per_m + 2 * margin);
+  const Measure measure;
+  std::vector<std::vector<std::string>> titles;
+  size_t title_lines = 1;
+  for (const auto& p : panels) {
+    titles.push_back(measure.wrap(p.title, 13, true, pw - 2 * margin));
+    title_lines = std::max(title_lines, titles.back().size());
+  }
+  const double title_h = 16.0 * title_lines + 8;
+  const double ph = title_h + extent.y() * px_per_m + 2 * margin + 10;
+  const int cols = std::min<int>(pw > 400 ? 3 : 4, panels.size()), rows = (panels.size() + cols - 1) / cols;
+  const std::string legend_text =
+      "leader solid, follower dashed, dot = start; green circle = goal, dashed green = gates; "
+      "outcomes: S success, T timeout, L / F / P leader / follower / pair collision";
+  const std::vector<std::string> legend = measure.wrap(legend_text, 11, false, cols * pw - 20);
+  render(stem, static_cast<int>(cols * pw), static_cast<int>(rows * ph + 16 * legend.size() + 12), [&](cairo_t* cr) {
     cairo_set_source_rgb(cr, 1, 1, 1);
     cairo_paint(cr);
     for (size_t k = 0; k < panels.size(); ++k) {
       const TrajectoryPanel& p = panels[k];
       const double ox = (k % cols) * pw, oy = (k / cols) * ph;
       const Vec2 lo = p.map.bounds_min - Vec2(0.2, 0.2), hi = p.map.bounds_max + Vec2(0.2, 0.2);
-      const double scale = std::min((pw - 2 * margin) / (hi.x() - lo.x()), (ph - 2 * margin - title_h) / (hi.y() - lo.y()));
+      const double scale = px_per_m;
       auto X = [&](double x) { return ox + margin + (x - lo.x()) * scale; };
       auto Y = [&](double y) { return oy + title_h + margin + (hi.y() - y) * scale; };
       cairo_set_source_rgb(cr, 0, 0, 0);
-      text(cr, ox + margin, oy + 18, p.title, 13, true);
+      lines(cr, ox + margin, oy + 18, titles[k], 13, true, 16);
       // map: bounds, obstacles, gates, goal
       cairo_set_source_rgb(cr, 0.85, 0.85, 0.85);
       cairo_set_line_width(cr, 1);
@@ -141,21 +224,16 @@ void writeTrajectoryFigure(const std::vector<TrajectoryPanel>& panels, const std
       text(cr, ox + margin, oy + ph - 4, outcomes, 10);
     }
     cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
-    // The legend in lines that fit the figure's width (about 55 characters per panel).
-    const std::vector<std::string> legend =
-        cols == 1 ? std::vector<std::string>{"leader solid, follower dashed, dot = start;", "green circle = goal, dashed green = gates;",
-                                             "outcomes: S success, T timeout, L / F / P", "leader / follower / pair collision"}
-                  : std::vector<std::string>{"leader solid, follower dashed, dot = start; green circle = goal, dashed green = gates;",
-                                             "outcomes: S success, T timeout, L / F / P leader / follower / pair collision"};
-    for (size_t i = 0; i < legend.size(); ++i) text(cr, 10, rows * ph + 18 + 16 * i, legend[i], 11);
+    lines(cr, 10, rows * ph + 18, legend, 11, false, 16);
   });
 }
 
 namespace {
-/// A bold title at height `title_y` and the two axes of the plot box (l, t)-(r, b), in black.
-void titleAndAxes(cairo_t* cr, const std::string& title, double title_y, double l, double t, double r, double b) {
+/// A bold title (its lines from height `title_y` down) and the axes of the plot box (l, t)-(r, b).
+void titleAndAxes(cairo_t* cr, const std::vector<std::string>& title, double title_y, double l, double t, double r,
+                  double b) {
   cairo_set_source_rgb(cr, 0, 0, 0);
-  text(cr, l, title_y, title, 13, true);
+  lines(cr, l, title_y, title, 13, true, 16);
   cairo_set_line_width(cr, 1);
   cairo_move_to(cr, l, t);
   cairo_line_to(cr, l, b);
@@ -167,14 +245,22 @@ void titleAndAxes(cairo_t* cr, const std::string& title, double title_y, double 
 void writeFormationErrorFigure(const std::vector<ErrorPanel>& panels, const std::filesystem::path& stem) {
   if (panels.empty()) return;
   const int cols = std::min<int>(3, panels.size()), rows = (panels.size() + cols - 1) / cols;
-  const double pw = 420, ph = 300;
+  const double pw = 420;
+  const Measure measure;
+  std::vector<std::vector<std::string>> titles;
+  size_t title_lines = 1;
+  for (const auto& p : panels) {
+    titles.push_back(measure.wrap(p.title, 13, true, pw - 70));
+    title_lines = std::max(title_lines, titles.back().size());
+  }
+  const double title_h = 16.0 * (title_lines - 1), ph = 300 + title_h;
   render(stem, static_cast<int>(cols * pw), static_cast<int>(rows * ph), [&](cairo_t* cr) {
     cairo_set_source_rgb(cr, 1, 1, 1);
     cairo_paint(cr);
     for (size_t k = 0; k < panels.size(); ++k) {
       const ErrorPanel& p = panels[k];
       const double ox = (k % cols) * pw, oy = (k / cols) * ph;
-      const double l = ox + 55, r = ox + pw - 15, t = oy + 30, b = oy + ph - 40;
+      const double l = ox + 55, r = ox + pw - 15, t = oy + 30 + title_h, b = oy + ph - 40;
       double tmax = 1.0, emax = 0.1;
       for (const auto& s : p.series) {
         if (!s.t_s.empty()) tmax = std::max(tmax, s.t_s.back());
@@ -183,7 +269,7 @@ void writeFormationErrorFigure(const std::vector<ErrorPanel>& panels, const std:
       emax *= 1.1;
       auto X = [&](double x) { return l + (r - l) * x / tmax; };
       auto Y = [&](double y) { return b - (b - t) * y / emax; };
-      titleAndAxes(cr, p.title, oy + 20, l, t, r, b);
+      titleAndAxes(cr, titles[k], oy + 20, l, t, r, b);
       for (int i = 0; i <= 4; ++i) {
         const double yv = emax * i / 4, xv = tmax * i / 4;
         char buf[32];
@@ -215,19 +301,26 @@ void writeFormationErrorFigure(const std::vector<ErrorPanel>& panels, const std:
   });
 }
 
-void writeSuccessSweepFigure(const std::vector<SweepSeries>& series, const std::string& title,
-                             const std::filesystem::path& stem) {
-  if (series.empty()) return;
-  const double W = 640, H = 400;
+void writeSuccessFigure(const std::vector<SuccessCurve>& curves, const SuccessAxis& axis,
+                        const std::filesystem::path& stem) {
+  if (curves.empty()) return;
+  const Measure measure;
+  double legend_w = 0;
+  for (const auto& c : curves) legend_w = std::max(legend_w, measure.width(c.label, 10));
+  const double plot_w = 450, W = 60 + plot_w + 50 + legend_w + 15;
+  const std::vector<std::string> title = measure.wrap(axis.title, 13, true, W - 80);
+  const double t = 40 + 16.0 * (title.size() - 1);
+  const double H = std::max(t + 310, t + 40 + 16.0 * curves.size());
   render(stem, static_cast<int>(W), static_cast<int>(H), [&](cairo_t* cr) {
     cairo_set_source_rgb(cr, 1, 1, 1);
     cairo_paint(cr);
-    const double l = 60, r = W - 190, t = 40, b = H - 50;
-    int dmin = series[0].delay.empty() ? 0 : series[0].delay.front(), dmax = dmin;
-    for (const auto& s : series)
-      for (int d : s.delay) dmin = std::min(dmin, d), dmax = std::max(dmax, d);
-    if (dmax == dmin) dmax = dmin + 1;
-    auto X = [&](double d) { return l + 20 + (r - l - 40) * (d - dmin) / (dmax - dmin); };  // clear of the axis
+    const double l = 60, r = l + plot_w, b = H - 50;
+    int xmin = curves[0].x.empty() ? 0 : curves[0].x.front(), xmax = xmin;
+    for (const auto& c : curves)
+      for (int x : c.x) xmin = std::min(xmin, x), xmax = std::max(xmax, x);
+    for (const auto& [x, label] : axis.ticks) xmin = std::min(xmin, x), xmax = std::max(xmax, x);
+    if (xmax == xmin) xmax = xmin + 1;
+    auto X = [&](double d) { return l + 30 + (r - l - 60) * (d - xmin) / (xmax - xmin); };  // clear of the axis
     auto Y = [&](double v) { return b - (b - t) * v; };
     titleAndAxes(cr, title, 24, l, t, r, b);
     for (int i = 0; i <= 4; ++i) {
@@ -240,39 +333,37 @@ void writeSuccessSweepFigure(const std::vector<SweepSeries>& series, const std::
       cairo_stroke(cr);
       cairo_set_source_rgb(cr, 0, 0, 0);
     }
-    std::vector<int> ticks;
-    for (const auto& s : series) ticks.insert(ticks.end(), s.delay.begin(), s.delay.end());
-    for (int d : ticks) {
-      char buf[32];
-      std::snprintf(buf, sizeof buf, "%d", d);
-      text(cr, X(d) - 4, b + 14, buf, 10);
-    }
-    text(cr, (l + r) / 2 - 90, b + 32, "follower delay (decisions of 0.2 s)", 11);
+    std::vector<std::pair<int, std::string>> ticks = axis.ticks;
+    if (ticks.empty())
+      for (const auto& c : curves)
+        for (int x : c.x) ticks.push_back({x, std::to_string(x)});
+    for (const auto& [x, label] : ticks) text(cr, X(x) - 0.5 * measure.width(label, 10), b + 14, label, 10);
+    text(cr, 0.5 * (l + r) - 0.5 * measure.width(axis.x_label, 11), b + 32, axis.x_label, 11);
     text(cr, 8, b + 32, "success (95% interval)", 10);
-    for (size_t k = 0; k < series.size(); ++k) {
-      const SweepSeries& s = series[k];
+    for (size_t k = 0; k < curves.size(); ++k) {
+      const SuccessCurve& c = curves[k];
       const double* col = kPalette[k % 8];
-      const double off = (static_cast<double>(k) - 0.5 * (series.size() - 1)) * 3.0;  // keep bars apart
+      const double off = (static_cast<double>(k) - 0.5 * (curves.size() - 1)) * 3.0;  // keep bars apart
       cairo_set_source_rgb(cr, col[0], col[1], col[2]);
       cairo_set_line_width(cr, 1.8);
-      for (size_t i = 0; i < s.delay.size(); ++i) {
-        if (i == 0) cairo_move_to(cr, X(s.delay[i]) + off, Y(s.success[i]));
-        else cairo_line_to(cr, X(s.delay[i]) + off, Y(s.success[i]));
+      for (size_t i = 0; i < c.x.size(); ++i) {
+        if (i == 0) cairo_move_to(cr, X(c.x[i]) + off, Y(c.success[i]));
+        else cairo_line_to(cr, X(c.x[i]) + off, Y(c.success[i]));
       }
       cairo_stroke(cr);
       cairo_set_line_width(cr, 1.2);
-      for (size_t i = 0; i < s.delay.size(); ++i) {
-        const double x = X(s.delay[i]) + off;
-        cairo_move_to(cr, x, Y(s.lo[i]));
-        cairo_line_to(cr, x, Y(s.hi[i]));
+      for (size_t i = 0; i < c.x.size(); ++i) {
+        const double x = X(c.x[i]) + off;
+        cairo_move_to(cr, x, Y(c.lo[i]));
+        cairo_line_to(cr, x, Y(c.hi[i]));
         cairo_stroke(cr);
-        cairo_arc(cr, x, Y(s.success[i]), 2.5, 0, 2 * M_PI);
+        cairo_arc(cr, x, Y(c.success[i]), 2.5, 0, 2 * M_PI);
         cairo_fill(cr);
       }
-      cairo_rectangle(cr, r + 15, t + 6 + 16 * k, 14, 3);
+      cairo_rectangle(cr, r + 20, t + 6 + 16 * k, 14, 3);
       cairo_fill(cr);
       cairo_set_source_rgb(cr, 0, 0, 0);
-      text(cr, r + 34, t + 11 + 16 * k, s.label.substr(0, 26), 10);
+      text(cr, r + 40, t + 11 + 16 * k, c.label, 10);
     }
   });
 }

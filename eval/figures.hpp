@@ -33,14 +33,20 @@ struct ErrorPanel {
 
 void writeFormationErrorFigure(const std::vector<ErrorPanel>& panels, const std::filesystem::path& stem);
 
-/// Success rate against the follower's delay for one controller, with 95% intervals.
-struct SweepSeries {
+/// Success rate of one controller against an integer x (a delay, a difficulty bin), with 95%
+/// intervals.
+struct SuccessCurve {
   std::string label;
-  std::vector<int> delay;                 ///< decisions of delay
-  std::vector<double> success, lo, hi;    ///< rate and its interval, per delay
+  std::vector<int> x;
+  std::vector<double> success, lo, hi;  ///< rate and its interval, per x
 };
-/// One panel: success (0-100%) against delay, a line with interval bars per series.
-void writeSuccessSweepFigure(const std::vector<SweepSeries>& series, const std::string& title,
-                             const std::filesystem::path& stem);
+struct SuccessAxis {
+  std::string title, x_label;
+  std::vector<std::pair<int, std::string>> ticks;  ///< x value -> label; empty: the x values
+};
+/// One panel: success (0-100%) against x, a line with interval bars per curve; the legend is as
+/// wide as its longest label and the title wraps, so neither is ever cut.
+void writeSuccessFigure(const std::vector<SuccessCurve>& curves, const SuccessAxis& axis,
+                        const std::filesystem::path& stem);
 
 }  // namespace fb

@@ -114,6 +114,14 @@ std::string summaryJson(const std::vector<RunSummary>& runs, const std::vector<P
     os << ", \"decision_time_mean_us\": " << num(r.decision_us.mean) << ", \"decision_time_std_us\": " << num(r.decision_us.std)
        << ", \"decision_time_max_us\": " << num(r.decision_us_max);
     os << ", \"planning_time_mean_s\": " << num(r.planning_s.mean);
+    os << ",\n   \"score_mean\": " << num(r.score_mean) << ", \"by_difficulty\": [";
+    for (size_t k = 0; k < r.by_difficulty.size(); ++k) {
+      const DifficultyBinStats& b = r.by_difficulty[k];
+      os << (k ? ", " : "") << "{\"bin\": " << b.bin + 1 << ", \"label\": " << jsonString(difficultyBinLabel(b.bin))
+         << ", \"episodes\": " << b.episodes << ", \"success_rate\": " << num(double(b.successes) / b.episodes)
+         << ", \"success_rate_ci95\": [" << num(b.interval.lo) << ", " << num(b.interval.hi) << "]}";
+    }
+    os << "]";
     os << ",\n   \"failures\": {";
     for (size_t k = 0; k < r.failures.size(); ++k)
       os << (k ? ", " : "") << jsonString(r.failures[k].first) << ": " << r.failures[k].second;
@@ -137,7 +145,9 @@ std::string episodesCsv(const std::vector<RunSummary>& runs, const std::vector<s
   std::ostringstream os;
   os << "controller,label,maps,delay,episode,seed,map,outcome,failure,decisions,time_s,final_dist_m,leader_path_m,"
         "follower_path_m,formation_err_mean_m,formation_err_max_m,leader_min_clear_m,follower_min_clear_m,"
-        "follower_buffer_s,decision_us_mean,decision_us_max,planning_s,plans\n";
+        "follower_buffer_s,decision_us_mean,decision_us_max,planning_s,plans";
+  for (const auto& n : descriptorNames()) os << "," << n;
+  os << ",difficulty_bin,score\n";
   auto quote = [](const std::string& s) {
     if (s.find_first_of(",\"") == std::string::npos) return s;
     std::string q = "\"";
@@ -151,7 +161,15 @@ std::string episodesCsv(const std::vector<RunSummary>& runs, const std::vector<s
          << e.decisions << "," << num(e.time_s) << "," << num(e.final_dist_m) << "," << num(e.leader_path_m) << ","
          << num(e.follower_path_m) << "," << num(e.formation_err_mean_m) << "," << num(e.formation_err_max_m) << ","
          << num(e.leader_min_clear_m) << "," << num(e.follower_min_clear_m) << "," << num(e.follower_buffer_s) << ","
-         << num(e.decision_us_mean) << "," << num(e.decision_us_max) << "," << num(e.planning_s) << "," << e.plans << "\n";
+         << num(e.decision_us_mean) << "," << num(e.decision_us_max) << "," << num(e.planning_s) << "," << e.plans;
+      if (e.map_descriptors) {
+        for (double m : e.map_descriptors->metrics()) os << "," << num(m);
+        os << "," << num(e.map_descriptors->difficulty) << "," << difficultyBin(e.map_descriptors->difficulty) + 1 << ","
+           << num(e.score);
+      } else {
+        os << std::string(descriptorNames().size() + 2, ',');  // not described: empty cells
+      }
+      os << "\n";
     }
   }
   return os.str();

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "world/map_generator.hpp"
+#include "world/suite_generator.hpp"
 
 namespace fb {
 
@@ -13,6 +14,29 @@ void validate(const CurriculumSettings& s) {
   for (double d : {s.phase1_pair_collision_m, s.final_pair_collision_m, s.start_gap_m, s.final_gap_m,
                    s.start_door_m, s.final_door_m})
     if (!std::isfinite(d) || d <= 0) throw std::invalid_argument("curriculum distances must be positive");
+}
+
+CurriculumSettings::Family curriculumFamily(const std::string& name) {
+  if (name == "paper" || name == "spec") return CurriculumSettings::Family::kPaper;
+  if (name == "varied") return CurriculumSettings::Family::kVaried;
+  if (name == "suite") return CurriculumSettings::Family::kSuite;
+  throw std::invalid_argument("--layouts must be paper (or spec), varied or suite (got '" + name + "')");
+}
+
+Map validationMap(CurriculumSettings::Family family, uint64_t seed) {
+  switch (family) {
+    case CurriculumSettings::Family::kVaried: return variedMap(seed);
+    case CurriculumSettings::Family::kSuite: return suiteMap(seed | (uint64_t{1} << 63));  // never a test room
+    default: return generalizationMap(seed);
+  }
+}
+
+const char* familyValidationName(CurriculumSettings::Family family) {
+  switch (family) {
+    case CurriculumSettings::Family::kVaried: return "varied";
+    case CurriculumSettings::Family::kSuite: return "suite";
+    default: return "generalization";
+  }
 }
 
 EpisodeConfig curriculumEpisode(const CurriculumSettings& s, int64_t episode, int64_t total,
@@ -34,14 +58,23 @@ EpisodeConfig curriculumEpisode(const CurriculumSettings& s, int64_t episode, in
     c.d_collision_m = s.phase1_pair_collision_m + f * (s.final_pair_collision_m - s.phase1_pair_collision_m);
     const double gap = s.start_gap_m + f * (s.final_gap_m - s.start_gap_m);
     const double door = s.start_door_m + f * (s.final_door_m - s.start_door_m);
-    c.map = s.varied_layouts ? sampleVariedRoom(rng, f, gap, door)
+    c.map = s.family != CurriculumSettings::Family::kPaper ? sampleVariedRoom(rng, f, gap, door)
                              : buildRoom(sampleRandomisedRoom(rng, f, gap, door));
   } else {
     c.phase = 3;
     c.progress = 1.0;
     c.d_collision_m = s.final_pair_collision_m;
-    c.map = s.varied_layouts ? sampleVariedRoom(rng, 1.0, s.final_gap_m, s.final_door_m)
-                             : buildRoom(sampleGeneralizationRoom(rng, s.final_gap_m, s.final_door_m));
+    switch (s.family) {
+      case CurriculumSettings::Family::kPaper:
+        c.map = buildRoom(sampleGeneralizationRoom(rng, s.final_gap_m, s.final_door_m));
+        break;
+      case CurriculumSettings::Family::kVaried:
+        c.map = sampleVariedRoom(rng, 1.0, s.final_gap_m, s.final_door_m);
+        break;
+      case CurriculumSettings::Family::kSuite:
+        c.map = suiteMap(trainingSuiteSeed(rng));
+        break;
+    }
   }
   return c;
 }

@@ -1,11 +1,13 @@
 #pragma once
 // The three-phase curriculum with progressive domain randomisation (paper 5.1.1, SPEC section 4):
 // phase 1 the easy room with a relaxed pair-collision distance; phase 2 the gap and door narrow
-// and the layout randomisation grows linearly; phase 3 a fresh generalization room every reset.
+// and the layout randomisation grows linearly; phase 3 a fresh generalization room every reset
+// (or, for the varied and suite families, rooms of those families).
 #include <cstdint>
 #include <random>
 
 #include "world/map.hpp"
+#include <string>
 
 namespace fb {
 
@@ -16,9 +18,12 @@ struct CurriculumSettings {
   double final_pair_collision_m = 0.50;
   double start_gap_m = 3.0, final_gap_m = 2.0;
   double start_door_m = 2.0, final_door_m = 1.0;
-  /// Varied layouts: in phases 2 and 3 the door may sit in the top wall and the room takes one of
-  /// its 8 symmetries (sampleVariedRoom), with the randomisation strength as the probability.
-  bool varied_layouts = false;
+  /// The room family of phases 2 and 3. kPaper: the paper's rooms. kVaried: the door may sit in
+  /// the top wall and the room takes one of its 8 symmetries (sampleVariedRoom), with the
+  /// randomisation strength as the probability. kSuite: phase 2 as kVaried, phase 3 scenario-suite
+  /// rooms (SPEC section 8) from the generator's training half, never a committed test room.
+  enum class Family { kPaper, kVaried, kSuite };
+  Family family = Family::kPaper;
 };
 
 struct EpisodeConfig {
@@ -31,6 +36,14 @@ struct EpisodeConfig {
 /// The map and pair-collision distance for episode `episode` of `total`.
 EpisodeConfig curriculumEpisode(const CurriculumSettings& s, int64_t episode, int64_t total,
                                 std::mt19937_64& rng);
+
+/// paper (or spec), varied, suite; throws std::invalid_argument for another name.
+CurriculumSettings::Family curriculumFamily(const std::string& name);
+
+/// The map of a family that validation uses for `seed`: a generalization, varied or suite room.
+Map validationMap(CurriculumSettings::Family family, uint64_t seed);
+/// generalization, varied or suite: the family's validation map set, by its compare name.
+const char* familyValidationName(CurriculumSettings::Family family);
 
 /// Throws std::invalid_argument naming the first bad field.
 void validate(const CurriculumSettings& s);

@@ -43,7 +43,7 @@ std::vector<SettingField> settingFields(TrainSettings& s) {
       {"seed", "seed of network init, exploration, replay and starts", &s.seed},
       {"curriculum", "three-phase curriculum with domain randomisation", &s.curriculum},
       {"maps", "training map without --curriculum: easy|medium|hard|FILE", &s.maps},
-      {"layouts", "curriculum maps: spec (right-wall door, as the paper) or varied (top-wall doors, rotated and mirrored rooms; validation on varied maps)", &s.layouts},
+      {"layouts", "curriculum room family: paper (or spec: right-wall door, as the paper), varied (top-wall doors, rotated and mirrored rooms; validation on varied maps) or suite (phase 3 in scenario-suite rooms; validation on suite rooms)", &s.layouts},
       {"ablation", "comma-separated Table 2 switches: no-dueling, no-per, no-stacking, no-golden-ratio, no-follower-safety", &s.ablation},
       {"backend", "collision backend of the training world: bullet|fcl", &s.backend},
       {"gamma", "discount factor", &s.gamma},
@@ -124,7 +124,8 @@ void validate(const TrainSettings& s) {
   c.phase1_end = s.phase1_end, c.phase2_end = s.phase2_end, c.phase1_pair_collision_m = s.phase1_pair_collision;
   validate(c);
   parseAblations(s.ablation);
-  need(s.layouts == "spec" || s.layouts == "varied", "--layouts must be spec or varied");
+  need(s.layouts == "spec" || s.layouts == "paper" || s.layouts == "varied" || s.layouts == "suite",
+       "--layouts must be paper (or spec), varied or suite");
   const auto names = collisionBackends();
   need(std::find(names.begin(), names.end(), s.backend) != names.end(), "--backend must be bullet or fcl");
 }
@@ -360,7 +361,7 @@ TrainSummary Trainer::run() {
       curriculum_rng(splitmix64(base * 4 + 3));
   CurriculumSettings cs;
   cs.phase1_end = s_.phase1_end, cs.phase2_end = s_.phase2_end, cs.phase1_pair_collision_m = s_.phase1_pair_collision;
-  cs.varied_layouts = s_.layouts == "varied";
+  cs.family = curriculumFamily(s_.layouts);
   const Map fixed_map = s_.curriculum ? Map{} : resolveTrainingMap(s_.maps);
 
   int64_t completed = 0, vector_steps = 0, updates = 0, transitions = 0;
@@ -486,7 +487,7 @@ TrainSummary Trainer::run() {
     gen_ok = greedySuccesses(actor, d.stack, d.actions, es,
                              [&](int i) {
                                const uint64_t seed = validationSeed(100000 + i);
-                               return cs.varied_layouts ? variedMap(seed) : generalizationMap(seed);
+                               return validationMap(cs.family, seed);
                              },
                              [](int i) { return validationSeed(200000 + i); }, ve);
     side.wait();
@@ -501,7 +502,7 @@ TrainSummary Trainer::run() {
     }
     val << completed << "," << hr << "," << gr << "," << score << "," << (best ? 1 : 0) << "\n";
     val.flush();
-    std::cerr << "\ntrain_leader: validation at episode " << completed << ": hard " << 100 * hr << "%, " << (cs.varied_layouts ? "varied " : "generalization ")
+    std::cerr << "\ntrain_leader: validation at episode " << completed << ": hard " << 100 * hr << "%, " << familyValidationName(cs.family) << " "
               << 100 * gr << "%" << (best ? " (best so far, saved model_best.pt)" : "") << "\n";
   };
 

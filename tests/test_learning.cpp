@@ -337,7 +337,7 @@ TEST(Schedules, EpsilonBetaAndCurriculum) {
   // The paper's curriculum keeps the door in the right wall; varied layouts move it in phase 3.
   int moved_spec = 0, moved_varied = 0;
   CurriculumSettings v = c;
-  v.varied_layouts = true;
+  v.family = CurriculumSettings::Family::kVaried;
   for (int i = 0; i < 200; ++i) {
     moved_spec += curriculumEpisode(c, 30000 + i, 40000, rng).map.goal.position.x() < 8.0;
     moved_varied += curriculumEpisode(v, 30000 + i, 40000, rng).map.goal.position.x() < 8.0;
@@ -345,6 +345,17 @@ TEST(Schedules, EpsilonBetaAndCurriculum) {
   EXPECT_EQ(moved_spec, 0);
   EXPECT_GT(moved_varied, 120);  // 3 of 4 doors are elsewhere under a random symmetry
   EXPECT_NEAR(curriculumEpisode(v, 0, 40000, rng).map.goal.position.x(), 8.7, 1e-12);  // phase 1 as the paper
+  // The suite family: phase 3 in suite rooms of the training half, none of them a test room.
+  CurriculumSettings su = c;
+  su.family = curriculumFamily("suite");
+  for (int i = 0; i < 5; ++i) {
+    const EpisodeConfig e = curriculumEpisode(su, 30000 + i, 40000, rng);
+    ASSERT_EQ(e.map.name.rfind("suite-", 0), 0u) << e.map.name;
+    EXPECT_GE(std::stoull(e.map.name.substr(6)), uint64_t{1} << 63) << e.map.name;
+  }
+  EXPECT_EQ(curriculumEpisode(su, 20000, 40000, rng).phase, 2);
+  EXPECT_THROW(curriculumFamily("sideways"), std::invalid_argument);
+  EXPECT_EQ(curriculumFamily("spec"), CurriculumSettings::Family::kPaper);
 }
 
 TEST(Ablations, ParseAndDesign) {

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <array>
 #include <functional>
+#include <limits>
 #include <sstream>
 
 #include "world/formation_env.hpp"
@@ -167,12 +169,14 @@ Map buildShell(const Layout& L) {
   return m;
 }
 
-/// The start region: cell 0 inset by 0.5 m; the heading toward the first gate, away, or any.
+/// The start region: cell 0 kept 1 m from its walls (as the paper's rooms keep it), so the
+/// follower, up to 0.8 m behind, starts clear of them; the heading toward the first gate, away
+/// from it, or any.
 std::string placeStart(Draw& r, const Layout& L, Map& m) {
   const InnerWall& w = L.walls.front();
-  const double x_hi = std::min(w.bottom, w.top) - 0.6;
-  m.start.x = {0.5, std::max(0.6, x_hi)};
-  m.start.y = {0.5, L.H - 0.5};
+  const double x_hi = std::min(w.bottom, w.top) - 1.0;
+  m.start.x = {1.0, std::max(1.0, x_hi)};
+  m.start.y = {1.0, L.H - 1.0};
   m.start.follower_max_distance_m = 0.8;
   const Vec2 centre{0.5 * (m.start.x[0] + m.start.x[1]), 0.5 * (m.start.y[0] + m.start.y[1])};
   const Vec2 to_gate = m.gates.front().midpoint() - centre;
@@ -197,7 +201,27 @@ double sideOfWall(const InnerWall& w, double H, const Vec2& p) {
   return q.x() * d.y() - q.y() * d.x();
 }
 
-/// A box inside cell k, clear of its walls, the gates, the goal and the start's centre.
+/// The corners of a box.
+std::array<Vec2, 4> corners(const Box& b) {
+  const double c = std::cos(b.yaw_rad), s = std::sin(b.yaw_rad), hx = 0.5 * b.size.x(), hy = 0.5 * b.size.y();
+  return {b.center + Vec2{c * hx - s * hy, s * hx + c * hy}, b.center + Vec2{-c * hx - s * hy, -s * hx + c * hy},
+          b.center + Vec2{-c * hx + s * hy, -s * hx - c * hy}, b.center + Vec2{c * hx + s * hy, s * hx - c * hy}};
+}
+
+/// Distance between two boxes that do not cross: the closest corner of one to the other
+/// (0 or less when a corner lies inside).
+double boxGap(const Box& a, const Box& b) {
+  double d = std::numeric_limits<double>::infinity();
+  for (const Vec2& p : corners(a)) d = std::min(d, boxSignedDistance(b, p));
+  for (const Vec2& p : corners(b)) d = std::min(d, boxSignedDistance(a, p));
+  return d;
+}
+
+constexpr double kPassable = 0.7;  ///< boxes leave at least this between them and other obstacles, or touch
+
+/// A box inside cell k, clear of its walls, the gates, the goal and the start's centre; against
+/// any other obstacle it either stands touching (a cluster, a box against an outer wall) or
+/// leaves a passage the robots fit through.
 bool boxFits(const Layout& L, const Map& m, int k, const Box& b) {
   const double c = std::cos(b.yaw_rad), s = std::sin(b.yaw_rad);
   for (int sx = -1; sx <= 1; sx += 2)
@@ -205,12 +229,15 @@ bool boxFits(const Layout& L, const Map& m, int k, const Box& b) {
       const Vec2 p = b.center + Vec2{c * sx * 0.5 * b.size.x() - s * sy * 0.5 * b.size.y(),
                                      s * sx * 0.5 * b.size.x() + c * sy * 0.5 * b.size.y()};
       if (p.x() < 0.1 || p.x() > L.W - 0.1 || p.y() < 0.1 || p.y() > L.H - 0.1) return false;
-      if (k > 0 && sideOfWall(L.walls[k - 1], L.H, p) < 0.25) return false;
-      if (k < static_cast<int>(L.walls.size()) && sideOfWall(L.walls[k], L.H, p) > -0.25) return false;
+      if (k > 0 && sideOfWall(L.walls[k - 1], L.H, p) < kPassable) return false;
+      if (k < static_cast<int>(L.walls.size()) && sideOfWall(L.walls[k], L.H, p) > -kPassable) return false;
     }
-  for (const Gate& g : m.gates) {
-    if (boxSignedDistance(b, g.midpoint()) < 0.9) return false;
-    if (boxSignedDistance(b, g.from) < 0.45 || boxSignedDistance(b, g.to) < 0.45) return false;
+  for (const Gate& g : m.gates)
+    for (int i = 0; i <= 10; ++i)  // the passage and its approach stay open
+      if (boxSignedDistance(b, g.from + (g.to - g.from) * (i / 10.0)) < 0.8) return false;
+  for (const Box& o : m.obstacles) {
+    const double gap = boxGap(b, o);
+    if (gap > 0.02 && gap < kPassable) return false;
   }
   const Vec2 start{0.5 * (m.start.x[0] + m.start.x[1]), 0.5 * (m.start.y[0] + m.start.y[1])};
   return boxSignedDistance(b, m.goal.position) > 0.5 && boxSignedDistance(b, start) > 0.6;
