@@ -127,6 +127,7 @@ struct Plan {
   std::vector<fb::ModelInfo> models;   ///< of the learned controllers (empty otherwise)
   std::vector<fs::path> model_paths;
   std::vector<fb::MapSet> map_sets;
+  std::vector<std::vector<std::optional<fb::MapDescriptors>>> descriptors;  ///< per map set, per episode
   fb::EnvSettings env;
 };
 
@@ -153,7 +154,10 @@ Plan makePlan(const Args& a, const fb::ControllerRegistry& registry, const char*
   p.env.collision_backend = a.backend;
   p.env.follower_collisions = !a.leader_only;
   fb::validate(p.env);
-  for (const auto& set : p.map_sets) fb::checkStarts(set, p.env, p.seed);
+  for (const auto& set : p.map_sets) {
+    fb::checkStarts(set, p.env, p.seed);
+    p.descriptors.push_back(fb::describeEpisodes(set, a.episodes, p.seed, a.threads));  // refuses a map without a path
+  }
   checkWritable(a.out);
   if (!a.ompl_log.empty()) checkWritable(a.ompl_log);
   if (!a.sqlite.empty()) checkWritable(fs::absolute(a.sqlite).parent_path());
@@ -206,8 +210,8 @@ fb::RunSummary describeRun(const Args& a, const Plan& p, size_t c, const fb::Map
 /// Every controller on every map set and delay; fills runs and their episodes.
 void runAll(const Args& a, const Plan& p, const fb::ControllerRegistry& registry, std::vector<fb::RunSummary>& runs,
             std::vector<std::vector<fb::EpisodeResult>>& all) {
-  for (const auto& set : p.map_sets) {
-    const auto descriptors = fb::describeEpisodes(set, a.episodes, p.seed, a.threads);
+  for (size_t m = 0; m < p.map_sets.size(); ++m) {
+    const fb::MapSet& set = p.map_sets[m];
     for (int d : p.delays)
       for (size_t c = 0; c < p.specs.size(); ++c) {
         fb::EvalOptions o;
@@ -220,7 +224,7 @@ void runAll(const Args& a, const Plan& p, const fb::ControllerRegistry& registry
         o.record_formation_series = p.sweep;
         if (!a.quiet) o.progress = progressPrinter(p.specs[c].text + " on " + set.name + " (delay " + std::to_string(d) + ")");
         std::vector<fb::EpisodeResult> res = fb::runEpisodes(registry, p.specs[c], p.ctx, set, o);
-        fb::attachDescriptors(res, descriptors, p.env.v_max_mps);
+        fb::attachDescriptors(res, p.descriptors[m], p.env.v_max_mps);
         runs.push_back(describeRun(a, p, c, set, d, res));
         all.push_back(std::move(res));
       }

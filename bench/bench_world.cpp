@@ -5,8 +5,10 @@
 #include <cmath>
 #include <random>
 
+#include "world/descriptors.hpp"
 #include "world/formation_env.hpp"
 #include "world/map_generator.hpp"
+#include "world/suite_generator.hpp"
 
 namespace {
 
@@ -59,5 +61,24 @@ BENCHMARK_CAPTURE(BM_Clearance, bullet, "bullet");
 BENCHMARK_CAPTURE(BM_Clearance, fcl, "fcl");
 
 }  // namespace
+
+// Describing a map (reference path and descriptors, SPEC section 8): target <= 50 ms. The hard
+// room, and the committed suite's room of the longest reference path (suite-00149, 17.3 m).
+void BM_DescribeMap(benchmark::State& state, const char* which) {
+  const fb::Map map = std::string(which) == "hard" ? fb::buildRoom(fb::fixedRoom("hard")) : fb::suiteMap(149);
+  for (auto _ : state) benchmark::DoNotOptimize(fb::describeMap(map).difficulty);
+}
+BENCHMARK_CAPTURE(BM_DescribeMap, hard, "hard")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_DescribeMap, suite, "suite")->Unit(benchmark::kMillisecond);
+
+// One suite room drawn until feasible and described, as make_maps writes it: 300 rooms <= 60 s.
+void BM_SuiteRoom(benchmark::State& state) {
+  uint64_t seed = 1;
+  for (auto _ : state) {
+    const fb::SuiteRoom room = fb::suiteRoom(seed++);
+    benchmark::DoNotOptimize(fb::describeMap(room.map, room.path).difficulty);
+  }
+}
+BENCHMARK(BM_SuiteRoom)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

@@ -1,6 +1,8 @@
 #include "eval/difficulty.hpp"
 
 #include <atomic>
+#include <exception>
+#include <mutex>
 #include <set>
 #include <thread>
 
@@ -11,12 +13,16 @@ std::vector<std::optional<MapDescriptors>> describeEpisodes(const MapSet& maps, 
   const int distinct = maps.fixed_maps > 0 ? std::min(maps.fixed_maps, episodes) : episodes;
   std::vector<std::optional<MapDescriptors>> per_map(distinct);
   std::atomic<int> next{0};
+  std::exception_ptr error;
+  std::mutex m;
   auto worker = [&] {
     for (int i = next++; i < distinct; i = next++) {
       try {
         per_map[i] = describeMap(maps.map_for(i, episodeSeed(seed, i)));
-      } catch (const NoReferencePath&) {
-        per_map[i] = std::nullopt;  // the episode still counts; it has no difficulty
+      } catch (...) {
+        std::lock_guard<std::mutex> l(m);
+        if (!error) error = std::current_exception();
+        next = distinct;
       }
     }
   };
@@ -24,6 +30,7 @@ std::vector<std::optional<MapDescriptors>> describeEpisodes(const MapSet& maps, 
   for (int t = 1; t < std::max(1, std::min(threads, distinct)); ++t) pool.emplace_back(worker);
   worker();
   for (auto& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
   std::vector<std::optional<MapDescriptors>> out(episodes);
   for (int i = 0; i < episodes; ++i) out[i] = per_map[i % distinct];
   return out;

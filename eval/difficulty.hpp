@@ -9,8 +9,9 @@
 
 namespace fb {
 
-/// The descriptors of every episode's map (nullopt where a map has no reference path), each
-/// distinct map described once: a file or folder set's maps, or one generated map per episode.
+/// The descriptors of every episode's map, each distinct map described once: a file or folder
+/// set's maps, or one generated map per episode. Throws NoReferencePath (one line naming the map
+/// and the gate it cannot reach) when a map has no reference path: such a map is infeasible.
 std::vector<std::optional<MapDescriptors>> describeEpisodes(const MapSet& maps, int episodes, uint64_t seed,
                                                             int threads);
 

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <set>
 #include <stdexcept>
 
 namespace fb {
@@ -253,7 +254,7 @@ void writeFormationErrorFigure(const std::vector<ErrorPanel>& panels, const std:
     titles.push_back(measure.wrap(p.title, 13, true, pw - 70));
     title_lines = std::max(title_lines, titles.back().size());
   }
-  const double title_h = 16.0 * (title_lines - 1), ph = 300 + title_h;
+  const double title_h = 16.0 * (title_lines - 1) + 16, ph = 300 + title_h;  // the title, then the axis label
   render(stem, static_cast<int>(cols * pw), static_cast<int>(rows * ph), [&](cairo_t* cr) {
     cairo_set_source_rgb(cr, 1, 1, 1);
     cairo_paint(cr);
@@ -279,7 +280,7 @@ void writeFormationErrorFigure(const std::vector<ErrorPanel>& panels, const std:
         text(cr, X(xv) - 6, b + 14, buf, 10);
       }
       text(cr, (l + r) / 2 - 20, b + 30, "time (s)", 11);
-      text(cr, ox + 8, t - 6, "|d_pair - d_des| (m)", 10);
+      text(cr, ox + 8, t - 10, "|d_pair - d_des| (m)", 10);
       for (size_t s = 0; s < p.series.size(); ++s) {
         const auto& se = p.series[s];
         const double* col = kPalette[s % 8];
@@ -334,9 +335,11 @@ void writeSuccessFigure(const std::vector<SuccessCurve>& curves, const SuccessAx
       cairo_set_source_rgb(cr, 0, 0, 0);
     }
     std::vector<std::pair<int, std::string>> ticks = axis.ticks;
-    if (ticks.empty())
-      for (const auto& c : curves)
-        for (int x : c.x) ticks.push_back({x, std::to_string(x)});
+    if (ticks.empty()) {
+      std::set<int> xs;
+      for (const auto& c : curves) xs.insert(c.x.begin(), c.x.end());
+      for (int x : xs) ticks.push_back({x, std::to_string(x)});
+    }
     for (const auto& [x, label] : ticks) text(cr, X(x) - 0.5 * measure.width(label, 10), b + 14, label, 10);
     text(cr, 0.5 * (l + r) - 0.5 * measure.width(axis.x_label, 11), b + 32, axis.x_label, 11);
     text(cr, 8, b + 32, "success (95% interval)", 10);

@@ -20,6 +20,7 @@
 #include "learning/greedy_network.hpp"
 #include "learning/model_file.hpp"
 #include "world/map_generator.hpp"
+#include "world/suite_generator.hpp"
 
 namespace fb {
 
@@ -328,6 +329,11 @@ void Trainer::requestStop() { g_stop = true; }
 Trainer::Trainer(TrainSettings s, std::filesystem::path out, bool resume)
     : s_(std::move(s)), out_(std::move(out)), resume_(resume) {
   validate(s_);
+  if (!s_.curriculum) {  // a training map no leader can finish is refused before anything is written
+    ReferencePath path;
+    const std::string why = mapInfeasibility(resolveTrainingMap(s_.maps), &path);
+    if (!why.empty()) throw MapError(why);
+  }
 }
 
 TrainSummary Trainer::run() {

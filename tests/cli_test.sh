@@ -52,7 +52,12 @@ case "$case_name" in
     grep -q "y: \[0.8, 0.8\]" "$work/unfair.yaml" || fail "test map not edited"
     expect_error "fair start" "$bin/compare" --controllers apf --maps "$work/unfair.yaml" --episodes 2 --out "$work/o"
     mkdir -p "$work/set" && cp data/maps/easy.yaml "$work/unfair.yaml" "$work/set/"
-    expect_error "fair start" "$bin/compare" --controllers apf --maps "$work/set" --episodes 2 --out "$work/o" ;;
+    expect_error "fair start" "$bin/compare" --controllers apf --maps "$work/set" --episodes 2 --out "$work/o"
+    # No reference path through the gates (the gap closed): infeasible for every command.
+    sed 's/^obstacles:/obstacles:\n  - {center: [4.0, 4.0], size: [2.2, 0.1], yaw: 0}/' data/maps/hard.yaml >"$work/closed.yaml"
+    expect_error "no reference path" "$bin/compare" --controllers apf --maps "$work/closed.yaml" --episodes 2 --out "$work/o"
+    expect_error "gate 'gap'" "$bin/train_leader" --maps "$work/closed.yaml" --episodes 2 --out "$work/t"
+    [ ! -e "$work/t" ] || fail "train_leader wrote into --out for an infeasible map" ;;
   compare_bad_model)
     head -c 3000 /dev/urandom >"$work/random.pt"
     expect_error "not a formation-bench model" "$bin/compare" --controllers dqn --model "$work/random.pt" --out "$work/o"

@@ -25,24 +25,28 @@ Map translateMap(const Map& m, const Vec2& d) {
   return out;
 }
 
-std::string feasibleSuiteRoom(const Map& map, ReferencePath* path) {
+std::string mapInfeasibility(const Map& map, ReferencePath* path) {
   const std::string problem = findMapProblem(map, nullptr);
-  if (!problem.empty()) return problem;
+  if (!problem.empty()) return "map '" + map.name + "': " + problem;
   try {
     *path = referencePath(map);
-  } catch (const NoReferencePath& e) {
-    return e.what();
-  }
-  const EnvSettings env;
-  const double limit_m = 0.5 * env.max_decisions * env.substeps * env.physics_dt_s * env.v_max_mps;
-  if (path->length_m > limit_m) return "reference path longer than half the time limit allows";
-  try {
-    FormationEnv e(env);
+    FormationEnv e{EnvSettings{}};
     std::mt19937_64 rng(splitmix64(map.obstacles.size() + 17));
     e.sampleStart(map, rng);
+  } catch (const NoReferencePath& e) {
+    return e.what();
   } catch (const StartError& e) {
     return e.what();
   }
+  return {};
+}
+
+std::string feasibleSuiteRoom(const Map& map, ReferencePath* path) {
+  const std::string why = mapInfeasibility(map, path);
+  if (!why.empty()) return why;
+  const EnvSettings env;
+  const double limit_m = 0.5 * env.max_decisions * env.substeps * env.physics_dt_s * env.v_max_mps;
+  if (path->length_m > limit_m) return "reference path longer than half the time limit allows";
   return {};
 }
 

@@ -47,6 +47,11 @@ inline Map suiteMap(uint64_t seed) { return suiteRoom(seed).map; }
 /// A seed of the training half (top bit set), drawn from `rng`.
 inline uint64_t trainingSuiteSeed(std::mt19937_64& rng) { return rng() | (uint64_t{1} << 63); }
 
+/// Why a map is infeasible for any leader ("" when it is not): it fails validation, has no
+/// reference path (referencePath), or its start region admits no fair start (section 1).
+/// `path` receives the reference path.
+std::string mapInfeasibility(const Map& map, ReferencePath* path);
+
 /// The feasibility rule of SPEC section 8: the map validates, a reference path exists for the
 /// leader's disc with a 0.1 m margin through every gate in order, it takes at most half the time
 /// limit at the leader's top speed, and the start region admits a fair start (section 1).
