@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Regenerates every figure the README quotes, into results/ (about 20 minutes on 2 cores).
+# Regenerates every figure the README quotes, into results/ (about 40 minutes on 2 cores).
 # Run from the repository root after `make build`.
 set -euo pipefail
 bin=build/bin
@@ -16,6 +16,8 @@ $bin/compare --controllers dqn:model=data/models/ablations/no-per.pt,apf,apf:way
 $bin/compare --controllers ompl,ompl:follower_aware=1 --maps hard --episodes 100 --leader-only --out "$out/ompl-leader-only"
 # Maps outside the training families (data/maps/extra).
 $bin/compare --controllers dqn,dqn:model=data/models/ablations/no-per.pt,apf:waypoints=1,ompl --maps data/maps/extra --episodes 100 --out "$out/extra"
+# Every leader on the scenario suite (data/maps/suite), the same 600 episodes (about 17 minutes).
+$bin/compare --controllers apf,apf:waypoints=1,ompl,ompl:follower_aware=1,dqn,dqn:model=data/models/leader_per.pt --maps suite --episodes 600 --out "$out/suite"
 # Speed.
 $bin/bench_world --benchmark_min_time=1
 $bin/bench_learning
