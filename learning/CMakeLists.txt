@@ -1,4 +1,11 @@
+# The source version (git commit) that train_leader records in settings.yaml, refreshed on every build.
+set(FB_SOURCE_VERSION_CPP ${CMAKE_CURRENT_BINARY_DIR}/source_version.cpp)
+add_custom_target(fb_source_version
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${FB_SOURCE_VERSION_CPP} -P ${PROJECT_SOURCE_DIR}/cmake/source_version.cmake
+  BYPRODUCTS ${FB_SOURCE_VERSION_CPP}
+  COMMENT "source version")
 add_library(fb_learning
+  ${FB_SOURCE_VERSION_CPP}
   action_table.cpp
   q_network.cpp
   replay.cpp
@@ -9,5 +16,6 @@ add_library(fb_learning
   dqn_controller.cpp
   greedy_network.cpp
   runtime.cpp)
+add_dependencies(fb_learning fb_source_version)
 target_include_directories(fb_learning PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fb_learning PUBLIC fb_world ${TORCH_LIBRARIES} Threads::Threads PRIVATE fb_warnings)

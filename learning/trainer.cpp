@@ -264,6 +264,28 @@ Map resolveTrainingMap(const std::string& spec) {
   return loadMap(spec);
 }
 
+/// The settings, and the source version the run started with (a resumed run keeps it and adds
+/// the versions it was resumed with, when they differ).
+void writeSettings(const std::filesystem::path& path, const TrainSettings& s, bool resumed) {
+  std::string started = sourceVersion(), resumed_with;
+  if (resumed) {
+    std::ifstream in(path);
+    for (std::string line; std::getline(in, line);) {
+      auto value = [&](const std::string& key) { return line.substr(key.size() + 3, line.size() - key.size() - 4); };
+      if (line.rfind("source-version: \"", 0) == 0) started = value("source-version");
+      if (line.rfind("resumed-with: \"", 0) == 0) resumed_with = value("resumed-with");
+    }
+    const std::string now = sourceVersion();
+    if (now != started && resumed_with.find(now) == std::string::npos)
+      resumed_with += (resumed_with.empty() ? "" : " ") + now;
+  }
+  std::ostringstream y;
+  for (const auto& [k, v] : settingsAsText(s)) y << k << ": \"" << v << "\"\n";
+  y << "source-version: \"" << started << "\"\n";
+  if (!resumed_with.empty()) y << "resumed-with: \"" << resumed_with << "\"\n";
+  writeFileAtomically(path, y.str());
+}
+
 std::string fmtDuration(double s) {
   std::ostringstream os;
   const int m = static_cast<int>(s / 60);
@@ -425,11 +447,7 @@ TrainSummary Trainer::run() {
     csv << "episode,start_index,phase,epsilon,outcome,return,length,map\n";
     val << "episode,hard_success,generalization_success,score,best\n";
   }
-  {
-    std::ostringstream y;
-    for (const auto& [k, v] : settingsAsText(s_)) y << k << ": \"" << v << "\"\n";
-    writeFileAtomically(out_ / "settings.yaml", y.str());
-  }
+  writeSettings(out_ / "settings.yaml", s_, append);
 
   const int n = static_cast<int>(s_.envs);
   const int64_t in_dim = d.net.inputs;

@@ -20,6 +20,9 @@
 
 namespace fb {
 
+/// The git commit the programs were built from ("-dirty" with local changes; "unknown").
+const char* sourceVersion();
+
 /// The five switches of the paper's Table 2.
 inline const std::vector<std::string> kAblations{"no-dueling", "no-per", "no-stacking",
                                                  "no-golden-ratio", "no-follower-safety"};

@@ -181,6 +181,7 @@ case "$case_name" in
     "$bin/train_leader" "${args[@]}" --out "$work/c" --resume >/dev/null 2>&1 || fail "resume after kill -9"
     same_as_ref "$work/c" "kill -9"
     ls "$work/c" | grep -q '\.tmp' && fail "temporary checkpoint left behind"
+    grep -Eq '^source-version: "([0-9a-f]{12}(-dirty)?|unknown)"$' "$work/c/settings.yaml" || fail "settings.yaml lacks the source version"
     expect_error "--resume" "$bin/train_leader" "${args[@]}" --out "$work/c" ;;
   compare_ompl_log)
     # OMPL benchmark logs -> Debian's ompl_benchmark_statistics -> the SQLite database of
