@@ -4,7 +4,7 @@ BUILD_DIR ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build demo test test-sanitize fuzz bench study clean
+.PHONY: all deps configure build demo test test-sanitize fuzz bench study study-slurm clean
 
 all: build
 
@@ -48,8 +48,14 @@ fuzz: deps
 
 # The paper's study (scripts/study.py): every compare run of docs/RESULTS.md, merged into
 # data/results/study.json. About 35 minutes on 2 cores; an interrupted study continues.
+STUDY_SEEDS ?= 1,2,3
 study: build
-	@python3 scripts/study.py
+	@python3 scripts/study.py --seeds $(STUDY_SEEDS)
+
+# The same study as Slurm job arrays (one task per training or compare group) and a dependent
+# merge, written to build/study/slurm and submitted when sbatch exists.
+study-slurm: build
+	@python3 scripts/study.py --seeds $(STUDY_SEEDS) --slurm build/study/slurm
 
 bench: build
 	@$(BUILD_DIR)/bin/bench_world

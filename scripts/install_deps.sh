@@ -15,6 +15,7 @@ PACKAGES=(
   python3
   clang libclang-rt-14-dev
   ompl-demos sqlite3 libsqlite3-dev
+  slurm-wlm munge
 )
 
 missing=()

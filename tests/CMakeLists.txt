@@ -27,3 +27,8 @@ foreach(case compare_unknown_controller compare_unknown_parameter compare_bad_nu
   add_test(NAME cli.${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh ${case}
            $<TARGET_FILE_DIR:compare> ${PROJECT_SOURCE_DIR})
 endforeach()
+
+# The study on a real single-node Slurm cluster (munged, slurmctld, slurmd started by the test).
+add_test(NAME slurm.tiny_study COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh
+         $<TARGET_FILE_DIR:compare> ${PROJECT_SOURCE_DIR})
+set_tests_properties(slurm.tiny_study PROPERTIES TIMEOUT 900)

@@ -233,12 +233,16 @@ PY
     ;;
   study_merge)
     # make study's merge: group summaries -> study.json with groups, commands and paired results,
-    # and the generated tables of RESULTS.md; groups not yet run are left out
+    # and the generated tables of RESULTS.md
     mkdir -p "$work/r/build/study/full-maps" "$work/r/build/study/baselines-maps" "$work/r/docs"
     "$bin/compare" --controllers apf:waypoints=1 --maps easy,hard --episodes 3 --out "$work/r/build/study/full-maps" --quiet >/dev/null || fail "compare"
     "$bin/compare" --controllers apf,apf:waypoints=1 --maps easy --episodes 3 --out "$work/r/build/study/baselines-maps" --quiet >/dev/null || fail "compare"
     printf 'intro\n<!-- study:full-maps -->\nstale\n<!-- /study:full-maps -->\n<!-- study:paired -->\n<!-- /study:paired -->\nend\n' >"$work/r/docs/RESULTS.md"
-    FB_STUDY_ROOT="$work/r" python3 scripts/study.py --merge-only 2>"$work/err" || { cat "$work/err"; fail "merge"; }
+    # with jobs missing the merge refuses and names them; --partial merges and says so
+    FB_STUDY_ROOT="$work/r" python3 scripts/study.py --merge-only 2>"$work/err" && fail "merge of an incomplete study"
+    grep -q "cannot merge, 26 jobs not done: train/full/seed-1; " "$work/err" || { cat "$work/err"; fail "missing jobs not named"; }
+    [ ! -e "$work/r/data/results/study.json" ] || fail "study.json written by a refused merge"
+    FB_STUDY_ROOT="$work/r" python3 scripts/study.py --merge-only --partial 2>"$work/err" || { cat "$work/err"; fail "merge"; }
     j="$work/r/data/results/study.json"
     python3 - "$j" <<'PY' || fail "study.json content"
 import json, sys
@@ -249,6 +253,7 @@ assert groups == ["full-maps", "full-maps", "baselines-maps", "baselines-maps"],
 assert all(r["command"].startswith("compare --controllers ") and "--out" not in r["command"] for r in s["runs"])
 assert [(p["group"], p["a"], p["b"]) for p in s["paired"]] == [("baselines-maps", "apf", "apf:waypoints=1")], s["paired"]
 assert len(s["groups"]) >= 6
+assert s["complete"] is False and s["seeds"] == [1, 2, 3]
 PY
     grep -q "stale" "$work/r/docs/RESULTS.md" && fail "table not refreshed"
     grep -q "| hard | " "$work/r/docs/RESULTS.md" || fail "full-maps table"
