@@ -116,9 +116,11 @@ void writeSuite(const Args& a) {
   for (int i = 0; i < a.count; ++i) {
     const uint64_t s = static_cast<uint64_t>(a.seed) + static_cast<uint64_t>(i);
     fb::SuiteRoom room = fb::suiteRoom(s);
-    const fb::MapDescriptors d = fb::describeMap(room.map, room.path);
     const std::string file = room.map.name + ".yaml";
     fb::saveMap(room.map, fs::path(a.out) / file);
+    // Described as written (numbers rounded by the YAML), so the index matches what every
+    // command computes from the file.
+    const fb::MapDescriptors d = fb::describeMap(fb::loadMap(fs::path(a.out) / file));
     rows.push_back({file, std::move(room), d});
   }
   std::stable_sort(rows.begin(), rows.end(), [](const Row& x, const Row& y) { return x.d.difficulty < y.d.difficulty; });

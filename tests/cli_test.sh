@@ -119,6 +119,41 @@ case "$case_name" in
     expect_error "malformed YAML" "$bin/make_maps" --describe "$work/bad.yaml"
     expect_error "no such map" "$bin/make_maps" --describe "$work/none.yaml"
     expect_error "--csv" "$bin/make_maps" --count 2 --csv "$work/x.csv" --out "$work/d" ;;
+  compare_suite)
+    # the committed suite: descriptors and score per episode, success by difficulty, its figure
+    "$bin/compare" --controllers apf:waypoints=1,apf --maps suite --episodes 12 --out "$work/o" --quiet >/dev/null || fail "compare --maps suite"
+    [ -s "$work/o/success_vs_difficulty.png" ] && [ -s "$work/o/success_vs_difficulty.svg" ] || fail "no success_vs_difficulty figure"
+    python3 - "$work/o" <<'PY' || fail "suite outputs"
+import csv, json, sys
+out = sys.argv[1]
+rows = list(csv.DictReader(open(out + "/episodes.csv")))
+assert len(rows) == 24, len(rows)
+index = {r["name"]: r for r in csv.DictReader(open("data/maps/suite/index.csv"))}
+for r in rows:
+    assert r["map"] == "suite-%05d" % (int(r["episode"]) + 1), (r["map"], r["episode"])  # room i mod 300, by name
+    d = index[r["map"]]
+    assert abs(float(r["difficulty"]) - float(d["difficulty"])) < 1e-3 and r["difficulty_bin"] == d["difficulty_bin"]
+    assert abs(float(r["path_length_m"]) - float(d["path_length_m"])) < 1e-3
+    t_ref = float(r["path_length_m"]) / 0.5
+    want = 0.0 if r["outcome"] != "success" else t_ref / min(max(float(r["time_s"]), 2 * t_ref), 8 * t_ref)
+    assert abs(float(r["score"]) - want) < 1e-4, (r["score"], want)
+s = json.load(open(out + "/summary.json"))
+for run in s["runs"]:
+    bins = run["by_difficulty"]
+    assert sum(b["episodes"] for b in bins) == 12 and len(bins) >= 2, bins
+    mine = [r for r in rows if r["label"] == run["label"]]
+    for b in bins:
+        eps = [r for r in mine if int(r["difficulty_bin"]) == b["bin"]]
+        assert len(eps) == b["episodes"]
+        assert abs(b["success_rate"] - sum(r["outcome"] == "success" for r in eps) / len(eps)) < 1e-5
+        assert b["success_rate_ci95"][0] - 1e-9 <= b["success_rate"] <= b["success_rate_ci95"][1] + 1e-9, b
+    assert abs(run["score_mean"] - sum(float(r["score"]) for r in mine) / 12) < 1e-4
+PY
+    rm -rf "$work/o"
+    # one map: one bin, no difficulty figure
+    "$bin/compare" --controllers apf:waypoints=1 --maps hard --episodes 3 --out "$work/o" --quiet >/dev/null || fail "compare hard"
+    [ ! -e "$work/o/success_vs_difficulty.png" ] || fail "difficulty figure for a single bin"
+    grep -q '"by_difficulty": \[{"bin": 1, "label": "1 (easiest)", "episodes": 3' "$work/o/summary.json" || fail "hard is in bin 1" ;;
   compare_models_side_by_side)
     # one dqn per model file: labels, model paths, ablations and a paired comparison in summary.json
     "$bin/compare" --controllers dqn,dqn:model=data/models/ablations/no-dueling.pt --maps easy --episodes 3 --out "$work/o" --quiet >"$work/table" || fail "two models"
