@@ -651,7 +651,10 @@ TrainSummary Trainer::run() {
 
   sum.episodes_done = completed;
   sum.finished = completed >= s_.episodes;
-  if (sum.finished && (s_.validate_every == 0 || completed % s_.validate_every != 0)) validateNow();
+  // The last network is validated once when the run ends; resuming a finished run changes nothing
+  // and validates nothing again.
+  const bool ended_now = start_completed < s_.episodes;
+  if (sum.finished && ended_now && (s_.validate_every == 0 || completed % s_.validate_every != 0)) validateNow();
   saveModel(out_ / "model_last.pt", agent.online(), info);
   if (sum.best_score < 0) saveModel(out_ / "model_best.pt", agent.online(), info);
   checkpoint();

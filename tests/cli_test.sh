@@ -217,6 +217,15 @@ PY
     same_as_ref "$work/c" "kill -9"
     ls "$work/c" | grep -q '\.tmp' && fail "temporary checkpoint left behind"
     grep -Eq '^source-version: "([0-9a-f]{12}(-dirty)?|unknown)"$' "$work/c/settings.yaml" || fail "settings.yaml lacks the source version"
+    # resuming a finished run changes nothing: no validation line appended (240 episodes, not a
+    # multiple of --validate-every 100, so the run ends with a validation of its own), same networks
+    fargs=("${args[@]/#80/100}")  # --validate-every 100
+    "$bin/train_leader" "${fargs[@]}" --out "$work/f" >/dev/null 2>&1 || fail "run to finish"
+    before=$(cat "$work/f"/validation.csv "$work/f"/training.csv "$work/f"/model_*.pt | md5sum)
+    "$bin/train_leader" "${fargs[@]}" --out "$work/f" --resume >"$work/out2" 2>&1 || fail "resume of a finished run"
+    grep -q "(finished)" "$work/out2" || fail "a finished run should say so when resumed"
+    [ "$(cat "$work/f"/validation.csv "$work/f"/training.csv "$work/f"/model_*.pt | md5sum)" = "$before" ] ||
+      fail "resuming a finished run changed its logs or networks"
     expect_error "--resume" "$bin/train_leader" "${args[@]}" --out "$work/c" ;;
   compare_ompl_log)
     # OMPL benchmark logs -> Debian's ompl_benchmark_statistics -> the SQLite database of
