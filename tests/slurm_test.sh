@@ -133,7 +133,10 @@ grep -q "1 of 3 jobs to run on Slurm (1 compare)" "$work/submit2.err" || { cat "
 state=$(wait_job "$(cat "$work/cluster/slurm/compare.jobid")")
 [ "$state" = FAILED ] || fail "the damaged compare task: $state"
 merge=$(cat "$work/cluster/slurm/merge.jobid")
-sleep 2
+for _ in $(seq 1 120); do  # the controller marks the dependency at its next scheduling pass
+  scontrol show job "$merge" | grep -q "Reason=DependencyNeverSatisfied" && break
+  sleep 0.5
+done
 scontrol show job "$merge" | grep -q "JobState=PENDING Reason=DependencyNeverSatisfied" ||
   { scontrol show job "$merge"; fail "the merge should wait forever on its failed dependency"; }
 scancel "$merge"
