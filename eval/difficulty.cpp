@@ -3,7 +3,6 @@
 #include <atomic>
 #include <exception>
 #include <mutex>
-#include <set>
 #include <thread>
 
 namespace fb {
@@ -59,13 +58,6 @@ std::vector<DifficultyBinStats> byDifficulty(const std::vector<EpisodeResult>& r
   for (DifficultyBinStats& s : bins)
     if (s.episodes > 0) s.interval = wilsonInterval(s.successes, s.episodes), out.push_back(s);
   return out;
-}
-
-int binsSpanned(const std::vector<std::optional<MapDescriptors>>& d) {
-  std::set<int> bins;
-  for (const auto& x : d)
-    if (x) bins.insert(difficultyBin(x->difficulty));
-  return static_cast<int>(bins.size());
 }
 
 }  // namespace fb

@@ -22,7 +22,4 @@ void attachDescriptors(std::vector<EpisodeResult>& results, const std::vector<st
 /// Success per difficulty bin of the episodes that have descriptors (bins with no episode left out).
 std::vector<DifficultyBinStats> byDifficulty(const std::vector<EpisodeResult>& results);
 
-/// How many difficulty bins the described episodes touch.
-int binsSpanned(const std::vector<std::optional<MapDescriptors>>& d);
-
 }  // namespace fb
