@@ -60,6 +60,7 @@ study-slurm: build
 bench: build
 	@$(BUILD_DIR)/bin/bench_world
 	@$(BUILD_DIR)/bin/bench_learning
+	@$(BUILD_DIR)/bin/bench_planning
 
 clean:
 	rm -rf $(BUILD_DIR) $(BUILD_DIR).configure.log

@@ -26,12 +26,16 @@
 #include <ompl/geometric/planners/sst/SST.h>
 #include <ompl/util/Console.h>
 
+#include "planners/se2_nearest_neighbors.hpp"
+
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <functional>
 #include <map>
 #include <random>
 #include <stdexcept>
+#include <unordered_map>
 
 namespace fb {
 namespace ob = ompl::base;
@@ -76,6 +80,37 @@ class SeededSe2Sampler final : public ob::StateSampler {
   std::mt19937_64 rng_;
 };
 
+/// The Reeds-Shepp space with a memory of the distances to the last second argument. RRT* asks
+/// for the distance from every neighbour to a new state twice: in the neighbour search and again
+/// as the motion's cost (same arguments, same order). The second time is answered from memory,
+/// keyed by the states' contents (OMPL reuses scratch states), so every answer is the value the
+/// Reeds-Shepp solution gives, bit for bit.
+class RememberingReedsShepp final : public ob::ReedsSheppStateSpace {
+ public:
+  using ob::ReedsSheppStateSpace::ReedsSheppStateSpace;
+  double distance(const ob::State* a, const ob::State* b) const override {
+    const Key ka = key(a), kb = key(b);
+    if (kb != to_) {
+      to_ = kb;
+      from_.clear();
+    }
+    const auto it = from_.find(a);
+    if (it != from_.end() && it->second.first == ka) return it->second.second;
+    const double d = ob::ReedsSheppStateSpace::distance(a, b);
+    from_[a] = {ka, d};
+    return d;
+  }
+
+ private:
+  using Key = std::array<double, 3>;
+  static Key key(const ob::State* s) {
+    const auto* q = s->as<ob::SE2StateSpace::StateType>();
+    return {q->getX(), q->getY(), q->getYaw()};
+  }
+  mutable Key to_{NAN, NAN, NAN};
+  mutable std::unordered_map<const ob::State*, std::pair<Key, double>> from_;
+};
+
 /// OMPL planners keep their own generator in a protected member; this seeds it. Planners without
 /// one draw only from the seeded state sampler (PLAIN below). Left out because no seed makes them
 /// repeatable: PRM and PRM* grow their roadmap in a second thread that races the solution check;
@@ -88,18 +123,43 @@ class Seeded : public P {
   Seeded(const ob::SpaceInformationPtr& si, uint32_t seed) : P(si) { this->rng_.setLocalSeed(seed); }
 };
 
+/// A seeded tree planner whose neighbour search bounds the Reeds-Shepp distance from below.
+template <class P>
+class SeededBounded : public Seeded<P> {
+ public:
+  SeededBounded(const ob::SpaceInformationPtr& si, uint32_t seed, double rho) : Seeded<P>(si, seed) {
+    this->nn_ = std::make_shared<Se2BoundedNearestNeighbors<typename P::Motion*>>(rho);
+  }
+};
+
+class SeededRRTConnect : public Seeded<og::RRTConnect> {
+ public:
+  SeededRRTConnect(const ob::SpaceInformationPtr& si, uint32_t seed, double rho) : Seeded<og::RRTConnect>(si, seed) {
+    tStart_ = std::make_shared<Se2BoundedNearestNeighbors<Motion*>>(rho);
+    tGoal_ = std::make_shared<Se2BoundedNearestNeighbors<Motion*>>(rho);
+  }
+};
+
 class SeededSimplifier : public og::PathSimplifier {
  public:
   SeededSimplifier(const ob::SpaceInformationPtr& si, uint32_t seed) : og::PathSimplifier(si) { rng_.setLocalSeed(seed); }
 };
 
-using Alloc = std::function<ob::PlannerPtr(const ob::SpaceInformationPtr&, uint32_t)>;
+/// Allocates a planner from the space, the seed and, where the planner can use the bounded
+/// neighbour search, the turning radius (0: OMPL's default search).
+using Alloc = std::function<ob::PlannerPtr(const ob::SpaceInformationPtr&, uint32_t, double)>;
 
 const std::map<std::string, Alloc>& planners() {
-#define SEEDED(NAME, CLASS) {NAME, [](const ob::SpaceInformationPtr& si, uint32_t s) { return std::make_shared<Seeded<CLASS>>(si, s); }}
-#define PLAIN(NAME, CLASS) {NAME, [](const ob::SpaceInformationPtr& si, uint32_t) { return std::make_shared<CLASS>(si); }}
+#define SEEDED(NAME, CLASS) {NAME, [](const ob::SpaceInformationPtr& si, uint32_t s, double) { return std::make_shared<Seeded<CLASS>>(si, s); }}
+#define PLAIN(NAME, CLASS) {NAME, [](const ob::SpaceInformationPtr& si, uint32_t, double) { return std::make_shared<CLASS>(si); }}
+#define BOUNDED(NAME, CLASS, BOUNDED_CLASS)                                                         \
+  {NAME, [](const ob::SpaceInformationPtr& si, uint32_t s, double rho) -> ob::PlannerPtr {          \
+     if (rho > 0) return std::make_shared<BOUNDED_CLASS>(si, s, rho);                               \
+     return std::make_shared<Seeded<CLASS>>(si, s);                                                 \
+   }}
   static const std::map<std::string, Alloc> m{
-      SEEDED("RRTstar", og::RRTstar), SEEDED("RRT", og::RRT), SEEDED("RRTConnect", og::RRTConnect),
+      BOUNDED("RRTstar", og::RRTstar, SeededBounded<og::RRTstar>), BOUNDED("RRT", og::RRT, SeededBounded<og::RRT>),
+      BOUNDED("RRTConnect", og::RRTConnect, SeededRRTConnect),
       SEEDED("LBKPIECE1", og::LBKPIECE1), SEEDED("EST", og::EST), SEEDED("BiEST", og::BiEST),
       SEEDED("SBL", og::SBL), SEEDED("SST", og::SST), SEEDED("TRRT", og::TRRT),
       SEEDED("LBTRRT", og::LBTRRT), SEEDED("PDST", og::PDST),
@@ -109,6 +169,7 @@ const std::map<std::string, Alloc>& planners() {
   };
 #undef SEEDED
 #undef PLAIN
+#undef BOUNDED
   return m;
 }
 
@@ -164,7 +225,11 @@ bool ReedsSheppPlanner::isValid(const Pose2& q, const Vec2& start) const {
 
 PlanResult ReedsSheppPlanner::plan(const Pose2& start, uint32_t seed) {
   const auto t0 = std::chrono::steady_clock::now();
-  auto space = std::make_shared<ob::ReedsSheppStateSpace>(s_.turning_radius_m);
+  std::shared_ptr<ob::ReedsSheppStateSpace> space;
+  if (s_.fast_reeds_shepp)
+    space = std::make_shared<RememberingReedsShepp>(s_.turning_radius_m);
+  else
+    space = std::make_shared<ob::ReedsSheppStateSpace>(s_.turning_radius_m);
   ob::RealVectorBounds bounds(2);
   bounds.setLow(0, map_.bounds_min.x());
   bounds.setLow(1, map_.bounds_min.y());
@@ -183,6 +248,7 @@ PlanResult ReedsSheppPlanner::plan(const Pose2& start, uint32_t seed) {
     return isValid({st->getX(), st->getY(), st->getYaw()}, start_p);
   });
   si->setStateValidityCheckingResolution(s_.resolution_m / space->getMaximumExtent());
+  if (s_.fast_reeds_shepp) si->setMotionValidator(std::make_shared<ob::ReedsSheppMotionValidator>(si));
   si->setup();
 
   ob::ScopedState<ob::SE2StateSpace> from(space), to(space);
@@ -195,7 +261,7 @@ PlanResult ReedsSheppPlanner::plan(const Pose2& start, uint32_t seed) {
   pdef->setStartAndGoalStates(from, to, 0.1);
   pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
 
-  ob::PlannerPtr planner = planners().at(s_.planner)(si, seed);
+  ob::PlannerPtr planner = planners().at(s_.planner)(si, seed, s_.fast_reeds_shepp ? s_.turning_radius_m : 0.0);
   planner->setProblemDefinition(pdef);
   planner->setup();
   int64_t count = 0;

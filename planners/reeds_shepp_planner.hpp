@@ -33,6 +33,12 @@ struct PlannerSettings {
   double follower_exempt_m = 1.0;    ///< near the start (where the follower starts) the check is off
   bool simplify = true;              ///< OMPL path simplification (shortcutting, smoothing)
   double resolution_m = 0.05;        ///< motion-validation step (below the wall thickness plus the disc)
+  /// Fewer Reeds-Shepp solutions for the same plan: RRT, RRT* and RRTConnect find neighbours
+  /// with a lower-bounded exact search (planners/se2_nearest_neighbors.hpp) instead of OMPL's
+  /// GNAT, and a motion's Reeds-Shepp path is solved once for all the states checked along it
+  /// (OMPL's ReedsSheppMotionValidator) instead of once per state. Same neighbours, same checked
+  /// states, so the same plans; false gives OMPL's defaults (the old path, for the benchmark).
+  bool fast_reeds_shepp = true;
   double path_spacing_m = 0.02;      ///< spacing of the poses handed to the tracker
   std::string backend = "fcl";       ///< collision backend of the validity checker
 };

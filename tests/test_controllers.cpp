@@ -1,14 +1,21 @@
 #include <gtest/gtest.h>
 
+#include <ompl/base/spaces/ReedsSheppStateSpace.h>
+
+#include <algorithm>
 #include <cmath>
+#include <memory>
+#include <random>
 
 #include "baselines/apf_controller.hpp"
 #include "collision/collision_world.hpp"
 #include "planners/ompl_controller.hpp"
 #include "planners/path_tracker.hpp"
 #include "planners/reeds_shepp_planner.hpp"
+#include "planners/se2_nearest_neighbors.hpp"
 #include "world/formation_env.hpp"
 #include "world/map_generator.hpp"
+#include "world/suite_generator.hpp"
 
 namespace fb {
 namespace {
@@ -140,6 +147,96 @@ TEST(ReedsShepp, FollowerAwarePlanKeepsTheVirtualTargetClear) {
     if ((q.position() - start.position()).norm() <= s.follower_exempt_m) continue;
     EXPECT_GE(world->clearance({virtualTarget(q, 0.9), 0.0}), s.follower_clearance_m - 0.03);
   }
+}
+
+/// A tree node as the bounded search sees it: a planner's Motion with its SE(2) state.
+struct TestMotion {
+  ompl::base::State* state;
+};
+
+/// The bounded neighbour search returns what a brute-force scan under the Reeds-Shepp distance
+/// returns, in the same order, for k and radius queries and for queries among clustered states
+/// (where headings, not positions, separate the neighbours).
+TEST(ReedsShepp, BoundedNeighbourSearchEqualsBruteForce) {
+  namespace ob = ompl::base;
+  const double rho = 0.5;
+  auto space = std::make_shared<ob::ReedsSheppStateSpace>(rho);
+  ob::RealVectorBounds b(2);
+  b.setLow(0.0);
+  b.setHigh(9.0);
+  space->setBounds(b);
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 9.0), near(3.0, 3.6), yaw(-M_PI, M_PI);
+  std::vector<TestMotion> motions(600);
+  for (size_t i = 0; i < motions.size(); ++i) {
+    motions[i].state = space->allocState();
+    auto* q = motions[i].state->as<ob::SE2StateSpace::StateType>();
+    const bool cluster = i % 3 == 0;
+    q->setXY(cluster ? near(rng) : u(rng), cluster ? near(rng) : u(rng));
+    q->setYaw(yaw(rng));
+  }
+  auto dist = [&](TestMotion* const& a, TestMotion* const& c) { return space->distance(a->state, c->state); };
+  Se2BoundedNearestNeighbors<TestMotion*> nn(rho);
+  nn.setDistanceFunction(dist);
+  for (size_t i = 1; i < motions.size(); ++i) nn.add(&motions[i]);
+  TestMotion* query = &motions[0];
+  std::vector<TestMotion*> all(nn.size());
+  nn.list(all);
+  std::stable_sort(all.begin(), all.end(), [&](TestMotion* a, TestMotion* c) { return dist(a, query) < dist(c, query); });
+  for (size_t k : {1u, 7u, 60u, 400u, 2000u}) {
+    std::vector<TestMotion*> got;
+    nn.nearestK(query, k, got);
+    ASSERT_EQ(got.size(), std::min(k, all.size())) << k;
+    for (size_t j = 0; j < got.size(); ++j) ASSERT_EQ(got[j], all[j]) << "k " << k << " rank " << j;
+  }
+  EXPECT_EQ(nn.nearest(query), all.front());
+  for (double r : {0.3, 1.0, 2.5}) {
+    std::vector<TestMotion*> got;
+    nn.nearestR(query, r, got);
+    const size_t want = static_cast<size_t>(std::count_if(all.begin(), all.end(), [&](TestMotion* m) { return dist(m, query) <= r; }));
+    ASSERT_EQ(got.size(), want) << r;
+    for (size_t j = 0; j < got.size(); ++j) ASSERT_EQ(got[j], all[j]) << "r " << r << " rank " << j;
+  }
+  EXPECT_TRUE(nn.remove(all.front()));
+  EXPECT_FALSE(nn.remove(all.front()));
+  EXPECT_EQ(nn.nearest(query), all[1]);
+  for (auto& m : motions) space->freeState(m.state);
+}
+
+/// The fast path (bounded neighbour search, remembered distances, one Reeds-Shepp solution per
+/// motion check) plans exactly what OMPL's defaults plan: same poses, bit for bit, for RRT*,
+/// RRT and RRTConnect, plain and follower-aware, on three rooms of different kinds.
+TEST(ReedsShepp, FastPathPlansExactlyWhatOmplDefaultsPlan) {
+  FormationEnv env;
+  const std::vector<Map> maps = {buildRoom(fixedRoom("hard")), buildRoom(fixedRoom("medium")),
+                                 suiteMap(5)};
+  int solved = 0, compared = 0;
+  for (const std::string planner : {"RRTstar", "RRT", "RRTConnect"}) {
+    for (size_t m = 0; m < maps.size(); ++m) {
+      env.reset(maps[m], 100 + m);
+      for (const bool aware : {false, true}) {
+        PlannerSettings s;
+        s.planner = planner;
+        s.ptc_checks = planner == "RRTstar" ? 250 : 2000;
+        s.follower_aware = aware;
+        PlannerSettings old = s;
+        old.fast_reeds_shepp = false;
+        const PlanResult a = ReedsSheppPlanner(maps[m], s).plan(env.leader(), 9);
+        const PlanResult b = ReedsSheppPlanner(maps[m], old).plan(env.leader(), 9);
+        ASSERT_EQ(a.solved, b.solved) << planner << " map " << m << " aware " << aware;
+        ASSERT_EQ(a.path.size(), b.path.size()) << planner << " map " << m << " aware " << aware;
+        for (size_t i = 0; i < a.path.size(); ++i) {
+          ASSERT_EQ(a.path[i].x, b.path[i].x) << planner << " map " << m << " pose " << i;
+          ASSERT_EQ(a.path[i].y, b.path[i].y) << planner << " map " << m << " pose " << i;
+          ASSERT_EQ(a.path[i].theta, b.path[i].theta) << planner << " map " << m << " pose " << i;
+        }
+        EXPECT_EQ(a.length_m, b.length_m);
+        solved += a.solved;
+        ++compared;
+      }
+    }
+  }
+  EXPECT_GE(solved, compared / 2) << "too few plans solved to compare paths";
 }
 
 TEST(ReedsShepp, UnknownPlannerIsAnErrorListingTheKnownOnes) {
