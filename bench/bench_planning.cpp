@@ -1,8 +1,7 @@
 // Planning benchmarks: one Reeds-Shepp RRT* plan of 1,000 iterations on the hard room from the
-// starts of the first episodes, with the motion check that computes each motion's Reeds-Shepp
-// path once ("path", the default) and OMPL's default check that solves it again for every state
-// ("discrete", the old path). Both check the same states, so both return the same plans; the
-// ratio of their times is the speed-up of the motion check.
+// starts of the first 8 episodes in turn, with each PlannerSettings::rs_solver: "fast" (the
+// default), "exact" (the same plans as OMPL's defaults) and "ompl" (OMPL's defaults, the path
+// before them). The ratio of ompl's time to fast's is the planner's speed-up.
 #include <benchmark/benchmark.h>
 
 #include <vector>
@@ -23,11 +22,11 @@ std::vector<fb::Pose2> hardStarts(const fb::Map& map, int n) {
   return starts;
 }
 
-void BM_PlanHard(benchmark::State& state, bool fast, bool follower_aware) {
+void BM_PlanHard(benchmark::State& state, const char* solver, bool follower_aware) {
   const fb::Map hard = fb::buildRoom(fb::fixedRoom("hard"));
   const std::vector<fb::Pose2> starts = hardStarts(hard, 8);
   fb::PlannerSettings s;
-  s.fast_reeds_shepp = fast;
+  s.rs_solver = solver;
   s.follower_aware = follower_aware;
   fb::ReedsSheppPlanner planner(hard, s);
   size_t i = 0, solved = 0;
@@ -39,10 +38,11 @@ void BM_PlanHard(benchmark::State& state, bool fast, bool follower_aware) {
   }
   state.counters["solved"] = static_cast<double>(solved) / static_cast<double>(i);
 }
-BENCHMARK_CAPTURE(BM_PlanHard, fast, true, false)->Unit(benchmark::kMillisecond)->MinTime(2.0);
-BENCHMARK_CAPTURE(BM_PlanHard, ompl_default, false, false)->Unit(benchmark::kMillisecond)->MinTime(2.0);
-BENCHMARK_CAPTURE(BM_PlanHard, fast_follower_aware, true, true)->Unit(benchmark::kMillisecond)->MinTime(2.0);
-BENCHMARK_CAPTURE(BM_PlanHard, ompl_default_follower_aware, false, true)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK_CAPTURE(BM_PlanHard, fast, "fast", false)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK_CAPTURE(BM_PlanHard, exact, "exact", false)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK_CAPTURE(BM_PlanHard, ompl, "ompl", false)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK_CAPTURE(BM_PlanHard, fast_follower_aware, "fast", true)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK_CAPTURE(BM_PlanHard, ompl_follower_aware, "ompl", true)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 }  // namespace
 

@@ -50,6 +50,7 @@ ControllerRegistry builtinControllers() {
           {"follower_aware", {"0", "1: the follower's virtual target must keep clearance too"}},
           {"follower_clearance", {"0.25", "centre clearance of the virtual target [m]"}},
           {"simplify", {"1", "OMPL path simplification"}},
+          {"rs_solver", {"fast", "Reeds-Shepp distances: fast (default), exact (OMPL's plans bit for bit, 2x slower), ompl (OMPL's defaults, 5x slower)"}},
           {"lookahead", {"0.35", "pure-pursuit lookahead [m]"}},
           {"speed", {"0.4", "cruise speed [m/s]"}},
           {"replan", {"0.3", "replan when this far off the path [m]"}}},
@@ -63,6 +64,7 @@ ControllerRegistry builtinControllers() {
            s.planner.follower_aware = paramBool(p, "ompl", "follower_aware");
            s.planner.follower_clearance_m = paramDouble(p, "ompl", "follower_clearance", 0, 2);
            s.planner.simplify = paramBool(p, "ompl", "simplify");
+           s.planner.rs_solver = p.at("rs_solver");
            s.tracker.lookahead_m = paramDouble(p, "ompl", "lookahead", 0.05, 3);
            s.tracker.v_nominal_mps = paramDouble(p, "ompl", "speed", 0.05, 0.5);
            s.replan_deviation_m = paramDouble(p, "ompl", "replan", 0.05, 10);

@@ -26,12 +26,14 @@
 #include <ompl/geometric/planners/sst/SST.h>
 #include <ompl/util/Console.h>
 
+#include "planners/reeds_shepp_distance.hpp"
 #include "planners/se2_nearest_neighbors.hpp"
 
 #include <array>
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <map>
 #include <random>
 #include <stdexcept>
@@ -80,26 +82,33 @@ class SeededSe2Sampler final : public ob::StateSampler {
   std::mt19937_64 rng_;
 };
 
-/// The Reeds-Shepp space with a memory of the distances to the last second argument. RRT* asks
-/// for the distance from every neighbour to a new state twice: in the neighbour search and again
-/// as the motion's cost (same arguments, same order). The second time is answered from memory,
-/// keyed by the states' contents (OMPL reuses scratch states), so every answer is the value the
-/// Reeds-Shepp solution gives, bit for bit.
-class RememberingReedsShepp final : public ob::ReedsSheppStateSpace {
+/// The Reeds-Shepp space with the fast distance (planners/reeds_shepp_distance.hpp, or OMPL's
+/// with `own` false) and a memory of the distances to the last second argument. RRT* asks for the distance from every
+/// neighbour to a new state twice: in the neighbour search and again as the motion's cost (same
+/// arguments, same order); the second time is answered from memory, keyed by the states'
+/// contents (OMPL reuses scratch states). Paths and interpolation stay OMPL's.
+class FastReedsShepp final : public ob::ReedsSheppStateSpace {
  public:
-  using ob::ReedsSheppStateSpace::ReedsSheppStateSpace;
+  FastReedsShepp(double rho, bool own) : ob::ReedsSheppStateSpace(rho), own_(own) {}
   double distance(const ob::State* a, const ob::State* b) const override {
+    return distanceBelow(a, b, std::numeric_limits<double>::infinity());
+  }
+  /// The distance when it is below `below`, else infinity.
+  double distanceBelow(const ob::State* a, const ob::State* b, double below) const {
     const Key ka = key(a), kb = key(b);
     if (kb != to_) {
       to_ = kb;
       from_.clear();
     }
     const auto it = from_.find(a);
-    if (it != from_.end() && it->second.first == ka) return it->second.second;
-    const double d = ob::ReedsSheppStateSpace::distance(a, b);
-    from_[a] = {ka, d};
-    return d;
+    if (it != from_.end() && it->second.first == ka)
+      return it->second.second < below ? it->second.second : std::numeric_limits<double>::infinity();
+    const double d = own_ ? reedsSheppDistance(ka[0], ka[1], ka[2], kb[0], kb[1], kb[2], rho_, below)
+                          : ob::ReedsSheppStateSpace::distance(a, b);
+    if (d < below) from_[a] = {ka, d};
+    return d < below ? d : std::numeric_limits<double>::infinity();
   }
+  double turningRadius() const { return rho_; }
 
  private:
   using Key = std::array<double, 3>;
@@ -107,6 +116,7 @@ class RememberingReedsShepp final : public ob::ReedsSheppStateSpace {
     const auto* q = s->as<ob::SE2StateSpace::StateType>();
     return {q->getX(), q->getY(), q->getYaw()};
   }
+  bool own_;
   mutable Key to_{NAN, NAN, NAN};
   mutable std::unordered_map<const ob::State*, std::pair<Key, double>> from_;
 };
@@ -123,20 +133,29 @@ class Seeded : public P {
   Seeded(const ob::SpaceInformationPtr& si, uint32_t seed) : P(si) { this->rng_.setLocalSeed(seed); }
 };
 
+/// The bounded neighbour search over a planner's motions in the fast space.
+template <class Motion>
+std::shared_ptr<ompl::NearestNeighbors<Motion*>> boundedSearch(const FastReedsShepp& space) {
+  return std::make_shared<Se2BoundedNearestNeighbors<Motion*>>(
+      space.turningRadius(),
+      [&space](Motion* const& a, Motion* const& b, double below) { return space.distanceBelow(a->state, b->state, below); });
+}
+
 /// A seeded tree planner whose neighbour search bounds the Reeds-Shepp distance from below.
 template <class P>
 class SeededBounded : public Seeded<P> {
  public:
-  SeededBounded(const ob::SpaceInformationPtr& si, uint32_t seed, double rho) : Seeded<P>(si, seed) {
-    this->nn_ = std::make_shared<Se2BoundedNearestNeighbors<typename P::Motion*>>(rho);
+  SeededBounded(const ob::SpaceInformationPtr& si, uint32_t seed, const FastReedsShepp& space) : Seeded<P>(si, seed) {
+    this->nn_ = boundedSearch<typename P::Motion>(space);
   }
 };
 
 class SeededRRTConnect : public Seeded<og::RRTConnect> {
  public:
-  SeededRRTConnect(const ob::SpaceInformationPtr& si, uint32_t seed, double rho) : Seeded<og::RRTConnect>(si, seed) {
-    tStart_ = std::make_shared<Se2BoundedNearestNeighbors<Motion*>>(rho);
-    tGoal_ = std::make_shared<Se2BoundedNearestNeighbors<Motion*>>(rho);
+  SeededRRTConnect(const ob::SpaceInformationPtr& si, uint32_t seed, const FastReedsShepp& space)
+      : Seeded<og::RRTConnect>(si, seed) {
+    tStart_ = boundedSearch<Motion>(space);
+    tGoal_ = boundedSearch<Motion>(space);
   }
 };
 
@@ -145,17 +164,18 @@ class SeededSimplifier : public og::PathSimplifier {
   SeededSimplifier(const ob::SpaceInformationPtr& si, uint32_t seed) : og::PathSimplifier(si) { rng_.setLocalSeed(seed); }
 };
 
-/// Allocates a planner from the space, the seed and, where the planner can use the bounded
-/// neighbour search, the turning radius (0: OMPL's default search).
-using Alloc = std::function<ob::PlannerPtr(const ob::SpaceInformationPtr&, uint32_t, double)>;
+/// Allocates a planner from the space and the seed; planners that can use the bounded neighbour
+/// search get it when the space is the fast one.
+using Alloc = std::function<ob::PlannerPtr(const ob::SpaceInformationPtr&, uint32_t)>;
 
 const std::map<std::string, Alloc>& planners() {
-#define SEEDED(NAME, CLASS) {NAME, [](const ob::SpaceInformationPtr& si, uint32_t s, double) { return std::make_shared<Seeded<CLASS>>(si, s); }}
-#define PLAIN(NAME, CLASS) {NAME, [](const ob::SpaceInformationPtr& si, uint32_t, double) { return std::make_shared<CLASS>(si); }}
-#define BOUNDED(NAME, CLASS, BOUNDED_CLASS)                                                         \
-  {NAME, [](const ob::SpaceInformationPtr& si, uint32_t s, double rho) -> ob::PlannerPtr {          \
-     if (rho > 0) return std::make_shared<BOUNDED_CLASS>(si, s, rho);                               \
-     return std::make_shared<Seeded<CLASS>>(si, s);                                                 \
+#define SEEDED(NAME, CLASS) {NAME, [](const ob::SpaceInformationPtr& si, uint32_t s) { return std::make_shared<Seeded<CLASS>>(si, s); }}
+#define PLAIN(NAME, CLASS) {NAME, [](const ob::SpaceInformationPtr& si, uint32_t) { return std::make_shared<CLASS>(si); }}
+#define BOUNDED(NAME, CLASS, BOUNDED_CLASS)                                                      \
+  {NAME, [](const ob::SpaceInformationPtr& si, uint32_t s) -> ob::PlannerPtr {                   \
+     if (const auto* fast = dynamic_cast<const FastReedsShepp*>(si->getStateSpace().get()))      \
+       return std::make_shared<BOUNDED_CLASS>(si, s, *fast);                                     \
+     return std::make_shared<Seeded<CLASS>>(si, s);                                              \
    }}
   static const std::map<std::string, Alloc> m{
       BOUNDED("RRTstar", og::RRTstar, SeededBounded<og::RRTstar>), BOUNDED("RRT", og::RRT, SeededBounded<og::RRT>),
@@ -192,6 +212,8 @@ ReedsSheppPlanner::ReedsSheppPlanner(const Map& map, PlannerSettings s) : map_(m
   for (double v : {s_.margin_m, s_.follower_offset_m, s_.follower_clearance_m, s_.follower_exempt_m})
     if (!std::isfinite(v) || v < 0) throw std::invalid_argument("ompl: margins and follower distances must be non-negative");
   if (s_.ptc_checks < 1) throw std::invalid_argument("ompl: checks must be at least 1");
+  if (s_.rs_solver != "fast" && s_.rs_solver != "exact" && s_.rs_solver != "ompl")
+    throw std::invalid_argument("ompl: rs_solver must be fast, exact or ompl, not '" + s_.rs_solver + "'");
   ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
   world_ = makeCollisionWorld(s_.backend, map_.obstacles);
 }
@@ -226,10 +248,10 @@ bool ReedsSheppPlanner::isValid(const Pose2& q, const Vec2& start) const {
 PlanResult ReedsSheppPlanner::plan(const Pose2& start, uint32_t seed) {
   const auto t0 = std::chrono::steady_clock::now();
   std::shared_ptr<ob::ReedsSheppStateSpace> space;
-  if (s_.fast_reeds_shepp)
-    space = std::make_shared<RememberingReedsShepp>(s_.turning_radius_m);
-  else
+  if (s_.rs_solver == "ompl")
     space = std::make_shared<ob::ReedsSheppStateSpace>(s_.turning_radius_m);
+  else
+    space = std::make_shared<FastReedsShepp>(s_.turning_radius_m, s_.rs_solver == "fast");
   ob::RealVectorBounds bounds(2);
   bounds.setLow(0, map_.bounds_min.x());
   bounds.setLow(1, map_.bounds_min.y());
@@ -248,7 +270,7 @@ PlanResult ReedsSheppPlanner::plan(const Pose2& start, uint32_t seed) {
     return isValid({st->getX(), st->getY(), st->getYaw()}, start_p);
   });
   si->setStateValidityCheckingResolution(s_.resolution_m / space->getMaximumExtent());
-  if (s_.fast_reeds_shepp) si->setMotionValidator(std::make_shared<ob::ReedsSheppMotionValidator>(si));
+  if (s_.rs_solver != "ompl") si->setMotionValidator(std::make_shared<ob::ReedsSheppMotionValidator>(si));
   si->setup();
 
   ob::ScopedState<ob::SE2StateSpace> from(space), to(space);
@@ -261,7 +283,7 @@ PlanResult ReedsSheppPlanner::plan(const Pose2& start, uint32_t seed) {
   pdef->setStartAndGoalStates(from, to, 0.1);
   pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
 
-  ob::PlannerPtr planner = planners().at(s_.planner)(si, seed, s_.fast_reeds_shepp ? s_.turning_radius_m : 0.0);
+  ob::PlannerPtr planner = planners().at(s_.planner)(si, seed);
   planner->setProblemDefinition(pdef);
   planner->setup();
   int64_t count = 0;

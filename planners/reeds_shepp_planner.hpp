@@ -33,12 +33,18 @@ struct PlannerSettings {
   double follower_exempt_m = 1.0;    ///< near the start (where the follower starts) the check is off
   bool simplify = true;              ///< OMPL path simplification (shortcutting, smoothing)
   double resolution_m = 0.05;        ///< motion-validation step (below the wall thickness plus the disc)
-  /// Fewer Reeds-Shepp solutions for the same plan: RRT, RRT* and RRTConnect find neighbours
-  /// with a lower-bounded exact search (planners/se2_nearest_neighbors.hpp) instead of OMPL's
-  /// GNAT, and a motion's Reeds-Shepp path is solved once for all the states checked along it
-  /// (OMPL's ReedsSheppMotionValidator) instead of once per state. Same neighbours, same checked
-  /// states, so the same plans; false gives OMPL's defaults (the old path, for the benchmark).
-  bool fast_reeds_shepp = true;
+  /// How Reeds-Shepp distances are found, fastest first. All three give valid plans of the
+  /// same algorithm; "exact" and "ompl" give the same plans bit for bit, "fast" the same up to
+  /// ties that rounding breaks differently (RRT* meets many: steered states lie on the paths).
+  /// - "ompl": OMPL's defaults: GNAT neighbour search, OMPL's distance, and a Reeds-Shepp
+  ///   solution for every state a motion check visits (the path before this setting existed).
+  /// - "exact": RRT, RRT* and RRTConnect find neighbours with a lower-bounded exact search
+  ///   (planners/se2_nearest_neighbors.hpp), the distance from each neighbour to a new state is
+  ///   solved once for the search and the motion's cost, and a motion's path once for all of its
+  ///   checked states (OMPL's ReedsSheppMotionValidator).
+  /// - "fast": "exact" with the distance of planners/reeds_shepp_distance.hpp (equal to OMPL's
+  ///   to rounding), which skips path words that cannot be the shortest.
+  std::string rs_solver = "fast";
   double path_spacing_m = 0.02;      ///< spacing of the poses handed to the tracker
   std::string backend = "fcl";       ///< collision backend of the validity checker
 };

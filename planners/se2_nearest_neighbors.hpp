@@ -9,11 +9,15 @@
 // fraction of the Reeds-Shepp solutions: on the hard room they are most of a plan's time.
 //
 // T is a planner's Motion* whose `state` member is an SE(2) state (RRT, RRT*, RRTConnect).
+// Given a bounded distance (planners/reeds_shepp_distance.hpp), a candidate that cannot enter
+// the k best is dropped inside the Reeds-Shepp solution, as soon as its words are too long.
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/datastructures/NearestNeighbors.h>
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -22,7 +26,12 @@ namespace fb {
 template <typename T>
 class Se2BoundedNearestNeighbors : public ompl::NearestNeighbors<T> {
  public:
-  explicit Se2BoundedNearestNeighbors(double turning_radius_m) : rho_(turning_radius_m) {}
+  /// The distance of two elements when it is below a bound (else infinity): a caller that can
+  /// stop early on a long path gives one; without it the structure's distance function is used.
+  using BoundedDistance = std::function<double(const T&, const T&, double below)>;
+
+  explicit Se2BoundedNearestNeighbors(double turning_radius_m, BoundedDistance bounded = {})
+      : rho_(turning_radius_m), bounded_(std::move(bounded)) {}
 
   bool reportsSortedResults() const override { return true; }
   void clear() override { data_.clear(); }
@@ -46,7 +55,7 @@ class Se2BoundedNearestNeighbors : public ompl::NearestNeighbors<T> {
     best.clear();
     for (const auto& [bound, i] : order_) {
       if (best.size() == k && bound > best.front().first) break;
-      const double dist = this->distFun_(data_[i], d);
+      const double dist = distance(data_[i], d, best.size() == k ? best.front().first : kInf);
       if (best.size() < k) {
         best.emplace_back(dist, i);
         std::push_heap(best.begin(), best.end());
@@ -66,7 +75,7 @@ class Se2BoundedNearestNeighbors : public ompl::NearestNeighbors<T> {
     hits.clear();
     for (const auto& [bound, i] : order_) {
       if (bound > radius) break;
-      const double dist = this->distFun_(data_[i], d);
+      const double dist = distance(data_[i], d, std::nextafter(radius, kInf));
       if (dist <= radius) hits.emplace_back(dist, i);
     }
     std::sort(hits.begin(), hits.end());
@@ -76,6 +85,10 @@ class Se2BoundedNearestNeighbors : public ompl::NearestNeighbors<T> {
   void list(std::vector<T>& data) const override { data = data_; }
 
  private:
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
+  double distance(const T& a, const T& b, double below) const {
+    return bounded_ ? bounded_(a, b, below) : this->distFun_(a, b);
+  }
   /// A lower bound of the Reeds-Shepp distance, shrunk by a relative 1e-9 so that rounding in
   /// the Reeds-Shepp solution can never make the bound exceed the distance it bounds.
   double bound(const T& a, const T& b) const {
@@ -92,6 +105,7 @@ class Se2BoundedNearestNeighbors : public ompl::NearestNeighbors<T> {
   }
 
   double rho_;
+  BoundedDistance bounded_;
   std::vector<T> data_;
   mutable std::vector<std::pair<double, std::size_t>> order_, best_;
 };

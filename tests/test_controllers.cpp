@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
+#include <iostream>
 #include <memory>
 #include <random>
 
@@ -11,6 +13,7 @@
 #include "collision/collision_world.hpp"
 #include "planners/ompl_controller.hpp"
 #include "planners/path_tracker.hpp"
+#include "planners/reeds_shepp_distance.hpp"
 #include "planners/reeds_shepp_planner.hpp"
 #include "planners/se2_nearest_neighbors.hpp"
 #include "world/formation_env.hpp"
@@ -149,6 +152,54 @@ TEST(ReedsShepp, FollowerAwarePlanKeepsTheVirtualTargetClear) {
   }
 }
 
+/// The fast Reeds-Shepp distance equals OMPL's to rounding on pairs of every kind a planner
+/// meets: far apart, close, the same position turned (pure rotation, the longest short paths),
+/// identical, and states a tree steers to (on OMPL's path from the first state, where several
+/// words tie). With a bound it returns the distance when shorter, else infinity.
+TEST(ReedsShepp, FastDistanceEqualsOmplsToRounding) {
+  namespace ob = ompl::base;
+  for (const double rho : {0.5, 1.3}) {
+    ob::ReedsSheppStateSpace space(rho);
+    ob::State* a = space.allocState();
+    ob::State* b = space.allocState();
+    auto* p = a->as<ob::SE2StateSpace::StateType>();
+    auto* q = b->as<ob::SE2StateSpace::StateType>();
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> u(-4.0, 4.0), small(-0.3, 0.3), yaw(-M_PI, M_PI), t01(0.0, 1.0);
+    double worst = 0.0;
+    for (int i = 0; i < 60000; ++i) {
+      p->setXY(u(rng), u(rng));
+      p->setYaw(yaw(rng));
+      switch (i % 5) {
+        case 0: q->setXY(u(rng), u(rng)); q->setYaw(yaw(rng)); break;
+        case 1: q->setXY(p->getX() + small(rng), p->getY() + small(rng)); q->setYaw(yaw(rng)); break;
+        case 2: q->setXY(p->getX(), p->getY()); q->setYaw(yaw(rng)); break;
+        case 3: space.copyState(b, a); break;
+        default: {
+          ob::State* far = space.allocState();
+          far->as<ob::SE2StateSpace::StateType>()->setXY(u(rng), u(rng));
+          far->as<ob::SE2StateSpace::StateType>()->setYaw(yaw(rng));
+          space.interpolate(a, far, t01(rng), b);
+          space.freeState(far);
+        }
+      }
+      const double want = space.distance(a, b);
+      const double got = reedsSheppDistance(p->getX(), p->getY(), p->getYaw(), q->getX(), q->getY(), q->getYaw(), rho);
+      ASSERT_NEAR(got, want, 1e-12 * (1.0 + want)) << "rho " << rho << " pair " << i << " kind " << i % 5 << std::setprecision(17) << " " << p->getX() << " " << p->getY() << " " << p->getYaw() << " " << q->getX() << " " << q->getY() << " " << q->getYaw();
+      worst = std::max(worst, std::abs(got - want));
+      const double above = reedsSheppDistance(p->getX(), p->getY(), p->getYaw(), q->getX(), q->getY(), q->getYaw(), rho, want * 1.01 + 1e-9);
+      ASSERT_EQ(above, got) << "a bound above the distance must not change it";
+      if (want > 1e-6) {
+        const double cut = reedsSheppDistance(p->getX(), p->getY(), p->getYaw(), q->getX(), q->getY(), q->getYaw(), rho, want * 0.99);
+        ASSERT_TRUE(std::isinf(cut)) << "a bound below the distance gives infinity, got " << cut;
+      }
+    }
+    std::cout << "rho " << rho << ": largest difference from OMPL " << worst << " m\n";
+    space.freeState(a);
+    space.freeState(b);
+  }
+}
+
 /// A tree node as the bounded search sees it: a planner's Motion with its SE(2) state.
 struct TestMotion {
   ompl::base::State* state;
@@ -203,10 +254,10 @@ TEST(ReedsShepp, BoundedNeighbourSearchEqualsBruteForce) {
   for (auto& m : motions) space->freeState(m.state);
 }
 
-/// The fast path (bounded neighbour search, remembered distances, one Reeds-Shepp solution per
+/// rs_solver=exact (bounded neighbour search, remembered distances, one Reeds-Shepp solution per
 /// motion check) plans exactly what OMPL's defaults plan: same poses, bit for bit, for RRT*,
 /// RRT and RRTConnect, plain and follower-aware, on three rooms of different kinds.
-TEST(ReedsShepp, FastPathPlansExactlyWhatOmplDefaultsPlan) {
+TEST(ReedsShepp, ExactSolverPlansExactlyWhatOmplDefaultsPlan) {
   FormationEnv env;
   const std::vector<Map> maps = {buildRoom(fixedRoom("hard")), buildRoom(fixedRoom("medium")),
                                  suiteMap(5)};
@@ -219,8 +270,9 @@ TEST(ReedsShepp, FastPathPlansExactlyWhatOmplDefaultsPlan) {
         s.planner = planner;
         s.ptc_checks = planner == "RRTstar" ? 250 : 2000;
         s.follower_aware = aware;
+        s.rs_solver = "exact";
         PlannerSettings old = s;
-        old.fast_reeds_shepp = false;
+        old.rs_solver = "ompl";
         const PlanResult a = ReedsSheppPlanner(maps[m], s).plan(env.leader(), 9);
         const PlanResult b = ReedsSheppPlanner(maps[m], old).plan(env.leader(), 9);
         ASSERT_EQ(a.solved, b.solved) << planner << " map " << m << " aware " << aware;
