@@ -53,7 +53,9 @@ ControllerRegistry builtinControllers() {
           {"rs_solver", {"fast", "Reeds-Shepp distances: fast (default), exact (OMPL's plans bit for bit, 2x slower), ompl (OMPL's defaults, 5x slower)"}},
           {"lookahead", {"0.35", "pure-pursuit lookahead [m]"}},
           {"speed", {"0.4", "cruise speed [m/s]"}},
-          {"replan", {"0.3", "replan when this far off the path [m]"}}},
+          {"replan", {"0.3", "replan when this far off the path [m]"}},
+          {"predict", {"0", "1: predict the follower: drive each plan first in a copy of the world (the same delayed PD follower) and plan again with the next seed when it ends in a collision"}},
+          {"predict_attempts", {"6", "plans tried per (re)plan when predictions fail"}}},
          [](const Params& p, const ControllerContext&) -> std::unique_ptr<Controller> {
            OmplSettings s;
            s.planner.planner = p.at("planner");
@@ -68,6 +70,8 @@ ControllerRegistry builtinControllers() {
            s.tracker.lookahead_m = paramDouble(p, "ompl", "lookahead", 0.05, 3);
            s.tracker.v_nominal_mps = paramDouble(p, "ompl", "speed", 0.05, 0.5);
            s.replan_deviation_m = paramDouble(p, "ompl", "replan", 0.05, 10);
+           s.predict_follower = paramBool(p, "ompl", "predict");
+           s.predict_attempts = paramInt(p, "ompl", "predict_attempts", 1, 100);
            return std::make_unique<OmplController>(s);
          }});
   return r;

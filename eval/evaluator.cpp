@@ -82,7 +82,7 @@ EpisodeResult runOne(Controller& ctrl, FormationEnv& env, const Map& map, int in
   r.map_name = map.name;
   env.reset(map, seed);
   const bool record = index < o.record_trajectories;
-  ctrl.reset(map, env.leader(), seed);
+  ctrl.resetInWorld(env, seed);
   const double d_des = env.settings().follower.d_des_m;
   const double decision_s = env.settings().substeps * env.settings().physics_dt_s;
   double err_sum = 0.0, us_sum = 0.0;

@@ -1,25 +1,81 @@
 #include "planners/ompl_controller.hpp"
 
+#include <stdexcept>
+
 namespace fb {
 
 OmplController::OmplController(OmplSettings s) : s_(std::move(s)), tracker_(s_.tracker) {
   ReedsSheppPlanner check(Map{}, s_.planner);  // validates the planner name and settings
+  if (s_.predict_attempts < 1) throw std::invalid_argument("ompl: predict_attempts must be at least 1");
+}
+
+PlanResult OmplController::planOnce(const Pose2& pose) {
+  PlanResult r = planner_->plan(pose, static_cast<uint32_t>(seed_ + 7919u * static_cast<uint64_t>(stats_.plans)));
+  stats_.planning_time_s += r.planning_time_s;
+  ++stats_.plans;
+  return r;
+}
+
+Prediction OmplController::predict(const PlanResult& plan) const {
+  FormationEnv sim(mirror_->settings());
+  sim.restoreState(mirror_->map(), mirror_->saveState());
+  PathTracker tracker(s_.tracker);
+  tracker.setPath(withDirections(plan.path));
+  Prediction p;
+  StepResult r;
+  do {
+    r = sim.step(tracker.command(sim.leader()));
+    ++p.decisions;
+  } while (!r.terminated && !r.truncated);
+  p.outcome = r.outcome;
+  return p;
 }
 
 void OmplController::planFrom(const Pose2& pose) {
-  plan_ = planner_->plan(pose, static_cast<uint32_t>(seed_ + 7919u * static_cast<uint64_t>(stats_.plans)));
-  stats_.planning_time_s += plan_.planning_time_s;
-  ++stats_.plans;
+  if (!mirror_) {
+    plan_ = planOnce(pose);
+    prediction_ = {};
+  } else {
+    // The first plan predicted to succeed; failing that, the one that lasted longest.
+    PlanResult best;
+    Prediction best_p;
+    for (int k = 0; k < s_.predict_attempts; ++k) {
+      PlanResult r = planOnce(pose);
+      if (!r.solved) continue;
+      const Prediction p = predict(r);
+      if (!best.solved || p.outcome == Outcome::kSuccess || p.decisions > best_p.decisions) {
+        best = std::move(r);
+        best_p = p;
+      }
+      if (p.outcome == Outcome::kSuccess) break;
+    }
+    plan_ = std::move(best);
+    prediction_ = best_p;
+  }
   if (plan_.solved) tracker_.setPath(withDirections(plan_.path));
 }
 
-void OmplController::reset(const Map& map, const Pose2& start, uint64_t seed) {
+void OmplController::start(const Map& map, const Pose2& leader_start, uint64_t seed) {
   planner_ = std::make_unique<ReedsSheppPlanner>(map, s_.planner);
   stats_ = {};
   seed_ = seed;
   replans_ = 0;
   tracker_ = PathTracker(s_.tracker);
-  planFrom(start);
+  planFrom(leader_start);
+}
+
+void OmplController::reset(const Map& map, const Pose2& leader_start, uint64_t seed) {
+  mirror_.reset();  // no world to copy: plans are not predicted
+  start(map, leader_start, seed);
+}
+
+void OmplController::resetInWorld(const FormationEnv& env, uint64_t seed) {
+  mirror_.reset();
+  if (s_.predict_follower) {
+    mirror_ = std::make_unique<FormationEnv>(env.settings());
+    mirror_->restoreState(env.map(), env.saveState());
+  }
+  start(env.map(), env.leader(), seed);
 }
 
 ControlOutput OmplController::command(const LeaderView& view) {
@@ -28,8 +84,10 @@ ControlOutput OmplController::command(const LeaderView& view) {
     ++replans_;
     planFrom(view.pose);
   }
-  if (!plan_.solved) return {{0.0, 0.0}, ControlStatus::kNoPlan};
-  return {tracker_.command(view.pose), ControlStatus::kOk};
+  const ControlOutput out = plan_.solved ? ControlOutput{tracker_.command(view.pose), ControlStatus::kOk}
+                                         : ControlOutput{{0.0, 0.0}, ControlStatus::kNoPlan};
+  if (mirror_ && mirror_->outcome() == Outcome::kRunning) mirror_->step(out.command);
+  return out;
 }
 
 }  // namespace fb

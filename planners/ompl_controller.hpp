@@ -1,6 +1,9 @@
 #pragma once
 // The `ompl` leader: a Reeds-Shepp plan at reset, tracked by pure pursuit with cusp handling,
-// replanned from the current pose when the leader drifts off the path.
+// replanned from the current pose when the leader drifts off the path. With predict_follower it
+// predicts its follower: every plan is driven first in a copy of the world (the same delayed PD
+// follower, delay and collision rules), and a plan whose prediction ends in a collision is
+// replaced by a plan of the next seed, up to predict_attempts plans.
 #include <memory>
 
 #include "planners/path_tracker.hpp"
@@ -14,22 +17,42 @@ struct OmplSettings {
   TrackerSettings tracker;
   double replan_deviation_m = 0.3;  ///< replan when farther than this from the path
   int max_replans = 3;
+  bool predict_follower = false;  ///< check each plan by driving it in a copy of the world
+  int predict_attempts = 6;       ///< plans tried per (re)plan when predictions fail
+};
+
+/// How a plan fared when driven in the copy of the world.
+struct Prediction {
+  Outcome outcome = Outcome::kRunning;
+  int decisions = 0;
 };
 
 class OmplController final : public Controller {
  public:
   explicit OmplController(OmplSettings s);
   void reset(const Map& map, const Pose2& leader_start, uint64_t seed) override;
+  void resetInWorld(const FormationEnv& env, uint64_t seed) override;
   ControlOutput command(const LeaderView& view) override;
   ControllerStats stats() const override { return stats_; }
   const PlanResult& lastPlan() const { return plan_; }
+  /// The prediction of the plan in use (outcome kRunning without predict_follower).
+  const Prediction& lastPrediction() const { return prediction_; }
 
  private:
+  void start(const Map& map, const Pose2& leader_start, uint64_t seed);
   void planFrom(const Pose2& pose);
+  /// One plan from `pose` with the next seed; counts it in the stats.
+  PlanResult planOnce(const Pose2& pose);
+  /// Drives `plan` from the mirror's state in a copy of it (pure pursuit, no replans).
+  Prediction predict(const PlanResult& plan) const;
   OmplSettings s_;
   std::unique_ptr<ReedsSheppPlanner> planner_;
   PathTracker tracker_;
   PlanResult plan_;
+  Prediction prediction_;
+  /// With predict_follower: the world as this controller's commands drive it (the world is
+  /// deterministic, so it stays equal to the real one).
+  std::unique_ptr<FormationEnv> mirror_;
   ControllerStats stats_;
   uint64_t seed_ = 0;
   int replans_ = 0;

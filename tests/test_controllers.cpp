@@ -318,5 +318,39 @@ TEST(OmplController, DrivesTheEasyMapToTheGoal) {
   EXPECT_GT(c.stats().planning_time_s, 0.0);
 }
 
+/// The follower-predicting planner's prediction is what happens: in suite rooms, an episode
+/// whose plan was predicted to succeed and that needed no replan succeeds in the real world after
+/// the predicted number of decisions, and one predicted to fail fails the same way. Across the
+/// rooms the prediction also changes plans (some first plans were predicted to fail).
+TEST(OmplController, PredictedFollowerTraceIsWhatHappens) {
+  OmplSettings s;
+  s.predict_follower = true;
+  s.predict_attempts = 3;
+  s.planner.ptc_checks = 300;
+  int checked = 0, replaced = 0;
+  for (uint64_t room = 1; room <= 6; ++room) {
+    const Map map = suiteMap(room);
+    OmplController c(s);
+    FormationEnv env;
+    env.reset(map, room);
+    c.resetInWorld(env, room);
+    const Prediction predicted = c.lastPrediction();
+    const int plans_at_start = c.stats().plans;
+    replaced += plans_at_start > 1;
+    StepResult r;
+    int decisions = 0;
+    do {
+      r = env.step(c.command(env.view()).command);
+      ++decisions;
+    } while (!r.terminated && !r.truncated);
+    if (!c.lastPlan().solved || c.stats().plans != plans_at_start) continue;  // replanned: prediction void
+    ++checked;
+    EXPECT_EQ(outcomeName(r.outcome), std::string(outcomeName(predicted.outcome))) << "room " << room;
+    EXPECT_EQ(decisions, predicted.decisions) << "room " << room;
+  }
+  EXPECT_GE(checked, 3);
+  std::cout << checked << " episodes checked, " << replaced << " with a replaced first plan\n";
+}
+
 }  // namespace
 }  // namespace fb

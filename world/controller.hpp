@@ -32,6 +32,10 @@ class Controller {
   /// Starts an episode: the map, the leader's start pose and the episode's seed (for any
   /// randomness of the controller, so an episode is reproducible).
   virtual void reset(const Map& map, const Pose2& leader_start, uint64_t seed) = 0;
+  /// Starts an episode in a world the controller may inspect: its settings and whole state (the
+  /// follower's pose and delay line), for controllers that predict the follower. The evaluator
+  /// calls this; by default it is reset(env.map(), env.leader(), seed).
+  virtual void resetInWorld(const FormationEnv& env, uint64_t seed) { reset(env.map(), env.leader(), seed); }
   /// The command for this decision.
   virtual ControlOutput command(const LeaderView& view) = 0;
   virtual ControllerStats stats() const { return {}; }
