@@ -29,6 +29,7 @@ class FclWorld final : public CollisionWorld {
       objects_.push_back(std::make_unique<fcl::CollisionObjectd>(
           shape, planarTransform(b.center, b.yaw_rad)));
       aabbs_.push_back(boxAabb(b));
+      frames_.push_back(boxFrame(b));
     }
   }
 
@@ -36,8 +37,10 @@ class FclWorld final : public CollisionWorld {
 
   double rayCast(const Vec2& origin, const Vec2& dir, double max_range) const override {
     double best = max_range;
-    for (size_t i = 0; i < boxes_.size(); ++i) {
-      if (auto t = rayBoxDistance(boxes_[i], origin, dir, best)) best = std::min(best, *t);
+    for (size_t i = 0; i < frames_.size(); ++i) {
+      // A box whose bounding box is no nearer than the best hit cannot be hit nearer.
+      if (pointAabbDistance(origin, aabbs_[i].first, aabbs_[i].second) >= best) continue;
+      if (auto t = rayBoxDistance(frames_[i], origin, dir, best)) best = std::min(best, *t);
     }
     return best;
   }
@@ -80,6 +83,7 @@ class FclWorld final : public CollisionWorld {
  private:
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects_;
   std::vector<std::pair<Vec2, Vec2>> aabbs_;
+  std::vector<BoxFrame> frames_;  ///< the boxes with their yaw's sine and cosine, for rays
 };
 
 }  // namespace

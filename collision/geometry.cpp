@@ -18,12 +18,22 @@ double boxSignedDistance(const Box& box, const Vec2& p) {
   return outside.norm() + std::min(std::max(q.x(), q.y()), 0.0);
 }
 
+BoxFrame boxFrame(const Box& box) {
+  return {box.center, 0.5 * box.size, std::cos(box.yaw_rad), std::sin(box.yaw_rad)};
+}
+
 std::optional<double> rayBoxDistance(const Box& box, const Vec2& origin, const Vec2& dir,
                                      double max_range) {
-  const Vec2 o = toBoxFrame(box, origin);
-  const double c = std::cos(box.yaw_rad), s = std::sin(box.yaw_rad);
+  return rayBoxDistance(boxFrame(box), origin, dir, max_range);
+}
+
+std::optional<double> rayBoxDistance(const BoxFrame& box, const Vec2& origin, const Vec2& dir,
+                                     double max_range) {
+  const double c = box.c, s = box.s;
+  const Vec2 p = origin - box.center;
+  const Vec2 o{c * p.x() + s * p.y(), -s * p.x() + c * p.y()};  // as toBoxFrame computes it
   const Vec2 d{c * dir.x() + s * dir.y(), -s * dir.x() + c * dir.y()};
-  const Vec2 h = 0.5 * box.size;
+  const Vec2& h = box.half;
   double t_enter = 0.0, t_exit = max_range;
   for (int i = 0; i < 2; ++i) {
     if (std::abs(d[i]) < 1e-15) {

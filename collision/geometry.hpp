@@ -27,9 +27,20 @@ Vec2 toBoxFrame(const Box& box, const Vec2& p);
 /// Signed distance [m] from point `p` to the box: positive outside, negative inside.
 double boxSignedDistance(const Box& box, const Vec2& p);
 
+/// A box with the sine and cosine of its yaw computed once, for repeated queries.
+struct BoxFrame {
+  Vec2 center{0.0, 0.0};
+  Vec2 half{0.5, 0.5};  ///< half the size
+  double c = 1.0, s = 0.0;  ///< cos and sin of the yaw
+};
+BoxFrame boxFrame(const Box& box);
+
 /// Distance [m] along the unit direction `dir` from `origin` to the box's boundary, if the ray
 /// hits it within `max_range`. An origin inside the box hits at distance 0.
 std::optional<double> rayBoxDistance(const Box& box, const Vec2& origin, const Vec2& dir,
+                                     double max_range);
+/// The same on a BoxFrame (bit for bit the same result).
+std::optional<double> rayBoxDistance(const BoxFrame& box, const Vec2& origin, const Vec2& dir,
                                      double max_range);
 
 /// Axis-aligned bounding box (min, max corners) of a box.
