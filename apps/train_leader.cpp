@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
     bool resume = false;
     po::options_description desc("Options");
     desc.add_options()("help,h", "show this help")
-        ("out", po::value<std::string>(&out)->default_value(out), "output folder: settings.yaml, training.csv, validation.csv, checkpoint.pt, model_best.pt, model_last.pt")
+        ("out", po::value<std::string>(&out)->default_value(out), "output folder: settings.yaml, training.csv, validation.csv, diagnostics.csv, checkpoint.pt, model_best.pt, model_last.pt")
         ("resume", po::bool_switch(&resume), "continue from the checkpoint in --out");
     for (auto& f : fb::settingFields(s)) {
       std::visit([&](auto* p) {

@@ -10,6 +10,7 @@ add_library(fb_learning
   q_network.cpp
   replay.cpp
   dqn_agent.cpp
+  diagnostics.cpp
   model_file.cpp
   curriculum.cpp
   trainer.cpp

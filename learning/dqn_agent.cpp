@@ -27,11 +27,12 @@ UpdateStats DqnAgent::update(const ReplayBatch& b) {
   const torch::Tensor loss = (b.weights * per_sample).mean();
   optim_.zero_grad();
   loss.backward();
-  torch::nn::utils::clip_grad_norm_(online_->parameters(), s_.grad_clip);
+  const double grad_norm = torch::nn::utils::clip_grad_norm_(online_->parameters(), s_.grad_clip);
   optim_.step();
   polyakUpdate(online_, target_, s_.tau);
 
   UpdateStats st;
+  st.grad_norm = grad_norm;
   st.loss = loss.item<double>();
   const torch::Tensor td = (target - q.detach()).abs().contiguous();
   st.mean_q = q.detach().mean().item<double>();

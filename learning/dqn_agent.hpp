@@ -23,6 +23,7 @@ struct AgentSettings {
 struct UpdateStats {
   double loss = 0.0;
   double mean_q = 0.0;
+  double grad_norm = 0.0;  ///< the gradient's norm before clipping
   std::vector<float> td_abs;  ///< |TD error| per sample, for the priorities
 };
 

@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "learning/frame_stack.hpp"
+#include "learning/diagnostics.hpp"
 #include "learning/greedy_network.hpp"
 #include "learning/model_file.hpp"
 #include "world/map_generator.hpp"
@@ -367,7 +368,7 @@ TrainSummary Trainer::run() {
   fs::create_directories(out_, ec);
   if (!fs::is_directory(out_)) throw std::runtime_error(out_.string() + ": cannot create the output folder");
   const fs::path ckpt = out_ / "checkpoint.pt", csv_path = out_ / "training.csv",
-                 val_path = out_ / "validation.csv";
+                 val_path = out_ / "validation.csv", diag_path = out_ / "diagnostics.csv";
   if (!resume_ && fs::exists(ckpt))
     throw std::invalid_argument(out_.string() + " already holds a training run; pass --resume or another --out");
 
@@ -396,7 +397,8 @@ TrainSummary Trainer::run() {
   TrainSummary sum;
   double prior_wall = 0.0;
   std::deque<uint8_t> recent;
-  int64_t csv_bytes = 0, val_bytes = 0;
+  int64_t csv_bytes = 0, val_bytes = 0, diag_bytes = -1;  // -1: no diagnostics to continue
+  LearnerDiagnostics diag;
   bool resumed_slots = false;  // the checkpoint holds the episodes in flight of this very run
   int64_t resumed_started = 0;
 
@@ -434,6 +436,12 @@ TrainSummary Trainer::run() {
                 << resumed_started << " (a continuation, not an exact replay)\n";
     fs::resize_file(csv_path, csv_bytes, ec);
     fs::resize_file(val_path, val_bytes, ec);
+    torch::Tensor db, ds;
+    if (saved.try_read("diagnostics_bytes", db) && saved.try_read("diagnostics", ds) && fs::exists(diag_path)) {
+      diag_bytes = db.item<int64_t>();
+      diag.restore(std::vector<double>(ds.data_ptr<double>(), ds.data_ptr<double>() + ds.numel()));
+      fs::resize_file(diag_path, diag_bytes, ec);
+    }
     std::cerr << "train_leader: resuming " << out_.string() << " from its checkpoint at episode " << completed
               << " (" << replay->size() << " transitions in replay, " << updates << " updates)\n";
   } else if (resume_) {
@@ -442,11 +450,14 @@ TrainSummary Trainer::run() {
   const bool append = resume_ && completed > 0;
   std::ofstream csv(csv_path, append ? std::ios::app : std::ios::trunc);
   std::ofstream val(val_path, append ? std::ios::app : std::ios::trunc);
-  if (!csv || !val) throw std::runtime_error(out_.string() + ": cannot write the training logs");
+  const bool diag_append = append && diag_bytes >= 0;  // a checkpoint from before diagnostics starts the file anew
+  std::ofstream diag_csv(diag_path, diag_append ? std::ios::app : std::ios::trunc);
+  if (!csv || !val || !diag_csv) throw std::runtime_error(out_.string() + ": cannot write the training logs");
   if (!append) {
     csv << "episode,start_index,phase,epsilon,outcome,return,length,map\n";
     val << "episode,hard_success,generalization_success,score,best\n";
   }
+  if (!diag_append) diag_csv << LearnerDiagnostics::kHeader << "\n";
   writeSettings(out_ / "settings.yaml", s_, append);
 
   const int n = static_cast<int>(s_.envs);
@@ -526,6 +537,11 @@ TrainSummary Trainer::run() {
     }
     val << completed << "," << hr << "," << gr << "," << score << "," << (best ? 1 : 0) << "\n";
     val.flush();
+    diag_csv << diag.closeInterval(completed, updates, slots[0].phase, epsilonForEpisode(s_, started),
+                                   perBeta(s_, double(completed) / double(s_.episodes)),
+                                   static_cast<int64_t>(replay->size()))
+             << "\n";
+    diag_csv.flush();
     std::cerr << "\ntrain_leader: validation at episode " << completed << ": hard " << 100 * hr << "%, " << familyValidationName(cs.family) << " "
               << 100 * gr << "%" << (best ? " (best so far, saved model_best.pt)" : "") << "\n";
   };
@@ -533,6 +549,7 @@ TrainSummary Trainer::run() {
   auto checkpoint = [&]() {
     csv.flush();
     val.flush();
+    diag_csv.flush();
     torch::serialize::OutputArchive ar, a_online, a_target, a_opt;
     agent.online()->save(a_online);
     agent.target()->save(a_target);
@@ -552,6 +569,9 @@ TrainSummary Trainer::run() {
     ar.write("rng_action", rngTensor(action_rng));
     ar.write("rng_curriculum", rngTensor(curriculum_rng));
     ar.write("started", torch::tensor({started}, torch::kInt64));
+    ar.write("diagnostics_bytes", torch::tensor({static_cast<int64_t>(fs::file_size(diag_path))}, torch::kInt64));
+    const std::vector<double> ds = diag.state();
+    ar.write("diagnostics", torch::tensor(ds, torch::kFloat64));
     ar.write("shape", torch::tensor({int64_t{n}, s_.episodes}, torch::kInt64));
     for (int i = 0; i < n; ++i) writeSlot(ar, i, slots[i]);
     const fs::path tmp = ckpt.string() + ".tmp";
@@ -583,6 +603,7 @@ TrainSummary Trainer::run() {
           ReplayBatch b = replay->sample(static_cast<int>(s_.batch), sample_rng, beta);
           UpdateStats st = agent.update(b);
           replay->updatePriorities(b.indices, st.td_abs);
+          diag.add(st);
           last_loss = st.loss;
           last_q = st.mean_q;
         }

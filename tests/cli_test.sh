@@ -177,14 +177,20 @@ PY
     # A run stopped at a checkpoint (--max-minutes, SIGTERM, kill -9 after a checkpoint) and
     # resumed gives the same training.csv, validation.csv and final network bytes as the same
     # run uninterrupted: the episodes in flight, frame stacks, delay lines and generators are
-    # all in the checkpoint.
+    # all in the checkpoint. diagnostics.csv has a line per validation (3 here) with finite
+    # learner statistics.
     args=(--maps easy --episodes 240 --envs 4 --hidden 32 --head 16 --buffer 4000 --batch 32
           --learning-starts 64 --validate-every 80 --validation-episodes 4)
     "$bin/train_leader" "${args[@]}" --out "$work/ref" >/dev/null 2>&1 || fail "uninterrupted run"
     full=$(wc -l <"$work/ref/training.csv")
+    [ "$(wc -l <"$work/ref/diagnostics.csv")" -eq 4 ] || fail "diagnostics.csv: want a header and 3 validations"
+    awk -F, 'NR == 1 { if ($1 != "episode" || $3 != "loss_mean" || $4 != "q_mean") exit 1; next }
+             { if ($2 <= 0 || $4 == "nan" || $5 <= 0 || $7 <= 0 || $9 < 0 || $12 <= 0) exit 1 }' "$work/ref/diagnostics.csv" ||
+      fail "diagnostics.csv: bad header or non-positive statistics: $(cat "$work/ref/diagnostics.csv")"
     same_as_ref() {  # $1: run folder, $2: how it was stopped
       cmp -s "$work/ref/training.csv" "$1/training.csv" || fail "$2: training.csv differs from the uninterrupted run"
       cmp -s "$work/ref/validation.csv" "$1/validation.csv" || fail "$2: validation.csv differs"
+      cmp -s "$work/ref/diagnostics.csv" "$1/diagnostics.csv" || fail "$2: diagnostics.csv differs"
       cmp -s "$work/ref/model_last.pt" "$1/model_last.pt" || fail "$2: model_last.pt differs"
       cmp -s "$work/ref/model_best.pt" "$1/model_best.pt" || fail "$2: model_best.pt differs"
     }
@@ -221,10 +227,10 @@ PY
     # multiple of --validate-every 100, so the run ends with a validation of its own), same networks
     fargs=("${args[@]/#80/100}")  # --validate-every 100
     "$bin/train_leader" "${fargs[@]}" --out "$work/f" >/dev/null 2>&1 || fail "run to finish"
-    before=$(cat "$work/f"/validation.csv "$work/f"/training.csv "$work/f"/model_*.pt | md5sum)
+    before=$(cat "$work/f"/validation.csv "$work/f"/diagnostics.csv "$work/f"/training.csv "$work/f"/model_*.pt | md5sum)
     "$bin/train_leader" "${fargs[@]}" --out "$work/f" --resume >"$work/out2" 2>&1 || fail "resume of a finished run"
     grep -q "(finished)" "$work/out2" || fail "a finished run should say so when resumed"
-    [ "$(cat "$work/f"/validation.csv "$work/f"/training.csv "$work/f"/model_*.pt | md5sum)" = "$before" ] ||
+    [ "$(cat "$work/f"/validation.csv "$work/f"/diagnostics.csv "$work/f"/training.csv "$work/f"/model_*.pt | md5sum)" = "$before" ] ||
       fail "resuming a finished run changed its logs or networks"
     expect_error "--resume" "$bin/train_leader" "${args[@]}" --out "$work/c" ;;
   compare_ompl_log)

@@ -1,0 +1,33 @@
+#pragma once
+// What the learner did between two validations, logged to diagnostics.csv beside validation.csv:
+// the evidence for finding why a policy that validated well collapses later (mean Q, TD errors,
+// loss, gradient norm, the curriculum phase, epsilon and PER's beta around each check).
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "learning/dqn_agent.hpp"
+
+namespace fb {
+
+class LearnerDiagnostics {
+ public:
+  static constexpr const char* kHeader =
+      "episode,updates,loss_mean,q_mean,td_abs_mean,td_abs_max,grad_norm_mean,grad_norm_max,phase,epsilon,per_beta,replay_size";
+
+  /// Adds one update's statistics to the current interval.
+  void add(const UpdateStats& st);
+  /// The interval's line (after `episode` episodes, `updates` in all), then a new interval.
+  std::string closeInterval(int64_t episode, int64_t updates, int phase, double epsilon, double per_beta,
+                            int64_t replay_size);
+  /// The running sums, for a checkpoint (so that a resumed run writes the same lines).
+  std::vector<double> state() const;
+  /// Throws std::invalid_argument when `state` is not one of state()'s.
+  void restore(const std::vector<double>& state);
+
+ private:
+  double n_ = 0, loss_ = 0, q_ = 0, td_ = 0, td_n_ = 0, td_max_ = 0, grad_ = 0, grad_max_ = 0;
+};
+
+}  // namespace fb
