@@ -21,12 +21,19 @@ void LearnerDiagnostics::add(const UpdateStats& st) {
 }
 
 std::string LearnerDiagnostics::closeInterval(int64_t episode, int64_t updates, int phase, double epsilon,
-                                              double per_beta, int64_t replay_size) {
+                                              double per_beta, int64_t replay_size, const OutcomeCounts& hard,
+                                              const OutcomeCounts& family) {
   auto mean = [](double sum, double n) { return n > 0 ? sum / n : 0.0; };
   std::ostringstream os;
   os << std::setprecision(6) << episode << "," << updates << "," << mean(loss_, n_) << "," << mean(q_, n_) << ","
      << mean(td_, td_n_) << "," << td_max_ << "," << mean(grad_, n_) << "," << grad_max_ << "," << phase << ","
      << epsilon << "," << per_beta << "," << replay_size;
+  for (const OutcomeCounts* c : {&hard, &family}) {
+    double total = 0;
+    for (int k : *c) total += k;
+    for (Outcome o : {Outcome::kLeaderCollision, Outcome::kFollowerCollision, Outcome::kPairCollision, Outcome::kTimeout})
+      os << "," << mean((*c)[static_cast<size_t>(o)], total);
+  }
   *this = LearnerDiagnostics{};
   return os.str();
 }

@@ -2,25 +2,33 @@
 // What the learner did between two validations, logged to diagnostics.csv beside validation.csv:
 // the evidence for finding why a policy that validated well collapses later (mean Q, TD errors,
 // loss, gradient norm, the curriculum phase, epsilon and PER's beta around each check).
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include "learning/dqn_agent.hpp"
+#include "world/formation_env.hpp"
 
 namespace fb {
+
+/// Episodes per Outcome, indexed by the Outcome's value.
+using OutcomeCounts = std::array<int, 6>;
 
 class LearnerDiagnostics {
  public:
   static constexpr const char* kHeader =
-      "episode,updates,loss_mean,q_mean,td_abs_mean,td_abs_max,grad_norm_mean,grad_norm_max,phase,epsilon,per_beta,replay_size";
+      "episode,updates,loss_mean,q_mean,td_abs_mean,td_abs_max,grad_norm_mean,grad_norm_max,phase,epsilon,per_beta,"
+      "replay_size,hard_leader_collision,hard_follower_collision,hard_pair_collision,hard_timeout,"
+      "family_leader_collision,family_follower_collision,family_pair_collision,family_timeout";
 
   /// Adds one update's statistics to the current interval.
   void add(const UpdateStats& st);
-  /// The interval's line (after `episode` episodes, `updates` in all), then a new interval.
+  /// The interval's line (after `episode` episodes, `updates` in all, with the failures of the
+  /// validation that closes it on hard and on the family's set, as fractions), then a new interval.
   std::string closeInterval(int64_t episode, int64_t updates, int phase, double epsilon, double per_beta,
-                            int64_t replay_size);
+                            int64_t replay_size, const OutcomeCounts& hard, const OutcomeCounts& family);
   /// The running sums, for a checkpoint (so that a resumed run writes the same lines).
   std::vector<double> state() const;
   /// Throws std::invalid_argument when `state` is not one of state()'s.

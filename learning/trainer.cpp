@@ -156,13 +156,13 @@ double perBeta(const TrainSettings& s, double fraction) {
   return s.per_beta_start + (s.per_beta_end - s.per_beta_start) * std::clamp(fraction, 0.0, 1.0);
 }
 
-int greedySuccesses(QNetwork& net, int stack, const ActionTable& actions, const EnvSettings& es,
-                    const std::function<Map(int)>& map_for, const std::function<uint64_t(int)>& seed_for,
-                    int episodes) {
+OutcomeCounts greedyOutcomes(QNetwork& net, int stack, const ActionTable& actions, const EnvSettings& es,
+                             const std::function<Map(int)>& map_for, const std::function<uint64_t(int)>& seed_for,
+                             int episodes) {
   GreedyNetwork fast(net);  // the same decision path as the dqn controller of compare
   FormationEnv env(es);
   FrameStack fs(stack);
-  int ok = 0;
+  OutcomeCounts counts{};
   for (int i = 0; i < episodes; ++i) {
     fs.reset(env.reset(map_for(i), seed_for(i)));
     for (;;) {
@@ -170,12 +170,18 @@ int greedySuccesses(QNetwork& net, int stack, const ActionTable& actions, const 
       const StepResult r = env.step(actions.actions[a]);
       fs.push(r.observation);
       if (r.terminated || r.truncated) {
-        ok += r.outcome == Outcome::kSuccess;
+        ++counts[static_cast<size_t>(r.outcome)];
         break;
       }
     }
   }
-  return ok;
+  return counts;
+}
+
+int greedySuccesses(QNetwork& net, int stack, const ActionTable& actions, const EnvSettings& es,
+                    const std::function<Map(int)>& map_for, const std::function<uint64_t(int)>& seed_for,
+                    int episodes) {
+  return greedyOutcomes(net, stack, actions, es, map_for, seed_for, episodes)[static_cast<size_t>(Outcome::kSuccess)];
 }
 
 namespace {
@@ -513,19 +519,20 @@ TrainSummary Trainer::run() {
     const int ve = static_cast<int>(s_.validation_episodes);
     const Map hard = buildRoom(fixedRoom("hard"));
     copyWeights(actor, helper);
-    int hard_ok = 0, gen_ok = 0;
+    OutcomeCounts hard_out{}, gen_out{};
     Worker side;
     side.post([&] {
-      hard_ok = greedySuccesses(helper, d.stack, d.actions, es, [&](int) { return hard; },
+      hard_out = greedyOutcomes(helper, d.stack, d.actions, es, [&](int) { return hard; },
                                 [](int i) { return validationSeed(i); }, ve);
     });
-    gen_ok = greedySuccesses(actor, d.stack, d.actions, es,
+    gen_out = greedyOutcomes(actor, d.stack, d.actions, es,
                              [&](int i) {
                                const uint64_t seed = validationSeed(100000 + i);
                                return validationMap(cs.family, seed);
                              },
                              [](int i) { return validationSeed(200000 + i); }, ve);
     side.wait();
+    const int hard_ok = hard_out[static_cast<size_t>(Outcome::kSuccess)], gen_ok = gen_out[static_cast<size_t>(Outcome::kSuccess)];
     const double hr = double(hard_ok) / ve, gr = double(gen_ok) / ve, score = 0.5 * (hr + gr);
     sum.last_score = score;
     const bool best = score > sum.best_score;
@@ -539,7 +546,7 @@ TrainSummary Trainer::run() {
     val.flush();
     diag_csv << diag.closeInterval(completed, updates, slots[0].phase, epsilonForEpisode(s_, started),
                                    perBeta(s_, double(completed) / double(s_.episodes)),
-                                   static_cast<int64_t>(replay->size()))
+                                   static_cast<int64_t>(replay->size()), hard_out, gen_out)
              << "\n";
     diag_csv.flush();
     std::cerr << "\ntrain_leader: validation at episode " << completed << ": hard " << 100 * hr << "%, " << familyValidationName(cs.family) << " "

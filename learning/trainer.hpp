@@ -12,6 +12,7 @@
 #include <variant>
 #include <vector>
 
+#include "learning/diagnostics.hpp"
 #include "learning/action_table.hpp"
 #include "learning/curriculum.hpp"
 #include "learning/dqn_agent.hpp"
@@ -88,8 +89,12 @@ struct AgentDesign {
 };
 AgentDesign designFor(const TrainSettings& s);
 
-/// Greedy episodes of a network; returns the number of successes. `map_for(i)` and `seed_for(i)`
-/// define episode i. Safe to call from several threads with separate networks.
+/// Greedy episodes of a network; returns how many ended in each Outcome. `map_for(i)` and
+/// `seed_for(i)` define episode i. Safe to call from several threads with separate networks.
+OutcomeCounts greedyOutcomes(QNetwork& net, int stack, const ActionTable& actions, const EnvSettings& env,
+                             const std::function<Map(int)>& map_for, const std::function<uint64_t(int)>& seed_for,
+                             int episodes);
+/// The number of successes of greedyOutcomes.
 int greedySuccesses(QNetwork& net, int stack, const ActionTable& actions, const EnvSettings& env,
                     const std::function<Map(int)>& map_for, const std::function<uint64_t(int)>& seed_for,
                     int episodes);

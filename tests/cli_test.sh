@@ -187,6 +187,11 @@ PY
     awk -F, 'NR == 1 { if ($1 != "episode" || $3 != "loss_mean" || $4 != "q_mean") exit 1; next }
              { if ($2 <= 0 || $4 == "nan" || $5 <= 0 || $7 <= 0 || $9 < 0 || $12 <= 0) exit 1 }' "$work/ref/diagnostics.csv" ||
       fail "diagnostics.csv: bad header or non-positive statistics: $(cat "$work/ref/diagnostics.csv")"
+    # its failure fractions and validation.csv's success add up to 1 on each set
+    paste -d, "$work/ref/validation.csv" "$work/ref/diagnostics.csv" | awk -F, 'NR > 1 {
+        h = $2 + $18 + $19 + $20 + $21; g = $3 + $22 + $23 + $24 + $25
+        if (h < 0.999 || h > 1.001 || g < 0.999 || g > 1.001) exit 1 }' ||
+      fail "diagnostics.csv: failures and successes do not add up: $(paste -d, "$work/ref/validation.csv" "$work/ref/diagnostics.csv")"
     same_as_ref() {  # $1: run folder, $2: how it was stopped
       cmp -s "$work/ref/training.csv" "$1/training.csv" || fail "$2: training.csv differs from the uninterrupted run"
       cmp -s "$work/ref/validation.csv" "$1/validation.csv" || fail "$2: validation.csv differs"
