@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Regenerates every figure the README quotes, into results/ (about 40 minutes on 2 cores).
+# Regenerates every figure the README quotes, into results/ (about 90 minutes on 2 cores).
 # Run from the repository root after `make build`.
 set -euo pipefail
 bin=build/bin
@@ -18,6 +18,13 @@ $bin/compare --controllers ompl,ompl:follower_aware=1 --maps hard --episodes 100
 $bin/compare --controllers dqn,dqn:model=data/models/ablations/no-per.pt,apf:waypoints=1,ompl --maps data/maps/extra --episodes 100 --out "$out/extra"
 # Every leader on the scenario suite (data/maps/suite), the same 600 episodes (about 17 minutes).
 $bin/compare --controllers apf,apf:waypoints=1,ompl,ompl:follower_aware=1,dqn,dqn:model=data/models/leader_per.pt --maps suite --episodes 600 --out "$out/suite"
+# The follower-predicting planner on the same suite episodes (about 25 minutes).
+$bin/compare --controllers ompl,ompl:predict=1 --maps suite --episodes 600 --out "$out/suite-predict"
+# The Reeds-Shepp solvers, paired on hard (about 20 minutes).
+$bin/compare --controllers ompl,ompl:rs_solver=exact,ompl:follower_aware=1,ompl:follower_aware=1,rs_solver=exact --maps hard --episodes 500 --out "$out/planning-speed"
+# Ablation seeds 2 and 3 beside seed 1.
+$bin/compare --controllers dqn:model=data/models/ablations/no-per.pt,dqn:model=data/models/seeds/seed-2/no-per.pt,dqn:model=data/models/seeds/seed-3/no-per.pt,dqn:model=data/models/ablations/no-dueling.pt,dqn:model=data/models/seeds/seed-2/no-dueling.pt,dqn:model=data/models/seeds/seed-3/no-dueling.pt --maps hard,generalization --episodes 500 --out "$out/seeds-noper-nodueling"
 # Speed.
 $bin/bench_world --benchmark_min_time=1
 $bin/bench_learning
+$bin/bench_planning
