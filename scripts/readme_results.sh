@@ -24,7 +24,7 @@ $bin/compare --controllers ompl,ompl:predict=1 --maps suite --episodes 600 --out
 $bin/compare --controllers ompl,ompl:rs_solver=exact,ompl:follower_aware=1,ompl:follower_aware=1,rs_solver=exact --maps hard --episodes 500 --out "$out/planning-speed"
 # Ablation seeds 2 and 3 beside seed 1.
 $bin/compare --controllers dqn:model=data/models/ablations/no-per.pt,dqn:model=data/models/seeds/seed-2/no-per.pt,dqn:model=data/models/seeds/seed-3/no-per.pt,dqn:model=data/models/ablations/no-dueling.pt,dqn:model=data/models/seeds/seed-2/no-dueling.pt,dqn:model=data/models/seeds/seed-3/no-dueling.pt --maps hard,generalization --episodes 500 --out "$out/seeds-noper-nodueling"
-$bin/compare --controllers dqn:model=data/models/ablations/no-stacking.pt,dqn:model=data/models/seeds/seed-2/no-stacking.pt --maps hard,generalization --episodes 500 --out "$out/seeds-nostacking"
+$bin/compare --controllers dqn:model=data/models/ablations/no-stacking.pt,dqn:model=data/models/seeds/seed-2/no-stacking.pt,dqn:model=data/models/seeds/seed-3/no-stacking.pt --maps hard,generalization --episodes 500 --out "$out/seeds-nostacking"
 # Speed.
 $bin/bench_world --benchmark_min_time=1
 $bin/bench_learning
