@@ -403,7 +403,8 @@ TrainSummary Trainer::run() {
   TrainSummary sum;
   double prior_wall = 0.0;
   std::deque<uint8_t> recent;
-  int64_t csv_bytes = 0, val_bytes = 0, diag_bytes = -1;  // -1: no diagnostics to continue
+  int64_t csv_bytes = 0, val_bytes = 0;
+  bool diag_resumed = false;  // the checkpoint holds diagnostics to continue
   LearnerDiagnostics diag;
   bool resumed_slots = false;  // the checkpoint holds the episodes in flight of this very run
   int64_t resumed_started = 0;
@@ -444,9 +445,9 @@ TrainSummary Trainer::run() {
     fs::resize_file(val_path, val_bytes, ec);
     torch::Tensor db, ds;
     if (saved.try_read("diagnostics_bytes", db) && saved.try_read("diagnostics", ds) && fs::exists(diag_path)) {
-      diag_bytes = db.item<int64_t>();
       diag.restore(std::vector<double>(ds.data_ptr<double>(), ds.data_ptr<double>() + ds.numel()));
-      fs::resize_file(diag_path, diag_bytes, ec);
+      fs::resize_file(diag_path, db.item<int64_t>(), ec);
+      diag_resumed = true;
     }
     std::cerr << "train_leader: resuming " << out_.string() << " from its checkpoint at episode " << completed
               << " (" << replay->size() << " transitions in replay, " << updates << " updates)\n";
@@ -456,7 +457,7 @@ TrainSummary Trainer::run() {
   const bool append = resume_ && completed > 0;
   std::ofstream csv(csv_path, append ? std::ios::app : std::ios::trunc);
   std::ofstream val(val_path, append ? std::ios::app : std::ios::trunc);
-  const bool diag_append = append && diag_bytes >= 0;  // a checkpoint from before diagnostics starts the file anew
+  const bool diag_append = append && diag_resumed;  // a checkpoint from before diagnostics starts the file anew
   std::ofstream diag_csv(diag_path, diag_append ? std::ios::app : std::ios::trunc);
   if (!csv || !val || !diag_csv) throw std::runtime_error(out_.string() + ": cannot write the training logs");
   if (!append) {

@@ -101,11 +101,14 @@ class FastReedsShepp final : public ob::ReedsSheppStateSpace {
       from_.clear();
     }
     const auto it = from_.find(a);
-    if (it != from_.end() && it->second.first == ka)
-      return it->second.second < below ? it->second.second : std::numeric_limits<double>::infinity();
-    const double d = own_ ? reedsSheppDistance(ka[0], ka[1], ka[2], kb[0], kb[1], kb[2], rho_, below)
-                          : ob::ReedsSheppStateSpace::distance(a, b);
-    if (d < below) from_[a] = {ka, d};
+    double d;
+    if (it != from_.end() && it->second.first == ka) {
+      d = it->second.second;
+    } else {
+      d = own_ ? reedsSheppDistance(ka[0], ka[1], ka[2], kb[0], kb[1], kb[2], rho_, below)
+               : ob::ReedsSheppStateSpace::distance(a, b);
+      if (d < below) from_[a] = {ka, d};  // only exact distances are remembered
+    }
     return d < below ? d : std::numeric_limits<double>::infinity();
   }
   double turningRadius() const { return rho_; }
