@@ -25,7 +25,9 @@ std::unique_ptr<fb::ReplayBuffer> filledReplay(bool prioritized, int64_t n = 100
   return r;
 }
 
+// Arg: OpenBLAS threads for the update's matrix products.
 void BM_DqnUpdate(benchmark::State& state) {
+  fb::setBlasThreads(static_cast<int>(state.range(0)));
   fb::DqnAgent agent(fb::QNetworkOptions{}, fb::AgentSettings{});
   auto replay = filledReplay(true, 20000);
   std::mt19937_64 rng(2);
@@ -36,11 +38,13 @@ void BM_DqnUpdate(benchmark::State& state) {
     benchmark::DoNotOptimize(st.loss);
   }
   state.SetItemsProcessed(state.iterations());
+  fb::setBlasThreads(1);
 }
-BENCHMARK(BM_DqnUpdate)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK(BM_DqnUpdate)->Arg(1)->Arg(2)->ArgName("blas_threads")->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
-// Acting: the Eigen forward (GreedyNetwork, what the dqn controller and the trainer's actor use)
-// beside the LibTorch path it replaced, in the same run.
+// Acting: the LibTorch-free forward (GreedyNetwork, what the dqn controller and the trainer's
+// actor use) beside the LibTorch path it replaced, in the same run; batch 1 is a controller's
+// decision, batch 12 a step of the trainer's twelve environments.
 void BM_DqnAct(benchmark::State& state) {
   fb::QNetwork net(fb::QNetworkOptions{});
   fb::GreedyNetwork fast(net);
@@ -74,6 +78,23 @@ void BM_DqnAct12Torch(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * 12);
 }
 BENCHMARK(BM_DqnAct12Torch)->Unit(benchmark::kMicrosecond);
+
+// The trainer's actor takes the online network's weights after every learning step: packing them
+// for the forward pass, beside copying them into a second LibTorch network as before.
+void BM_ActorRefresh(benchmark::State& state) {
+  fb::QNetwork online(fb::QNetworkOptions{});
+  fb::GreedyNetwork actor(online);
+  for (auto _ : state) actor.load(online);
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_ActorRefresh)->Unit(benchmark::kMicrosecond);
+
+void BM_ActorRefreshTorch(benchmark::State& state) {
+  fb::QNetwork online(fb::QNetworkOptions{}), actor(fb::QNetworkOptions{});
+  for (auto _ : state) fb::copyWeights(online, actor);
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_ActorRefreshTorch)->Unit(benchmark::kMicrosecond);
 
 void BM_ReplaySampleAndUpdate(benchmark::State& state) {
   auto replay = filledReplay(state.range(0) == 1);

@@ -15,6 +15,7 @@ add_library(fb_learning
   curriculum.cpp
   trainer.cpp
   dqn_controller.cpp
+  dense_kernel.cpp
   greedy_network.cpp
   runtime.cpp)
 add_dependencies(fb_learning fb_source_version)

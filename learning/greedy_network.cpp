@@ -1,5 +1,7 @@
 #include "learning/greedy_network.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -7,16 +9,15 @@
 namespace fb {
 namespace {
 
-Eigen::VectorXf toVector(const torch::Tensor& t) {
+void toVector(const torch::Tensor& t, std::vector<float>& v) {
   const torch::Tensor c = t.detach().to(torch::kFloat32).contiguous();
-  return Eigen::Map<const Eigen::VectorXf>(c.data_ptr<float>(), c.numel());
+  v.assign(c.data_ptr<float>(), c.data_ptr<float>() + c.numel());
 }
 
-template <class M>
-M toMatrix(const torch::Tensor& t) {
-  const torch::Tensor c = t.detach().to(torch::kFloat32).contiguous();
-  using RowMajor = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  return Eigen::Map<const RowMajor>(c.data_ptr<float>(), c.size(0), c.size(1));
+void toDense(const torch::Tensor& weight, const torch::Tensor& bias, kernel::DenseWeights& l) {
+  const torch::Tensor w = weight.detach().to(torch::kFloat32).contiguous();
+  const torch::Tensor b = bias.detach().to(torch::kFloat32).contiguous();
+  kernel::packDense(w.data_ptr<float>(), b.data_ptr<float>(), static_cast<int>(w.size(0)), static_cast<int>(w.size(1)), l);
 }
 
 }  // namespace
@@ -30,71 +31,89 @@ void GreedyNetwork::load(QNetwork& net) {
     if (it == p.end()) throw std::invalid_argument("Q-network without parameter " + k);
     return it->second;
   };
-  auto linear = [&](const std::string& k) { return Linear{toMatrix<Matrix>(at(k + ".weight")), toVector(at(k + ".bias"))}; };
-  trunk_.clear();
-  norms_.clear();
+  auto linear = [&](const std::string& k, Dense& l) { toDense(at(k + ".weight"), at(k + ".bias"), l); };
+  trunk_.resize(o_.layers);  // reloading the same architecture reuses every buffer
+  norms_.resize(o_.layers);
   for (int64_t i = 0; i < o_.layers; ++i) {  // trunk modules: Linear, LayerNorm, ReLU per layer
-    trunk_.push_back(linear("trunk." + std::to_string(3 * i)));
+    linear("trunk." + std::to_string(3 * i), trunk_[i]);
     const std::string n = "trunk." + std::to_string(3 * i + 1);
-    norms_.push_back({toVector(at(n + ".weight")), toVector(at(n + ".bias"))});
+    toVector(at(n + ".weight"), norms_[i].gamma);
+    toVector(at(n + ".bias"), norms_[i].beta);
   }
   const std::string head = o_.dueling ? "advantage" : "q";
-  a1_ = linear(head + ".0");
-  a2_ = linear(head + ".2");
+  linear(head + ".0", a1_);
+  linear(head + ".2", a2_);
   if (o_.dueling) {
-    v1_ = linear("value.0");
-    v2_ = linear("value.2");
+    linear("value.0", v1_);
+    linear("value.2", v2_);
   }
 }
 
-void GreedyNetwork::affine(const Linear& l, const Columns& in, Columns& out) {
-  out.noalias() = l.w * in;
-  out.colwise() += l.b;
+void GreedyNetwork::apply(const Dense& l, const float* in, int in_stride, int n, std::vector<float>& out, bool relu) {
+  out.resize(static_cast<size_t>(n) * l.out_pad);
+  kernel::dense(l, in, in_stride, n, out.data(), l.out_pad, relu);
+}
+
+void GreedyNetwork::normRelu(const Norm& norm, int width, int stride, int n, float* h) {
+  // LayerNorm over each sample: biased variance, eps 1e-5 as torch's default.
+  for (int s = 0; s < n; ++s) {
+    float* row = h + static_cast<size_t>(s) * stride;
+    float sum = 0.0f;
+    for (int k = 0; k < width; ++k) sum += row[k];
+    const float mean = sum / static_cast<float>(width);
+    float sq = 0.0f;
+    for (int k = 0; k < width; ++k) sq += (row[k] - mean) * (row[k] - mean);
+    const float inv = 1.0f / std::sqrt(sq / static_cast<float>(width) + 1e-5f);
+    for (int k = 0; k < width; ++k) row[k] = std::max((row[k] - mean) * inv * norm.gamma[k] + norm.beta[k], 0.0f);
+  }
 }
 
 void GreedyNetwork::forward(const float* x, int n) {
-  x_ = Eigen::Map<const Columns>(x, o_.inputs, n);  // row-major [n, inputs] = column-major [inputs, n]
-  const Columns* in = &x_;
+  const float* in = x;
+  int in_stride = static_cast<int>(o_.inputs);
   for (size_t i = 0; i < trunk_.size(); ++i) {
-    affine(trunk_[i], *in, h_);
-    // LayerNorm over each sample (column): biased variance, eps 1e-5 as torch's default.
-    const float width = static_cast<float>(h_.rows());
-    for (Eigen::Index c = 0; c < h_.cols(); ++c) {
-      auto col = h_.col(c);
-      const float mean = col.sum() / width;
-      col.array() -= mean;
-      const float inv = 1.0f / std::sqrt(col.squaredNorm() / width + 1e-5f);
-      col = ((col.array() * inv) * norms_[i].gamma.array() + norms_[i].beta.array()).cwiseMax(0.0f).matrix();
-    }
+    apply(trunk_[i], in, in_stride, n, h_, false);
+    normRelu(norms_[i], trunk_[i].out, trunk_[i].out_pad, n, h_.data());
     g_.swap(h_);
-    in = &g_;
+    in = g_.data();
+    in_stride = trunk_[i].out_pad;
   }
-  affine(a1_, *in, ha_);
-  ha_ = ha_.cwiseMax(0.0f);
-  affine(a2_, ha_, q_);
+  apply(a1_, in, in_stride, n, ha_, true);
+  apply(a2_, ha_.data(), a1_.out_pad, n, q_, false);
   if (!o_.dueling) return;
-  affine(v1_, *in, hv_);
-  hv_ = hv_.cwiseMax(0.0f);
-  affine(v2_, hv_, v_);
-  const Eigen::RowVectorXf mean = q_.colwise().mean();
-  q_.rowwise() -= mean;
-  q_.rowwise() += v_.row(0);
+  apply(v1_, in, in_stride, n, hv_, true);
+  apply(v2_, hv_.data(), v1_.out_pad, n, v_, false);
+  const int actions = a2_.out;
+  for (int s = 0; s < n; ++s) {  // eq. 5: Q = V + A - mean(A)
+    float* q = q_.data() + static_cast<size_t>(s) * a2_.out_pad;
+    float sum = 0.0f;
+    for (int k = 0; k < actions; ++k) sum += q[k];
+    const float shift = v_[static_cast<size_t>(s) * v2_.out_pad] - sum / static_cast<float>(actions);
+    for (int k = 0; k < actions; ++k) q[k] += shift;
+  }
 }
 
 void GreedyNetwork::qValues(const float* x, int n, float* q) {
   forward(x, n);
-  Eigen::Map<Columns>(q, o_.actions, n) = q_;
+  for (int s = 0; s < n; ++s)
+    std::copy_n(q_.data() + static_cast<size_t>(s) * a2_.out_pad, a2_.out, q + static_cast<size_t>(s) * a2_.out);
+}
+
+int GreedyNetwork::greedyRow(int row) const {
+  const float* q = q_.data() + static_cast<size_t>(row) * a2_.out_pad;
+  return static_cast<int>(std::max_element(q, q + a2_.out) - q);  // the first maximum, as torch's argmax
 }
 
 std::vector<int> GreedyNetwork::greedy(const float* x, int n) {
   forward(x, n);
   std::vector<int> out(n);
-  for (int c = 0; c < n; ++c) {
-    Eigen::Index best = 0;
-    q_.col(c).maxCoeff(&best);
-    out[c] = static_cast<int>(best);
-  }
+  for (int s = 0; s < n; ++s) out[s] = greedyRow(s);
   return out;
+}
+
+int GreedyNetwork::greedy(const float* x) {
+  forward(x, 1);
+  return greedyRow(0);
 }
 
 }  // namespace fb

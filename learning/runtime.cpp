@@ -8,17 +8,21 @@
 
 namespace fb {
 
+void setBlasThreads(int threads) {
+  // OpenBLAS reads its environment when it is loaded, before main: tell it directly. With more
+  // than one thread its pool spins in sched_yield, so callers that multiply matrices from
+  // several threads at once keep it at 1.
+  using SetThreads = void (*)(int);
+  for (const char* name : {"openblas_set_num_threads", "goto_set_num_threads"})
+    if (auto fn = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, name))) fn(threads);
+}
+
 void configureTorchRuntime() {
   setenv("OMP_NUM_THREADS", "1", 0);
   setenv("OPENBLAS_NUM_THREADS", "1", 0);
-  // OpenBLAS reads its environment when it is loaded, before main: tell it directly. Its own
-  // thread pool would otherwise spin in sched_yield and serialise the actor's and the learner's
-  // matrix products behind one lock.
-  using SetThreads = void (*)(int);
-  for (const char* name : {"openblas_set_num_threads", "goto_set_num_threads"})
-    if (auto fn = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, name))) fn(1);
   mallopt(M_MMAP_THRESHOLD, 256 * 1024 * 1024);
   mallopt(M_TRIM_THRESHOLD, 1024 * 1024 * 1024);
+  setBlasThreads(1);
   torch::set_num_threads(1);
   torch::set_num_interop_threads(1);
 }

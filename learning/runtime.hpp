@@ -4,4 +4,8 @@
 namespace fb {
 /// Call once at program start, before any tensor is created.
 void configureTorchRuntime();
+/// Threads of OpenBLAS's matrix products (1 unless a caller asks for more; LibTorch's intra-op
+/// pool stays at 1: at the learner's sizes it does not split work, and beside a second OpenBLAS
+/// thread it makes an update three times slower, BM_DqnUpdate).
+void setBlasThreads(int threads);
 }  // namespace fb

@@ -386,8 +386,10 @@ TrainSummary Trainer::run() {
   es.reward.follower_safety = d.follower_safety;
   AgentSettings as{s_.gamma, s_.lr, s_.grad_clip, s_.tau, s_.double_dqn};
   DqnAgent agent(d.net, as);
-  QNetwork actor(d.net), helper(d.net);
+  QNetwork actor(d.net), helper(d.net);  // the online network as of the last learning step
   copyWeights(agent.online(), actor);
+  GreedyNetwork actor_fast(actor);  // the actor's forward pass, packed from `actor` while the learner works
+  bool actor_stale = false;
   std::unique_ptr<ReplayBuffer> replay;
   if (d.prioritized) replay = std::make_unique<PrioritizedReplay>(s_.buffer, d.net.inputs, s_.per_alpha, s_.per_eps, s_.per_td_clip);
   else replay = std::make_unique<UniformReplay>(s_.buffer, d.net.inputs);
@@ -434,6 +436,7 @@ TrainSummary Trainer::run() {
     readRng(saved, "rng_action", action_rng);
     readRng(saved, "rng_curriculum", curriculum_rng);
     copyWeights(agent.online(), actor);
+    actor_fast.load(actor);
     torch::Tensor shape, st;
     resumed_slots = saved.try_read("shape", shape) && shape[0].item<int64_t>() == s_.envs &&
                     shape[1].item<int64_t>() == s_.episodes;
@@ -588,9 +591,7 @@ TrainSummary Trainer::run() {
   };
 
   Worker learner;
-  // The actor's batch of n decisions stays on LibTorch: at batch 12 its OpenBLAS GEMM beats the
-  // Eigen forward (BM_DqnAct12 against BM_DqnAct12Torch), which wins at batch 1 only.
-  torch::Tensor obs_batch = torch::empty({n, in_dim});
+  std::vector<float> obs_batch(n * in_dim);
   std::vector<float> t_obs(n * in_dim), t_next(n * in_dim), t_rew(n);
   std::vector<int> t_act(n);
   std::vector<uint8_t> t_term(n);
@@ -618,9 +619,11 @@ TrainSummary Trainer::run() {
       });
     }
     // Actor: one step of every environment with epsilon-greedy actions of the actor's copy.
-    float* ob = obs_batch.data_ptr<float>();
-    for (int i = 0; i < n; ++i) std::copy(slots[i].stack.values().begin(), slots[i].stack.values().end(), ob + i * in_dim);
-    const std::vector<int> greedy = greedyActions(actor, obs_batch);
+    if (actor_stale) actor_fast.load(actor);
+    actor_stale = false;
+    for (int i = 0; i < n; ++i)
+      std::copy(slots[i].stack.values().begin(), slots[i].stack.values().end(), obs_batch.begin() + i * in_dim);
+    const std::vector<int> greedy = actor_fast.greedy(obs_batch.data(), n);
     std::vector<std::pair<int, Outcome>> ended;
     for (int i = 0; i < n; ++i) {
       Slot& sl = slots[i];
@@ -643,6 +646,7 @@ TrainSummary Trainer::run() {
     if (learn) {
       updates += s_.updates_per_step;
       copyWeights(agent.online(), actor);
+      actor_stale = true;
     }
     bool validate_due = false;
     for (auto [i, outcome] : ended) {

@@ -824,12 +824,16 @@ TEST(GreedyNetwork, FollowsOtherArchitectures) {
   QNetworkOptions o;
   o.inputs = 36, o.hidden = 17, o.layers = 2, o.head = 9, o.actions = 5;
   QNetwork net(o);
-  std::vector<float> x(36 * 300);
   std::mt19937 rng(8);
-  for (auto& v : x) v = std::uniform_real_distribution<float>(-2, 2)(rng);
-  const auto [worst, wrong] = compareForward(net, x, 300);
-  EXPECT_LE(worst, 1e-4);
-  EXPECT_EQ(wrong, 0);
+  // Widths that leave a narrower last panel (17 -> 24, 9 -> 16, 5 -> 8 outputs), and batches of
+  // 1, 2 and 3k + 1 samples: every path of the kernel.
+  for (int n : {1, 2, 301}) {
+    std::vector<float> x(36 * n);
+    for (auto& v : x) v = std::uniform_real_distribution<float>(-2, 2)(rng);
+    const auto [worst, wrong] = compareForward(net, x, n);
+    EXPECT_LE(worst, 1e-4) << n;
+    EXPECT_EQ(wrong, 0) << n;
+  }
 }
 
 }  // namespace
