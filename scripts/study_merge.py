@@ -87,12 +87,15 @@ def tables(study):
         for r in by.get(g, []):
             name = label_of(r).replace(" (last)", "")
             paper = PAPER_TABLE2.get(name, ("", ""))[0] if maps == "hard" else {"full system": "74.0", "no-follower-safety": "0.0"}.get(name, "–")
+            if r.get("model_seed", 1) != 1:
+                paper = ""  # the paper's number stands beside seed 1's row
             rows.append([label_of(r), ci(r), paper] + success_cells(r)[1:])
         t[g] = table(rows, hdr)
     rows = []
     for r in by.get("full-maps", []):
-        rows.append([r["maps"], ci(r), PAPER_MAPS.get(r["maps"], "")] + success_cells(r)[1:])
-    t["full-maps"] = table(rows, ["map set", "success % [95% CI]", "paper"] + hdr[3:])
+        paper = PAPER_MAPS.get(r["maps"], "") if r.get("model_seed", 1) == 1 else ""
+        rows.append([label_of(r), r["maps"], ci(r), paper] + success_cells(r)[1:])
+    t["full-maps"] = table(rows, ["leader", "map set", "success % [95% CI]", "paper"] + hdr[3:])
     rows = []
     for r in by.get("baselines-maps", []):
         rows.append([label_of(r), r["maps"], ci(r), pct(r["collision_rate"]), pct(r["timeout_rate"]),
@@ -115,9 +118,17 @@ def tables(study):
         rows.append(cells)
     t["delay-sweep"] = table(rows, ["leader"] + ["delay %d: success %% [CI]; formation error m" % d for d in delays])
     rows = []
+    learned = {(r["group"], r["label"]): r for r in runs if r.get("model")}
     for p in study["paired"]:
-        a, b = short(p["a"]), short(p["b"])
-        if a.startswith("full system") or b.startswith("full system") or {a, b} in ({"ompl", "ompl:follower_aware=1"}, {"apf", "apf:waypoints=1"}):
+        ra, rb = learned.get((p["group"], p["a"])), learned.get((p["group"], p["b"]))
+        a = label_of(ra) if ra else short(p["a"])
+        b = label_of(rb) if rb else short(p["b"])
+        if ra and rb:  # two learned leaders: the full system against a variant of the same seed
+            keep = "full" in (ra.get("variant"), rb.get("variant")) and ra.get("model_seed") == rb.get("model_seed")
+        else:
+            keep = a.startswith("full system") or b.startswith("full system") or \
+                {a, b} in ({"ompl", "ompl:follower_aware=1"}, {"apf", "apf:waypoints=1"})
+        if keep:
             rows.append([p["group"], p["maps"], str(p["delay"]), a, b, str(p["a_only"]), str(p["b_only"]),
                          "%.2g" % p["mcnemar_p"]])
     t["paired"] = table(rows, ["group", "map set", "delay", "A", "B", "A won, B lost", "B won, A lost", "McNemar p"])
@@ -144,21 +155,37 @@ def model_of(run, plan):
 
 
 def verdict(entry):
-    """How strongly the seeds say the variant differs from the full system."""
+    """How strongly the seeds say the variant differs from the full system: the pooled McNemar p
+    of the paired episodes, graded down when the seeds do not all point the same way (a
+    difference carried by one training run is evidence about that run, not the variant)."""
     if entry["variant"] == "full":
         return "reference"
-    n, p, d = len(entry["seeds"]), entry["paired_vs_full"]["mcnemar_p"], entry["paired_vs_full"]
+    n, d = len(entry["seeds"]), entry["paired_vs_full"]
+    p = d["mcnemar_p"]
     if d["a_only"] + d["b_only"] == 0:
         return "no episode differs (%d seed%s)" % (n, "" if n == 1 else "s")
     side = "better" if d["b_only"] > d["a_only"] else "worse"
-    if p < 0.001 and n >= 3:
-        return "%s than the full system: strong evidence (%d seeds, p = %.2g)" % (side, n, p)
-    if p < 0.01 and n >= 3:
-        return "%s than the full system: moderate evidence (%d seeds, p = %.2g)" % (side, n, p)
-    if p < 0.01:
-        return "%s than the full system on these episodes (p = %.2g), but from %d seed%s only" % (
-            side, p, n, "" if n == 1 else "s")
-    return "no detectable difference (p = %.2g, %d seed%s)" % (p, n, "" if n == 1 else "s")
+    diffs = [x for _, x in entry.get("per_seed_vs_full", [])]
+    agree = sum(1 for x in diffs if (x > 0) == (side == "better") and x != 0)
+    seeds = "%d seed%s" % (n, "" if n == 1 else "s")
+    unanimous = bool(diffs) and agree == len(diffs)
+    if n < 3:
+        if p < 0.01:
+            return "%s than the full system on these episodes (p = %.2g), but from %s only" % (side, p, seeds)
+        return "no detectable difference (p = %.2g, %s)" % (p, seeds)
+    if diffs:
+        seeds += ", %d of %d %s" % (agree, len(diffs), side)
+    if diffs and 2 * agree < len(diffs) and p < 0.05:
+        return "seeds disagree: pooled %s (p = %.2g) but only %d of %d seeds %s" % (side, p, agree, len(diffs), side)
+    if p < 0.001 and unanimous:
+        grade = "strong evidence"
+    elif p < 0.01 and (unanimous or p < 0.001):
+        grade = "moderate evidence"
+    elif p < 0.05:
+        grade = "weak evidence"
+    else:
+        return "no detectable difference (p = %.2g, %s)" % (p, seeds)
+    return "%s than the full system: %s (p = %.2g, %s)" % (side, grade, p, seeds)
 
 
 def variant_entries(runs, paired, plan):
@@ -175,6 +202,7 @@ def variant_entries(runs, paired, plan):
         seeded.sort(key=lambda x: x[0])
         rates = [r["success_rate"] for _, r in seeded]
         a_only = b_only = 0
+        per_seed = []  # (seed, variant's success - full system's) on the same episodes
         for seed, r in seeded:  # full seed k against variant seed k, the same episodes
             full = [fr for fk, fr in cells.get((group, maps, delay, plan.full, which), []) if fk == seed]
             if variant == plan.full or not full:
@@ -182,12 +210,14 @@ def variant_entries(runs, paired, plan):
             p = pair_index.get((group, maps, delay, full[0]["label"], r["label"]))
             if p:
                 a_only, b_only = a_only + p["a_only"], b_only + p["b_only"]
+                per_seed.append((seed, r["success_rate"] - full[0]["success_rate"]))
         entry = {"group": group, "maps": maps, "delay": delay, "variant": variant, "model": which,
                  "seeds": [s for s, _ in seeded], "success_rates": rates,
                  "success_mean": statistics.fmean(rates), "success_sd": statistics.stdev(rates) if len(rates) > 1 else 0.0,
                  "success_min": min(rates), "success_max": max(rates),
                  "paired_vs_full": {"a_only": a_only, "b_only": b_only, "mcnemar_p": mcnemar_p(a_only, b_only),
-                                    "a": plan.full, "b": variant}}
+                                    "a": plan.full, "b": variant},
+                 "per_seed_vs_full": per_seed}
         entry["verdict"] = verdict(entry)
         entries.append(entry)
     return entries
@@ -218,6 +248,14 @@ def seed_tables(study):
             rows.append([name, per_seed, "%s ± %s" % (pct(e["success_mean"]), pct(e["success_sd"])), paper, paired, e["verdict"]])
         t["seeds-" + group] = table(rows, ["variant", "success % per seed", "mean ± sd over seeds", "paper",
                                            "pooled vs full system: full won / variant won", "verdict"])
+    rows = []
+    map_order = ["easy", "medium", "hard", "generalization"]
+    for e in sorted(study["variants"], key=lambda e: map_order.index(e["maps"]) if e["maps"] in map_order else 99):
+        if e["group"] == "full-maps" and e["variant"] == "full":
+            per_seed = ", ".join("%d: %s" % (s, pct(x)) for s, x in zip(e["seeds"], e["success_rates"]))
+            rows.append([e["maps"], per_seed, "%s ± %s" % (pct(e["success_mean"]), pct(e["success_sd"])),
+                         "%s - %s" % (pct(e["success_min"]), pct(e["success_max"])), PAPER_MAPS.get(e["maps"], "")])
+    t["seeds-full-maps"] = table(rows, ["map set", "success % per seed", "mean ± sd over seeds", "range", "paper"])
     return t
 
 

@@ -313,7 +313,29 @@ PY
     grep -q "stale" "$work/r/docs/RESULTS.md" && fail "table not refreshed"
     grep -q "| hard | " "$work/r/docs/RESULTS.md" || fail "full-maps table"
     grep -q "| baselines-maps | easy | 4 | apf | apf:waypoints=1 |" "$work/r/docs/RESULTS.md" || fail "paired table"
-    grep -q "ablations-hard has not run yet" "$work/err" || fail "missing groups not reported" ;;
+    grep -q "ablations-hard has not run yet" "$work/err" || fail "missing groups not reported"
+    # the verdict grades the pooled p-value by how many seeds point the same way
+    python3 - <<'PY' || fail "verdicts"
+import sys
+sys.path.insert(0, "scripts")
+from study_merge import verdict, mcnemar_p
+def entry(a_only, b_only, diffs):
+    return {"variant": "no-per", "seeds": list(range(1, len(diffs) + 1)), "per_seed_vs_full": list(enumerate(diffs, 1)),
+            "paired_vs_full": {"a_only": a_only, "b_only": b_only, "mcnemar_p": mcnemar_p(a_only, b_only)}}
+v = verdict(entry(40, 14, [-0.002, -0.02, -0.01]))
+assert v.startswith("worse than the full system: strong evidence") and "3 of 3 worse" in v, v
+v = verdict(entry(84, 46, [0.006, -0.07, 0.02]))
+assert v.startswith("seeds disagree: pooled worse") and "1 of 3" in v, v
+v = verdict(entry(26, 66, [0.004, 0.064, 0.012]))
+assert v.startswith("better than the full system: strong evidence"), v
+v = verdict(entry(16, 4, [-0.002, -0.014, -0.008]))
+assert v.startswith("worse than the full system: weak evidence"), v
+v = verdict(entry(9, 0, [-0.018]))
+assert v == "worse than the full system on these episodes (p = 0.0039), but from 1 seed only", v
+assert verdict(entry(0, 0, [0, 0, 0])) == "no episode differs (3 seeds)"
+assert verdict(entry(9, 4, [-0.018, 0, 0.008])).startswith("no detectable difference (p = 0.27")
+PY
+    ;;
   help)
     for c in compare train_leader make_maps; do "$bin/$c" --help | grep -q "usage:" || fail "$c --help"; done ;;
   *) fail "unknown case $case_name" ;;
