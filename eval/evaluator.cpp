@@ -134,7 +134,9 @@ std::vector<EpisodeResult> runEpisodes(const ControllerRegistry& registry, const
   auto worker = [&] {
     try {
       auto ctrl = registry.create(spec, ctx);
-      FormationEnv env(o.env);
+      EnvSettings es = o.env;
+      if (const auto g = ctrl->guidance()) es.guidance = *g;  // what a learned leader was trained to observe
+      FormationEnv env(es);
       env.setFollowerDelay(o.delay);
       for (int i = next++; i < o.episodes; i = next++) {
         {

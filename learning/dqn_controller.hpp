@@ -17,6 +17,8 @@ class DqnController final : public Controller {
   explicit DqnController(const LoadedModel& model);
   void reset(const Map& map, const Pose2& leader_start, uint64_t seed) override;
   ControlOutput command(const LeaderView& view) override;
+  /// The model's guidance: the world must observe for it as it did in training.
+  std::optional<GuidanceSettings> guidance() const override { return info_.guidance; }
   const ModelInfo& info() const { return info_; }
 
  private:

@@ -74,6 +74,10 @@ void saveModel(const std::filesystem::path& path, QNetwork& net, const ModelInfo
     << YAML::Value << info.arch.actions << YAML::EndMap;
   h << YAML::Key << "parameters" << YAML::Value << parameterCount(net);
   h << YAML::Key << "ablations" << YAML::Value << YAML::Flow << info.ablations;
+  if (info.guidance.mode != Guidance::kGate) {  // absent means the paper's gate guidance
+    h << YAML::Key << "guidance" << YAML::Value << guidanceName(info.guidance.mode);
+    h << YAML::Key << "guidance_lookahead_m" << YAML::Value << info.guidance.lookahead_m;
+  }
   h << YAML::Key << "settings" << YAML::Value << YAML::BeginMap;
   for (const auto& [k, v] : info.settings) h << YAML::Key << k << YAML::Value << v;
   h << YAML::EndMap;
@@ -183,6 +187,20 @@ void readActions(const YAML::Node& h, ModelInfo& info, const Fail& bad) {
   }
 }
 
+void readGuidance(const YAML::Node& h, ModelInfo& info, const Fail& bad) {
+  if (!h["guidance"]) return;
+  const std::string name = h["guidance"].as<std::string>();
+  try {
+    info.guidance.mode = parseGuidance(name);
+  } catch (const std::invalid_argument&) {
+    throw bad("model names an unknown guidance '" + name + "' (known: gate, path)");
+  }
+  if (!h["guidance_lookahead_m"]) throw bad("model header lacks 'guidance_lookahead_m'");
+  const double l = h["guidance_lookahead_m"].as<double>();
+  if (!(std::isfinite(l) && l > 0 && l <= 10)) throw bad("model header field 'guidance_lookahead_m' must be in (0, 10]");
+  info.guidance.lookahead_m = l;
+}
+
 ModelInfo readHeader(const YAML::Node& h, const std::string& weights, const Fail& bad) {
   if (!h.IsMap()) throw bad("model header is not a YAML map");
   if (h["format"].as<std::string>() != kModelFormat) throw bad("wrong model format tag");
@@ -190,6 +208,7 @@ ModelInfo readHeader(const YAML::Node& h, const std::string& weights, const Fail
   readArchitecture(h, info, bad);
   readActions(h, info, bad);
   for (const auto& s : h["ablations"]) info.ablations.push_back(s.as<std::string>());
+  readGuidance(h, info, bad);
   for (const auto& kv : h["settings"]) info.settings[kv.first.as<std::string>()] = kv.second.as<std::string>();
   if (h["weights_bytes"].as<size_t>() != weights.size())
     throw bad("truncated or padded model file (weights are " + std::to_string(weights.size()) + " bytes, header says " +

@@ -14,6 +14,7 @@
 
 #include "learning/action_table.hpp"
 #include "learning/q_network.hpp"
+#include "world/formation_env.hpp"
 
 namespace fb {
 
@@ -32,6 +33,8 @@ struct ModelInfo {
   std::vector<std::string> ablations;
   std::map<std::string, std::string> settings;  ///< the training settings, as text
   std::string hash;                             ///< "fnv1a64:<hex>" of the whole file
+  GuidanceSettings guidance;                    ///< the waypoint guidance it was trained with (header
+                                                ///< fields guidance, guidance_lookahead_m; absent: gate)
 };
 
 struct LoadedModel {

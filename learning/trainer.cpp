@@ -48,6 +48,8 @@ std::vector<SettingField> settingFields(TrainSettings& s) {
       {"layouts", "curriculum room family: paper (or spec: right-wall door, as the paper), varied (top-wall doors, rotated and mirrored rooms; validation on varied maps) or suite (phase 3 in scenario-suite rooms; validation on suite rooms)", &s.layouts},
       {"ablation", "comma-separated Table 2 switches: no-dueling, no-per, no-stacking, no-golden-ratio, no-follower-safety", &s.ablation},
       {"backend", "collision backend of the training world: bullet|fcl", &s.backend},
+      {"guidance", "where the observation's waypoint points: gate (the next gate's midpoint, the paper's) or path (a point ahead on the map's reference path; progress along it); recorded in the model", &s.guidance},
+      {"guidance-lookahead", "path guidance: how far ahead of the leader's progress the waypoint lies [m]", &s.guidance_lookahead},
       {"gamma", "discount factor", &s.gamma},
       {"lr", "Adam learning rate", &s.lr},
       {"grad-clip", "gradient-norm clip", &s.grad_clip},
@@ -128,6 +130,8 @@ void validate(const TrainSettings& s) {
   parseAblations(s.ablation);
   need(s.layouts == "spec" || s.layouts == "paper" || s.layouts == "varied" || s.layouts == "suite",
        "--layouts must be paper (or spec), varied or suite");
+  need(s.guidance == "gate" || s.guidance == "path", "--guidance must be gate or path");
+  need(s.guidance_lookahead > 0 && s.guidance_lookahead <= 10, "--guidance-lookahead must be in (0, 10]");
   const auto names = collisionBackends();
   need(std::find(names.begin(), names.end(), s.backend) != names.end(), "--backend must be bullet or fcl");
 }
@@ -384,6 +388,7 @@ TrainSummary Trainer::run() {
   es.collision_backend = s_.backend;
   es.max_decisions = static_cast<int>(s_.max_decisions);
   es.reward.follower_safety = d.follower_safety;
+  es.guidance = {parseGuidance(s_.guidance), s_.guidance_lookahead};
   AgentSettings as{s_.gamma, s_.lr, s_.grad_clip, s_.tau, s_.double_dqn};
   DqnAgent agent(d.net, as);
   QNetwork actor(d.net), helper(d.net);  // the online network as of the last learning step
@@ -517,7 +522,8 @@ TrainSummary Trainer::run() {
     for (auto& sl : slots) startEpisode(sl);
   }
 
-  const ModelInfo info{d.net, kObservationSize, d.stack, d.actions, parseAblations(s_.ablation), modelSettings(s_), ""};
+  const ModelInfo info{d.net, kObservationSize, d.stack, d.actions, parseAblations(s_.ablation), modelSettings(s_), "",
+                       es.guidance};
   double last_ckpt = 0.0;
   auto validateNow = [&]() {
     const int ve = static_cast<int>(s_.validation_episodes);

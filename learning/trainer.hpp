@@ -39,6 +39,8 @@ struct TrainSettings {
   std::string ablation;            ///< comma-separated Table 2 switches
   std::string layouts = "spec";    ///< curriculum maps: spec (SPEC section 1) or varied
   std::string backend = "bullet";  ///< collision backend of the training world
+  std::string guidance = "gate";   ///< the observation's waypoint: gate (the paper's) or path
+  double guidance_lookahead = 1.5; ///< path guidance: look-ahead along the reference path [m]
   double gamma = 0.99;             ///< discount factor
   double lr = 5e-4;                ///< Adam learning rate
   double grad_clip = 10.0;         ///< gradient-norm clip

@@ -4,6 +4,7 @@
 
 #include "world/formation_env.hpp"
 #include "world/map_generator.hpp"
+#include "world/suite_generator.hpp"
 #include "world/seeding.hpp"
 
 namespace fb {
@@ -335,6 +336,118 @@ TEST(Seeding, EvaluationAndValidationStreamsAreDisjointByTheirTopBit) {
   EXPECT_NE(episodeSeed(1, 0), episodeSeed(1, 1));
   EXPECT_NE(episodeSeed(1, 0), episodeSeed(2, 0));
   EXPECT_EQ(episodeSeed(1, 5), episodeSeed(1, 5));
+}
+
+}  // namespace
+}  // namespace fb
+
+namespace fb {
+namespace {
+
+/// Pure pursuit of the observation's waypoint: what a leader that trusts its guidance does.
+Command pursue(const FormationEnv& env) {
+  const Vec2 d = env.waypoint() - env.leader().position();
+  const double err = wrapAngle(std::atan2(d.y(), d.x()) - env.leader().theta);
+  return {std::abs(err) > 1.2 ? 0.0 : 0.4, std::clamp(2.0 * err, -1.0, 1.0)};
+}
+
+/// Path guidance with a short look-ahead, so that pure pursuit does not cut corners into boxes.
+EnvSettings pathGuided() {
+  EnvSettings s;
+  s.guidance.mode = Guidance::kPath;
+  s.guidance.lookahead_m = 0.6;
+  return s;
+}
+
+TEST(PathGuidance, WaypointLiesAheadOnTheReferencePath) {
+  const Map map = suiteMap(17);
+  FormationEnv env(pathGuided()), gate;
+  env.reset(map, 5);
+  gate.reset(map, 5);
+  ASSERT_TRUE(env.pathGuide().active());
+  EXPECT_LT(env.pathProgress(), 3.0);
+  const Vec2 w = env.waypoint();
+  EXPECT_LT((w - env.pathGuide().at(env.pathProgress() + 0.6)).norm(), 1e-12);
+  EXPECT_LT((env.pathGuide().points().front() - env.leader().position()).norm(), 0.15);  // from the start
+  EXPECT_LT((env.pathGuide().at(env.pathGuide().project(w, 0, 1e9)) - w).norm(), 1e-9);  // on the path
+  EXPECT_GT((w - gate.waypoint()).norm(), 0.1);  // not the gate's midpoint
+  // The goal-distance feature is the path left to drive.
+  EXPECT_NEAR(env.view().features[2] * 8.0, env.pathGuide().length() - env.pathProgress(), 1e-5);
+  EXPECT_GE(env.pathGuide().length(), (map.goal.position - env.leader().position()).norm() - 1.0);
+}
+
+TEST(PathGuidance, ProgressRewardIsTheArcLengthGainedAndNeverJumps) {
+  int successes = 0;
+  for (uint64_t room : {3, 17, 42, 77}) {
+    const Map map = suiteMap(room);
+    FormationEnv env(pathGuided());
+    env.reset(map, room);
+    ASSERT_TRUE(env.pathGuide().active()) << room;
+    StepResult r;
+    do {
+      const double before = env.pathProgress();
+      r = env.step(pursue(env));
+      const double gained = env.pathProgress() - before;
+      EXPECT_LE(std::abs(gained), 0.5 + 1e-9) << room;  // followed within its window
+      EXPECT_NEAR(r.terms.progress, std::clamp(5.0 * gained, -1.0, 1.0), 1e-12) << room;
+    } while (!r.terminated && !r.truncated);
+    if (r.outcome == Outcome::kSuccess) {
+      ++successes;
+      EXPECT_GT(env.pathProgress(), env.pathGuide().length() - 1.0) << room;
+    }
+  }
+  EXPECT_GE(successes, 3);  // a pursuer of the guidance gets through most of these rooms
+}
+
+TEST(PathGuidance, ChangesWhatTheLeaderSeesNotThePhysics) {
+  const Map map = suiteMap(42);
+  FormationEnv path(pathGuided()), gate;
+  path.reset(map, 9);
+  gate.reset(map, 9);
+  for (int k = 0; k < 60; ++k) {
+    const Command c = pursue(path);
+    const StepResult a = path.step(c), b = gate.step(c);
+    EXPECT_EQ(path.leader().x, gate.leader().x);
+    EXPECT_EQ(path.follower().y, gate.follower().y);
+    EXPECT_EQ(a.outcome, b.outcome);
+    if (a.terminated || a.truncated) break;
+  }
+}
+
+TEST(PathGuidance, SavedStateContinuesExactly) {
+  const Map map = suiteMap(3);
+  FormationEnv a(pathGuided()), b(pathGuided());
+  a.reset(map, 3);
+  for (int k = 0; k < 20; ++k) ASSERT_EQ(a.step(pursue(a)).outcome, Outcome::kRunning);
+  b.restoreState(map, a.saveState());
+  EXPECT_EQ(a.pathProgress(), b.pathProgress());
+  for (int k = 0; k < 20; ++k) {
+    const Command c = pursue(a);
+    const StepResult ra = a.step(c), rb = b.step(c);
+    EXPECT_EQ(ra.reward, rb.reward);
+    EXPECT_EQ(ra.observation, rb.observation);
+    if (ra.terminated || ra.truncated) break;
+  }
+  // A state saved under gate guidance is not one of these settings.
+  FormationEnv gate;
+  gate.reset(map, 4);
+  EXPECT_THROW(b.restoreState(map, gate.saveState()), std::invalid_argument);
+}
+
+TEST(PathGuidance, AMapWithoutAReferencePathFallsBackToTheGate) {
+  Map map = buildRoom(fixedRoom("hard"));
+  for (Gate& g : map.gates) {  // wall the door up: no path, but the world still runs
+    Box b;
+    b.center = g.midpoint();
+    b.size = {0.3, 2.5};
+    map.obstacles.push_back(b);
+  }
+  EnvSettings loose = pathGuided();
+  loose.fair_start_s = 0.0;
+  FormationEnv e2(loose);
+  e2.reset(map, 1);
+  EXPECT_FALSE(e2.pathGuide().active());
+  EXPECT_LT((e2.waypoint() - map.gates[0].midpoint()).norm(), 1e-12);
 }
 
 }  // namespace

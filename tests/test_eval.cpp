@@ -319,3 +319,49 @@ INSTANTIATE_TEST_SUITE_P(Ompl, EveryListedPlannerIsRepeatable, ::testing::Values
 
 }  // namespace
 }  // namespace fb
+
+namespace fb {
+namespace {
+
+/// A leader that asks for path guidance and drives toward the waypoint it is given.
+struct PathPursuer : Controller {
+  std::vector<Vec2>* seen;
+  explicit PathPursuer(std::vector<Vec2>* s) : seen(s) {}
+  void reset(const Map&, const Pose2&, uint64_t) override {}
+  ControlOutput command(const LeaderView& v) override {
+    seen->push_back(v.waypoint);
+    const Vec2 d = v.waypoint - v.pose.position();
+    const double err = wrapAngle(std::atan2(d.y(), d.x()) - v.pose.theta);
+    return {{0.3, std::clamp(2.0 * err, -1.0, 1.0)}, ControlStatus::kOk};
+  }
+  std::optional<GuidanceSettings> guidance() const override { return GuidanceSettings{Guidance::kPath, 0.6}; }
+};
+
+TEST(Evaluator, TheWorldGuidesEachLeaderAsItAsks) {
+  std::vector<Vec2> seen;
+  ControllerRegistry r = builtinControllers();
+  r.add({"pursuer", "pursues path guidance", {}, [&](const Params&, const ControllerContext&) -> std::unique_ptr<Controller> {
+           return std::make_unique<PathPursuer>(&seen);
+         }});
+  const MapSet maps = resolveMapSet("hard", "data");
+  EvalOptions o;
+  o.episodes = 1;
+  o.threads = 1;
+  const auto res = runEpisodes(r, parseControllerSpec("pursuer"), {}, maps, o);
+  ASSERT_GE(seen.size(), 2u);
+  // The first waypoint is 0.6 m along hard's reference path from the leader's start, not the
+  // midpoint of its first gate (the gate guidance the evaluator's settings give by default).
+  FormationEnv env(EnvSettings{});
+  const Map m = maps.map_for(0, episodeSeed(o.seed, 0));
+  env.reset(m, episodeSeed(o.seed, 0));
+  EXPECT_GT((seen.front() - env.waypoint()).norm(), 0.2);
+  EnvSettings path;
+  path.guidance = {Guidance::kPath, 0.6};
+  FormationEnv guided(path);
+  guided.reset(m, episodeSeed(o.seed, 0));
+  EXPECT_LT((seen.front() - guided.waypoint()).norm(), 1e-12);
+  EXPECT_EQ(res[0].decisions, static_cast<int>(seen.size()));
+}
+
+}  // namespace
+}  // namespace fb

@@ -379,7 +379,7 @@ TEST(Ablations, ParseAndDesign) {
 std::filesystem::path savedModel(const std::filesystem::path& dir) {
   torch::manual_seed(3);
   QNetwork net(QNetworkOptions{});
-  ModelInfo info{QNetworkOptions{}, 36, 3, goldenRatioActions(), {}, {{"episodes", "1"}}, ""};
+  ModelInfo info{QNetworkOptions{}, 36, 3, goldenRatioActions(), {}, {{"episodes", "1"}}, "", {}};
   const auto path = dir / "m.pt";
   saveModel(path, net, info);
   return path;
@@ -504,6 +504,36 @@ TEST(ModelFile, EveryHeaderFieldIsValidatedBeforeAnythingIsBuilt) {
   };
   for (const auto& [from, to, fragment] : edits) {
     if (from == to) continue;
+    SCOPED_TRACE(from + " -> " + to);
+    spit(p, resealed(bytes, from, to));
+    expectModelRefused(p, fragment);
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(ModelFile, GuidanceIsRecordedAndValidated) {
+  const auto dir = tempDir("model_guidance");
+  torch::manual_seed(3);
+  QNetwork net(QNetworkOptions{});
+  ModelInfo info{QNetworkOptions{}, 36, 3, goldenRatioActions(), {}, {{"episodes", "1"}}, "", {Guidance::kPath, 2.0}};
+  const auto path = dir / "path.pt";
+  saveModel(path, net, info);
+  const LoadedModel m = loadModel(path);
+  EXPECT_EQ(m.info.guidance.mode, Guidance::kPath);
+  EXPECT_EQ(m.info.guidance.lookahead_m, 2.0);
+  // A controller of the model asks the world for the model's guidance.
+  EXPECT_TRUE(DqnController(m).guidance() == (GuidanceSettings{Guidance::kPath, 2.0}));
+  const std::string bytes = slurp(path);
+  // Without the field a model is the paper's gate guidance.
+  EXPECT_EQ(loadModel(savedModel(dir)).info.guidance.mode, Guidance::kGate);
+  const auto p = dir / "bad.pt";
+  const std::vector<std::array<std::string, 3>> edits{
+      {"guidance: path", "guidance: teleport", "unknown guidance 'teleport'"},
+      {"guidance_lookahead_m: 2", "guidance_lookahead_m: -2", "guidance_lookahead_m"},
+      {"guidance_lookahead_m: 2", "guidance_lookahead_m: .nan", "guidance_lookahead_m"},
+      {"guidance_lookahead_m: 2", "guidance_lookahead: 2", "lacks 'guidance_lookahead_m'"},
+  };
+  for (const auto& [from, to, fragment] : edits) {
     SCOPED_TRACE(from + " -> " + to);
     spit(p, resealed(bytes, from, to));
     expectModelRefused(p, fragment);

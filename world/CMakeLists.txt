@@ -3,6 +3,7 @@ add_library(fb_world
   map_generator.cpp
   robots.cpp
   formation_env.cpp
+  path_guide.cpp
   controller.cpp
   seeding.cpp
   descriptors.cpp

@@ -4,6 +4,7 @@
 // the leader knows. The world saturates commands and runs the follower; controllers do neither.
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 
 #include "world/formation_env.hpp"
@@ -39,6 +40,10 @@ class Controller {
   /// The command for this decision.
   virtual ControlOutput command(const LeaderView& view) = 0;
   virtual ControllerStats stats() const { return {}; }
+  /// The waypoint guidance the controller needs the world to give it (a learned leader's, as
+  /// recorded in its model file); nullopt: the world's setting. Guidance changes what the leader
+  /// observes and where view.waypoint points, never the physics or the outcome rules.
+  virtual std::optional<GuidanceSettings> guidance() const { return std::nullopt; }
 };
 
 }  // namespace fb

@@ -35,10 +35,24 @@ bool sameBoxes(const std::vector<Box>& a, const std::vector<Box>& b) {
   return true;
 }
 
+/// How far the leader's progress along the path may move in one decision (it drives at most
+/// 0.1 m), and how far along the path a start may project.
+constexpr double kGuideWindow_m = 0.5, kGuideStartWindow_m = 3.0;
+
 }  // namespace
+
+const char* guidanceName(Guidance g) { return g == Guidance::kPath ? "path" : "gate"; }
+
+Guidance parseGuidance(const std::string& name) {
+  if (name == "gate") return Guidance::kGate;
+  if (name == "path") return Guidance::kPath;
+  throw std::invalid_argument("guidance must be gate or path (got '" + name + "')");
+}
 
 void validate(const EnvSettings& s) {
   FB_POSITIVE(s.physics_dt_s);
+  need(std::isfinite(s.guidance.lookahead_m) && s.guidance.lookahead_m > 0 && s.guidance.lookahead_m <= 10,
+       "guidance.lookahead_m", "must be in (0, 10]");
   need(s.substeps >= 1, "substeps", "must be at least 1");
   need(s.max_decisions >= 1, "max_decisions", "must be at least 1");
   FB_POSITIVE(s.robot_radius_m);
@@ -180,6 +194,8 @@ Observation FormationEnv::reset(const Map& map, const Pose2& leader, const Pose2
   delay_line_.reset(leader_, s_.follower.delay_decisions * s_.substeps);
   leader_clear_m_ = world_->clearance({leader_.position(), s_.robot_radius_m}, s_.clearance_cap_m);
   follower_clear_m_ = world_->clearance({follower_.position(), s_.robot_radius_m}, s_.clearance_cap_m);
+  buildGuide(leader_.position());
+  guide_s_ = pathGuided() ? guide_.project(leader_.position(), 0.0, kGuideStartWindow_m) : 0.0;
   return observe();
 }
 
@@ -189,6 +205,8 @@ std::vector<double> FormationEnv::saveState() const {
                         follower_obs_m_, leader_clear_m_, follower_clear_m_, s_.d_collision_m,
                         double(s_.follower.delay_decisions)};
   for (double x : pd_.state()) v.push_back(x);
+  if (s_.guidance.mode == Guidance::kPath)
+    v.insert(v.end(), {guide_s_, guide_start_.x(), guide_start_.y(), s_.guidance.lookahead_m});
   v.insert(v.end(), lidar_m_.begin(), lidar_m_.end());
   v.insert(v.end(), obs_.begin(), obs_.end());
   for (const Pose2& p : delay_line_.poses()) v.insert(v.end(), {p.x, p.y, p.theta});
@@ -196,9 +214,12 @@ std::vector<double> FormationEnv::saveState() const {
 }
 
 void FormationEnv::restoreState(const Map& map, const std::vector<double>& v) {
-  constexpr size_t kFixed = 19;
+  const size_t kFixed = 19 + (s_.guidance.mode == Guidance::kPath ? 4 : 0);
   const size_t head = kFixed + lidar_m_.size() + obs_.size();
   if (v.size() < head + 3 || (v.size() - head) % 3 != 0) throw std::invalid_argument("not a saved environment state");
+  const bool path = s_.guidance.mode == Guidance::kPath;
+  if (path && v[22] != s_.guidance.lookahead_m)
+    throw std::invalid_argument("not a saved environment state of these guidance settings");
   setFollowerDelay(static_cast<int>(v[15]));
   setMap(map);
   leader_ = {v[0], v[1], v[2]};
@@ -210,6 +231,10 @@ void FormationEnv::restoreState(const Map& map, const std::vector<double>& v) {
   follower_obs_m_ = v[11], leader_clear_m_ = v[12], follower_clear_m_ = v[13];
   setPairCollisionDistance(v[14]);
   pd_.setState({v[16], v[17], v[18]});
+  if (path) {
+    buildGuide({v[20], v[21]});
+    guide_s_ = v[19];
+  }
   size_t k = kFixed;
   for (double& x : lidar_m_) x = v[k++];
   for (float& x : obs_) x = static_cast<float>(v[k++]);
@@ -218,7 +243,19 @@ void FormationEnv::restoreState(const Map& map, const std::vector<double>& v) {
   delay_line_.restore(std::move(poses));
 }
 
+void FormationEnv::buildGuide(const Vec2& start) {
+  if (s_.guidance.mode != Guidance::kPath) return;
+  // The route from where the leader starts, not from the start region's centre: in a wide start
+  // region the two may lie on opposite sides of a box.
+  Map from_start = map_;
+  from_start.start.x = {start.x(), start.x()};
+  from_start.start.y = {start.y(), start.y()};
+  guide_.build(from_start);
+  guide_start_ = start;
+}
+
 Vec2 FormationEnv::waypoint() const {
+  if (pathGuided()) return guide_.at(guide_s_ + s_.guidance.lookahead_m);
   if (next_gate_ < static_cast<int>(map_.gates.size())) return map_.gates[next_gate_].midpoint();
   return map_.goal.position;
 }
@@ -239,7 +276,8 @@ Observation FormationEnv::observe() {
   const double ps = s_.position_scale_m;
   o[0] = static_cast<float>(e.x() / ps);
   o[1] = static_cast<float>(e.y() / ps);
-  o[2] = static_cast<float>((map_.goal.position - leader_.position()).norm() / ps);
+  const double to_goal = pathGuided() ? guide_.length() - guide_s_ : (map_.goal.position - leader_.position()).norm();
+  o[2] = static_cast<float>(to_goal / ps);
   o[3] = static_cast<float>(pairDistance() / s_.pair_scale_m);
   o[4] = static_cast<float>(std::sin(leader_.theta));
   o[5] = static_cast<float>(std::cos(leader_.theta));
@@ -272,6 +310,7 @@ StepResult FormationEnv::step(Command cmd) {
   const RewardSettings& rw = s_.reward;
   const Vec2 wp_before = waypoint();
   const double d_wp_before = (leader_.position() - wp_before).norm();
+  const double s_before = guide_s_;
   const double r = s_.robot_radius_m;
   leader_clear_m_ = follower_clear_m_ = s_.clearance_cap_m;
 
@@ -307,9 +346,11 @@ StepResult FormationEnv::step(Command cmd) {
   ++decision_;
   const double prev_w = last_cmd_.w;
   last_cmd_ = cmd;
+  if (pathGuided()) guide_s_ = guide_.project(leader_.position(), guide_s_ - kGuideWindow_m, guide_s_ + kGuideWindow_m);
   out.observation = observe();
   const double d_wp_after = (leader_.position() - wp_before).norm();
-  t.progress = std::clamp(rw.progress_gain * (d_wp_before - d_wp_after), -rw.progress_clip, rw.progress_clip);
+  const double gained = pathGuided() ? guide_s_ - s_before : d_wp_before - d_wp_after;
+  t.progress = std::clamp(rw.progress_gain * gained, -rw.progress_clip, rw.progress_clip);
   const Vec2 to_wp = waypoint() - leader_.position();
   const double psi = wrapAngle(std::atan2(to_wp.y(), to_wp.x()) - leader_.theta);
   t.orient = rw.orient_weight * std::cos(psi);

@@ -13,6 +13,7 @@
 
 #include "collision/collision_world.hpp"
 #include "world/map.hpp"
+#include "world/path_guide.hpp"
 #include "world/robots.hpp"
 
 namespace fb {
@@ -44,6 +45,23 @@ struct RewardSettings {
   double timeout_penalty = 5.0;      ///< subtracted on timeout
 };
 
+/// Where the observation's waypoint points the leader. kGate (the paper's, SPEC section 3): the
+/// next gate's midpoint, then the goal; progress is the drop in distance to it. kPath: the point
+/// lookahead_m further along the map's reference path (from the leader's start) than the leader's
+/// progress on it; progress
+/// is the gain in that arc length, and the goal-distance feature is the path length left. A map
+/// without a reference path falls back to kGate.
+enum class Guidance { kGate, kPath };
+struct GuidanceSettings {
+  Guidance mode = Guidance::kGate;
+  double lookahead_m = 1.5;
+  bool operator==(const GuidanceSettings& o) const { return mode == o.mode && lookahead_m == o.lookahead_m; }
+};
+/// gate or path.
+const char* guidanceName(Guidance g);
+/// Throws std::invalid_argument for a name other than gate or path.
+Guidance parseGuidance(const std::string& name);
+
 /// Every geometric, timing and sensing setting of the world, with the spec's defaults.
 struct EnvSettings {
   double physics_dt_s = 0.05;        ///< integration step
@@ -67,6 +85,7 @@ struct EnvSettings {
   double fair_start_s = 2.0;         ///< fair starts: a drawn start is kept only if, with the leader
                                      ///< standing still, the follower stays collision-free (map, bounds
                                      ///< and pair distance) this long; 0 turns the check off
+  GuidanceSettings guidance;
   FollowerSettings follower;
   RewardSettings reward;
 };
@@ -140,6 +159,10 @@ class FormationEnv {
   int decision() const { return decision_; }
   int nextGate() const { return next_gate_; }
   Vec2 waypoint() const;
+  /// With path guidance on a map with a reference path: the guide (the map's reference path
+  /// from the leader's start) and the leader's progress along it [m]; otherwise an inactive guide.
+  const PathGuide& pathGuide() const { return guide_; }
+  double pathProgress() const { return guide_s_; }
   double pairDistance() const { return (leader_.position() - follower_.position()).norm(); }
   /// Centre distance of the follower to the map (obstacles and the edge of the bounds, which
   /// end an episode as walls do), capped at clearance_cap_m.
@@ -189,6 +212,12 @@ class FormationEnv {
   Outcome outcome_ = Outcome::kRunning;
   double follower_obs_m_ = 0, leader_clear_m_ = 0, follower_clear_m_ = 0;
   std::vector<double> lidar_m_, lidar_angles_;
+  bool pathGuided() const { return s_.guidance.mode == Guidance::kPath && guide_.active(); }
+  /// Under path guidance: the reference path of map_ from `start`, the leader's start.
+  void buildGuide(const Vec2& start);
+  PathGuide guide_;
+  Vec2 guide_start_{0, 0};
+  double guide_s_ = 0.0;  ///< the leader's progress along guide_ [m]
 };
 
 }  // namespace fb
