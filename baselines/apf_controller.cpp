@@ -59,7 +59,7 @@ void ApfController::reset(const Map& map, const Pose2&, uint64_t) {
 }
 
 ControlOutput ApfController::command(const LeaderView& view) {
-  const Vec2 target = s_.waypoints ? view.waypoint : view.map->goal.position;
+  const Vec2 target = s_.waypoints || s_.path ? view.waypoint : view.map->goal.position;
   ControlOutput out;
   out.command = apfCommand(s_, view.pose, target, view.lidar_m, view.lidar_angles_rad, world_.get());
   history_.push_back(view.pose.position());

@@ -19,6 +19,10 @@ struct ApfSettings {
   double v_max_mps = 0.4;      ///< cruise speed
   double k_w = 1.5;            ///< heading gain [1/s]
   bool waypoints = false;      ///< pull toward the next gate instead of the goal
+  bool path = false;           ///< pull toward the world's path guidance (a point lookahead_m along
+                               ///< the map's reference path); implies waypoints
+  double lookahead_m = 1.5;
+  double path_margin_m = 0.1;
   int window = 50;             ///< progress window [decisions] (10 s)
   double stuck_m = 0.25;       ///< net displacement over the window below this: stuck
   double oscillation_ratio = 3.0;  ///< path over the window / stuck_m above this: oscillating
@@ -38,6 +42,10 @@ class ApfController final : public Controller {
   explicit ApfController(ApfSettings s = {}) : s_(s) {}
   void reset(const Map& map, const Pose2& leader_start, uint64_t seed) override;
   ControlOutput command(const LeaderView& view) override;
+  std::optional<GuidanceSettings> guidance() const override {
+    if (!s_.path) return std::nullopt;
+    return GuidanceSettings{Guidance::kPath, s_.lookahead_m, s_.path_margin_m};
+  }
 
  private:
   ApfSettings s_;

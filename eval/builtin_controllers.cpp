@@ -26,6 +26,9 @@ ControllerRegistry builtinControllers() {
          }});
   r.add({"apf", "Artificial Potential Field: pull to the goal, push from LiDAR returns and clearance",
          {{"waypoints", {"0", "1: pull toward the next gate instead of the goal"}},
+          {"path", {"0", "1: pull toward a point ahead on the map's reference path (path guidance)"}},
+          {"lookahead", {"1.5", "with path=1: how far ahead on the path [m]"}},
+          {"path_margin", {"0.1", "with path=1: clearance the path keeps beyond the leader's radius, where it can [m]"}},
           {"k_att", {"1.0", "attractive gain"}},
           {"k_rep", {"0.02", "LiDAR repulsion gain"}},
           {"k_map", {"0.05", "clearance repulsion gain"}},
@@ -34,6 +37,9 @@ ControllerRegistry builtinControllers() {
          [](const Params& p, const ControllerContext&) -> std::unique_ptr<Controller> {
            ApfSettings s;
            s.waypoints = paramBool(p, "apf", "waypoints");
+           s.path = paramBool(p, "apf", "path");
+           s.lookahead_m = paramDouble(p, "apf", "lookahead", 0.05, 10.0);
+           s.path_margin_m = paramDouble(p, "apf", "path_margin", 0.0, 1.0);
            s.k_att = paramDouble(p, "apf", "k_att", 1e-6, 1e6);
            s.k_rep = paramDouble(p, "apf", "k_rep", 0, 1e6);
            s.k_map = paramDouble(p, "apf", "k_map", 0, 1e6);

@@ -77,6 +77,7 @@ void saveModel(const std::filesystem::path& path, QNetwork& net, const ModelInfo
   if (info.guidance.mode != Guidance::kGate) {  // absent means the paper's gate guidance
     h << YAML::Key << "guidance" << YAML::Value << guidanceName(info.guidance.mode);
     h << YAML::Key << "guidance_lookahead_m" << YAML::Value << info.guidance.lookahead_m;
+    h << YAML::Key << "guidance_margin_m" << YAML::Value << info.guidance.margin_m;
   }
   h << YAML::Key << "settings" << YAML::Value << YAML::BeginMap;
   for (const auto& [k, v] : info.settings) h << YAML::Key << k << YAML::Value << v;
@@ -199,6 +200,10 @@ void readGuidance(const YAML::Node& h, ModelInfo& info, const Fail& bad) {
   const double l = h["guidance_lookahead_m"].as<double>();
   if (!(std::isfinite(l) && l > 0 && l <= 10)) throw bad("model header field 'guidance_lookahead_m' must be in (0, 10]");
   info.guidance.lookahead_m = l;
+  if (!h["guidance_margin_m"]) throw bad("model header lacks 'guidance_margin_m'");
+  const double m = h["guidance_margin_m"].as<double>();
+  if (!(std::isfinite(m) && m >= 0 && m <= 1)) throw bad("model header field 'guidance_margin_m' must be in [0, 1]");
+  info.guidance.margin_m = m;
 }
 
 ModelInfo readHeader(const YAML::Node& h, const std::string& weights, const Fail& bad) {

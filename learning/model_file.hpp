@@ -34,7 +34,8 @@ struct ModelInfo {
   std::map<std::string, std::string> settings;  ///< the training settings, as text
   std::string hash;                             ///< "fnv1a64:<hex>" of the whole file
   GuidanceSettings guidance;                    ///< the waypoint guidance it was trained with (header
-                                                ///< fields guidance, guidance_lookahead_m; absent: gate)
+                                                ///< fields guidance, guidance_lookahead_m,
+                                                ///< guidance_margin_m; absent: gate)
 };
 
 struct LoadedModel {

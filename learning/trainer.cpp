@@ -50,6 +50,7 @@ std::vector<SettingField> settingFields(TrainSettings& s) {
       {"backend", "collision backend of the training world: bullet|fcl", &s.backend},
       {"guidance", "where the observation's waypoint points: gate (the next gate's midpoint, the paper's) or path (a point ahead on the map's reference path; progress along it); recorded in the model", &s.guidance},
       {"guidance-lookahead", "path guidance: how far ahead of the leader's progress the waypoint lies [m]", &s.guidance_lookahead},
+      {"guidance-margin", "path guidance: clearance the path keeps beyond the leader's radius where it can (else 0.1) [m]", &s.guidance_margin},
       {"gamma", "discount factor", &s.gamma},
       {"lr", "Adam learning rate", &s.lr},
       {"grad-clip", "gradient-norm clip", &s.grad_clip},
@@ -132,6 +133,7 @@ void validate(const TrainSettings& s) {
        "--layouts must be paper (or spec), varied or suite");
   need(s.guidance == "gate" || s.guidance == "path", "--guidance must be gate or path");
   need(s.guidance_lookahead > 0 && s.guidance_lookahead <= 10, "--guidance-lookahead must be in (0, 10]");
+  need(s.guidance_margin >= 0 && s.guidance_margin <= 1, "--guidance-margin must be in [0, 1]");
   const auto names = collisionBackends();
   need(std::find(names.begin(), names.end(), s.backend) != names.end(), "--backend must be bullet or fcl");
 }
@@ -388,7 +390,7 @@ TrainSummary Trainer::run() {
   es.collision_backend = s_.backend;
   es.max_decisions = static_cast<int>(s_.max_decisions);
   es.reward.follower_safety = d.follower_safety;
-  es.guidance = {parseGuidance(s_.guidance), s_.guidance_lookahead};
+  es.guidance = {parseGuidance(s_.guidance), s_.guidance_lookahead, s_.guidance_margin};
   AgentSettings as{s_.gamma, s_.lr, s_.grad_clip, s_.tau, s_.double_dqn};
   DqnAgent agent(d.net, as);
   QNetwork actor(d.net), helper(d.net);  // the online network as of the last learning step

@@ -41,6 +41,7 @@ struct TrainSettings {
   std::string backend = "bullet";  ///< collision backend of the training world
   std::string guidance = "gate";   ///< the observation's waypoint: gate (the paper's) or path
   double guidance_lookahead = 1.5; ///< path guidance: look-ahead along the reference path [m]
+  double guidance_margin = 0.1;    ///< path guidance: clearance of the path beyond the leader's radius [m]
   double gamma = 0.99;             ///< discount factor
   double lr = 5e-4;                ///< Adam learning rate
   double grad_clip = 10.0;         ///< gradient-norm clip

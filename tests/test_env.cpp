@@ -4,6 +4,7 @@
 
 #include "world/formation_env.hpp"
 #include "world/map_generator.hpp"
+#include "world/descriptors.hpp"
 #include "world/suite_generator.hpp"
 #include "world/seeding.hpp"
 
@@ -432,6 +433,27 @@ TEST(PathGuidance, SavedStateContinuesExactly) {
   FormationEnv gate;
   gate.reset(map, 4);
   EXPECT_THROW(b.restoreState(map, gate.saveState()), std::invalid_argument);
+}
+
+TEST(PathGuidance, AWiderMarginKeepsThePathFartherFromTheMap) {
+  auto clearance = [](const Map& map, const PathGuide& g) {
+    const MapDistance d(map);
+    double least = 1e9;
+    for (double s = 0; s <= g.length(); s += 0.02) least = std::min(least, d.at(g.at(s)));
+    return least;
+  };
+  int wider = 0;
+  for (uint64_t room : {3, 17, 42, 77, 5}) {
+    const Map map = suiteMap(room);
+    PathGuide tight, wide;
+    ASSERT_TRUE(tight.build(map));
+    ASSERT_TRUE(wide.build(map, 0.25));
+    EXPECT_GE(clearance(map, tight), 0.15 + 0.1 - 1e-3) << room;
+    const double c = clearance(map, wide);
+    if (c >= 0.15 + 0.25 - 1e-3) ++wider;  // else no such path: the 0.1 m one
+    EXPECT_GE(c, 0.15 + 0.1 - 1e-3) << room;
+  }
+  EXPECT_GE(wider, 3);
 }
 
 TEST(PathGuidance, AMapWithoutAReferencePathFallsBackToTheGate) {

@@ -515,14 +515,15 @@ TEST(ModelFile, GuidanceIsRecordedAndValidated) {
   const auto dir = tempDir("model_guidance");
   torch::manual_seed(3);
   QNetwork net(QNetworkOptions{});
-  ModelInfo info{QNetworkOptions{}, 36, 3, goldenRatioActions(), {}, {{"episodes", "1"}}, "", {Guidance::kPath, 2.0}};
+  ModelInfo info{QNetworkOptions{}, 36, 3, goldenRatioActions(), {}, {{"episodes", "1"}}, "", {Guidance::kPath, 2.0, 0.25}};
   const auto path = dir / "path.pt";
   saveModel(path, net, info);
   const LoadedModel m = loadModel(path);
   EXPECT_EQ(m.info.guidance.mode, Guidance::kPath);
   EXPECT_EQ(m.info.guidance.lookahead_m, 2.0);
+  EXPECT_EQ(m.info.guidance.margin_m, 0.25);
   // A controller of the model asks the world for the model's guidance.
-  EXPECT_TRUE(DqnController(m).guidance() == (GuidanceSettings{Guidance::kPath, 2.0}));
+  EXPECT_TRUE(DqnController(m).guidance() == (GuidanceSettings{Guidance::kPath, 2.0, 0.25}));
   const std::string bytes = slurp(path);
   // Without the field a model is the paper's gate guidance.
   EXPECT_EQ(loadModel(savedModel(dir)).info.guidance.mode, Guidance::kGate);
@@ -532,6 +533,8 @@ TEST(ModelFile, GuidanceIsRecordedAndValidated) {
       {"guidance_lookahead_m: 2", "guidance_lookahead_m: -2", "guidance_lookahead_m"},
       {"guidance_lookahead_m: 2", "guidance_lookahead_m: .nan", "guidance_lookahead_m"},
       {"guidance_lookahead_m: 2", "guidance_lookahead: 2", "lacks 'guidance_lookahead_m'"},
+      {"guidance_margin_m: 0.25", "guidance_margin_m: 7", "guidance_margin_m"},
+      {"guidance_margin_m: 0.25", "guidance_margin: 0.25", "lacks 'guidance_margin_m'"},
   };
   for (const auto& [from, to, fragment] : edits) {
     SCOPED_TRACE(from + " -> " + to);

@@ -53,6 +53,8 @@ void validate(const EnvSettings& s) {
   FB_POSITIVE(s.physics_dt_s);
   need(std::isfinite(s.guidance.lookahead_m) && s.guidance.lookahead_m > 0 && s.guidance.lookahead_m <= 10,
        "guidance.lookahead_m", "must be in (0, 10]");
+  need(std::isfinite(s.guidance.margin_m) && s.guidance.margin_m >= 0 && s.guidance.margin_m <= 1, "guidance.margin_m",
+       "must be in [0, 1]");
   need(s.substeps >= 1, "substeps", "must be at least 1");
   need(s.max_decisions >= 1, "max_decisions", "must be at least 1");
   FB_POSITIVE(s.robot_radius_m);
@@ -250,7 +252,7 @@ void FormationEnv::buildGuide(const Vec2& start) {
   Map from_start = map_;
   from_start.start.x = {start.x(), start.x()};
   from_start.start.y = {start.y(), start.y()};
-  guide_.build(from_start);
+  guide_.build(from_start, s_.guidance.margin_m);
   guide_start_ = start;
 }
 

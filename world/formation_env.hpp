@@ -55,7 +55,10 @@ enum class Guidance { kGate, kPath };
 struct GuidanceSettings {
   Guidance mode = Guidance::kGate;
   double lookahead_m = 1.5;
-  bool operator==(const GuidanceSettings& o) const { return mode == o.mode && lookahead_m == o.lookahead_m; }
+  double margin_m = 0.1;  ///< the clearance the path keeps beyond the leader's radius, where it can
+  bool operator==(const GuidanceSettings& o) const {
+    return mode == o.mode && lookahead_m == o.lookahead_m && margin_m == o.margin_m;
+  }
 };
 /// gate or path.
 const char* guidanceName(Guidance g);

@@ -7,14 +7,21 @@
 
 namespace fb {
 
-bool PathGuide::build(const Map& map) {
+bool PathGuide::build(const Map& map, double margin_m) {
   points_.clear();
   arc_.clear();
   ReferencePath path;
+  DescriptorSettings wide;
+  wide.margin_m = margin_m;
   try {
-    path = referencePath(map);
+    path = referencePath(map, wide);
   } catch (const NoReferencePath&) {
-    return false;
+    try {
+      if (margin_m <= DescriptorSettings{}.margin_m) return false;
+      path = referencePath(map);
+    } catch (const NoReferencePath&) {
+      return false;
+    }
   }
   if (path.points.size() < 2) return false;
   points_ = path.points;

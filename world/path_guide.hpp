@@ -13,9 +13,10 @@ namespace fb {
 
 class PathGuide {
  public:
-  /// Computes the reference path of `map`. Returns false, and leaves the guide inactive, when
-  /// the map has none.
-  bool build(const Map& map);
+  /// Computes the reference path of `map` keeping the leader's disc `margin_m` from the map, or,
+  /// where no such path exists, the descriptors' 0.1 m. Returns false, and leaves the guide
+  /// inactive, when the map has no path even then.
+  bool build(const Map& map, double margin_m = 0.1);
   bool active() const { return !points_.empty(); }
   double length() const { return arc_.empty() ? 0.0 : arc_.back(); }
   /// The arc length of the point of the path within arc lengths [lo, hi] nearest to p.
