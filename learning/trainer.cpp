@@ -50,6 +50,7 @@ std::vector<SettingField> settingFields(TrainSettings& s) {
       {"backend", "collision backend of the training world: bullet|fcl", &s.backend},
       {"guidance", "where the observation's waypoint points: gate (the next gate's midpoint, the paper's) or path (a point ahead on the map's reference path; progress along it); recorded in the model", &s.guidance},
       {"guidance-lookahead", "path guidance: how far ahead of the leader's progress the waypoint lies [m]", &s.guidance_lookahead},
+      {"formation-cap", "the formation term's cap on |d_pair - d_des| [m]; the paper's 1 m stops charging a leader that outruns its follower", &s.formation_cap},
       {"guidance-margin", "path guidance: clearance the path keeps beyond the leader's radius where it can (else 0.1) [m]", &s.guidance_margin},
       {"gamma", "discount factor", &s.gamma},
       {"lr", "Adam learning rate", &s.lr},
@@ -134,6 +135,7 @@ void validate(const TrainSettings& s) {
   need(s.guidance == "gate" || s.guidance == "path", "--guidance must be gate or path");
   need(s.guidance_lookahead > 0 && s.guidance_lookahead <= 10, "--guidance-lookahead must be in (0, 10]");
   need(s.guidance_margin >= 0 && s.guidance_margin <= 1, "--guidance-margin must be in [0, 1]");
+  need(s.formation_cap > 0 && s.formation_cap <= 20, "--formation-cap must be in (0, 20]");
   const auto names = collisionBackends();
   need(std::find(names.begin(), names.end(), s.backend) != names.end(), "--backend must be bullet or fcl");
 }
@@ -390,6 +392,7 @@ TrainSummary Trainer::run() {
   es.collision_backend = s_.backend;
   es.max_decisions = static_cast<int>(s_.max_decisions);
   es.reward.follower_safety = d.follower_safety;
+  es.reward.formation_cap_m = s_.formation_cap;
   es.guidance = {parseGuidance(s_.guidance), s_.guidance_lookahead, s_.guidance_margin};
   AgentSettings as{s_.gamma, s_.lr, s_.grad_clip, s_.tau, s_.double_dqn};
   DqnAgent agent(d.net, as);

@@ -42,6 +42,8 @@ struct TrainSettings {
   std::string guidance = "gate";   ///< the observation's waypoint: gate (the paper's) or path
   double guidance_lookahead = 1.5; ///< path guidance: look-ahead along the reference path [m]
   double guidance_margin = 0.1;    ///< path guidance: clearance of the path beyond the leader's radius [m]
+  double formation_cap = 1.0;      ///< r_form's cap on |d_pair - d_des| [m] (paper: 1 m, where a
+                                   ///< leader that outruns its follower stops paying for it)
   double gamma = 0.99;             ///< discount factor
   double lr = 5e-4;                ///< Adam learning rate
   double grad_clip = 10.0;         ///< gradient-norm clip

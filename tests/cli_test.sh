@@ -168,7 +168,24 @@ PY
     expect_error "--lr" "$bin/train_leader" --lr nan --out "$work/t"
     expect_error "unknown ablation" "$bin/train_leader" --ablation no-brain --out "$work/t"
     expect_error "--envs" "$bin/train_leader" --envs 0 --out "$work/t"
-    expect_error "--layouts" "$bin/train_leader" --curriculum --layouts sideways --out "$work/t" ;;
+    expect_error "--layouts" "$bin/train_leader" --curriculum --layouts sideways --out "$work/t"
+    expect_error "--guidance must be gate or path" "$bin/train_leader" --guidance teleport --out "$work/t"
+    expect_error "--guidance-margin" "$bin/train_leader" --guidance path --guidance-margin 2 --out "$work/t"
+    expect_error "--formation-cap" "$bin/train_leader" --formation-cap 0 --out "$work/t" ;;
+  train_leader_resume_path)
+    # A path-guided run in suite rooms stopped by --max-minutes and resumed gives the bytes of
+    # the uninterrupted run: the guide's progress and route are in the environment states.
+    args=(--curriculum --layouts suite --guidance path --guidance-margin 0.25 --phase1-end 0.05 --phase2-end 0.15
+          --episodes 160 --envs 4 --hidden 32 --head 16 --buffer 4000 --batch 32 --learning-starts 64
+          --validate-every 80 --validation-episodes 4)
+    "$bin/train_leader" "${args[@]}" --out "$work/ref" >/dev/null 2>&1 || fail "uninterrupted run"
+    grep -q 'guidance: path' "$work/ref/model_last.pt" || fail "model_last.pt does not record its guidance"
+    "$bin/train_leader" "${args[@]}" --out "$work/a" --max-minutes 0.03 >/dev/null 2>&1 || fail "max-minutes run"
+    [ "$(wc -l <"$work/a/training.csv")" -lt "$(wc -l <"$work/ref/training.csv")" ] || fail "the run was not interrupted"
+    "$bin/train_leader" "${args[@]}" --out "$work/a" --resume >/dev/null 2>&1 || fail "resume"
+    for f in training.csv validation.csv model_last.pt; do
+      cmp -s "$work/ref/$f" "$work/a/$f" || fail "$f differs from the uninterrupted run"
+    done ;;
   compare_unknown_maps)
     # maps in other layouts: two inner walls, a door in the top wall, a door in the left wall
     "$bin/compare" --controllers apf:waypoints=1,ompl:checks=300 --maps data/maps/extra --episodes 2 --out "$work/o" --quiet >"$work/table" || fail "compare on extra maps"
