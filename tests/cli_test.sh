@@ -353,6 +353,18 @@ assert verdict(entry(0, 0, [0, 0, 0])) == "no episode differs (3 seeds)"
 assert verdict(entry(9, 4, [-0.018, 0, 0.008])).startswith("no detectable difference (p = 0.27")
 PY
     ;;
+  paired_script)
+    # scripts/paired.py pairs leaders of separate runs as compare pairs those of one run, and
+    # refuses runs whose episodes differ
+    "$bin/compare" --controllers apf,apf:waypoints=1 --maps hard --episodes 12 --out "$work/both" --quiet >/dev/null || fail "compare"
+    "$bin/compare" --controllers apf --maps hard --episodes 12 --out "$work/a" --quiet >/dev/null || fail "compare a"
+    "$bin/compare" --controllers apf:waypoints=1 --maps hard --episodes 12 --out "$work/b" --quiet >/dev/null || fail "compare b"
+    want=$(python3 -c "import json,sys; p=json.load(open(sys.argv[1]))['paired'][0]; print('%d / %d' % (p['a_only'], p['b_only']))" "$work/both/summary.json")
+    python3 scripts/paired.py "$work/a" "$work/b" --ref apf >"$work/out" || fail "paired.py"
+    grep -q "apf:waypoints=1 .* $want, p = " "$work/out" || { cat "$work/out"; fail "paired.py does not give compare's $want"; }
+    "$bin/compare" --controllers apf:waypoints=1 --maps hard --episodes 12 --seed 2 --out "$work/c" --quiet >/dev/null || fail "compare c"
+    python3 scripts/paired.py "$work/a" "$work/c" --ref apf 2>"$work/err" && fail "paired runs of other episodes"
+    grep -q "not the same episodes" "$work/err" || fail "no reason given" ;;
   help)
     for c in compare train_leader make_maps; do "$bin/$c" --help | grep -q "usage:" || fail "$c --help"; done ;;
   *) fail "unknown case $case_name" ;;
