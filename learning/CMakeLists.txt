@@ -14,6 +14,7 @@ add_library(fb_learning
   model_file.cpp
   curriculum.cpp
   trainer.cpp
+  training_run.cpp
   dqn_controller.cpp
   dense_kernel.cpp
   greedy_network.cpp

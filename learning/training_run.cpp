@@ -1,0 +1,632 @@
+// Trainer::run(): one training run of train_leader as a class whose methods are the steps of the
+// loop (restore a checkpoint, open the logs, start the environments, step them while the learner
+// updates, end episodes, validate, checkpoint, finish).
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <exception>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "learning/diagnostics.hpp"
+#include "learning/frame_stack.hpp"
+#include "learning/greedy_network.hpp"
+#include "learning/model_file.hpp"
+#include "learning/trainer.hpp"
+#include "world/map_generator.hpp"
+#include "world/suite_generator.hpp"
+
+namespace fb {
+namespace {
+
+std::atomic<bool> g_stop{false};
+
+/// A persistent helper thread that runs one posted job at a time.
+class Worker {
+ public:
+  Worker() : thread_([this] { loop(); }) {}
+  ~Worker() {
+    {
+      std::lock_guard<std::mutex> l(m_);
+      quit_ = true;
+    }
+    cv_.notify_all();
+    thread_.join();
+  }
+  void post(std::function<void()> job) {
+    {
+      std::lock_guard<std::mutex> l(m_);
+      job_ = std::move(job);
+      busy_ = true;
+    }
+    cv_.notify_all();
+  }
+  void wait() {
+    std::unique_lock<std::mutex> l(m_);
+    done_cv_.wait(l, [&] { return !busy_; });
+    if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
+  }
+
+ private:
+  void loop() {
+    configureThread();
+    std::unique_lock<std::mutex> l(m_);
+    for (;;) {
+      cv_.wait(l, [&] { return quit_ || (busy_ && job_); });
+      if (quit_) return;
+      auto job = std::move(job_);
+      job_ = nullptr;
+      l.unlock();
+      try {
+        job();
+      } catch (...) {
+        l.lock();
+        error_ = std::current_exception();
+        l.unlock();
+      }
+      l.lock();
+      busy_ = false;
+      done_cv_.notify_all();
+    }
+  }
+  static void configureThread() { torch::set_num_threads(1); }
+  std::mutex m_;
+  std::condition_variable cv_, done_cv_;
+  std::function<void()> job_;
+  bool busy_ = false, quit_ = false;
+  std::exception_ptr error_;
+  std::thread thread_;
+};
+
+std::string rngText(const std::mt19937_64& r) {
+  std::ostringstream os;
+  os << r;
+  return os.str();
+}
+
+torch::Tensor textTensor(const std::string& s) {
+  return torch::from_blob(const_cast<char*>(s.data()), {static_cast<int64_t>(s.size())}, torch::kUInt8).clone();
+}
+
+std::string readText(torch::serialize::InputArchive& ar, const std::string& key) {
+  torch::Tensor t;
+  ar.read(key, t);
+  return std::string(reinterpret_cast<const char*>(t.data_ptr<uint8_t>()), t.numel());
+}
+
+torch::Tensor rngTensor(const std::mt19937_64& r) { return textTensor(rngText(r)); }
+void readRng(torch::serialize::InputArchive& ar, const std::string& key, std::mt19937_64& r) {
+  std::istringstream(readText(ar, key)) >> r;
+}
+
+Map resolveTrainingMap(const std::string& spec) {
+  if (spec == "easy" || spec == "medium" || spec == "hard") return buildRoom(fixedRoom(spec));
+  return loadMap(spec);
+}
+
+/// The settings, and the source version the run started with (a resumed run keeps it and adds
+/// the versions it was resumed with, when they differ).
+void writeSettings(const std::filesystem::path& path, const TrainSettings& s, bool resumed) {
+  std::string started = sourceVersion(), resumed_with;
+  if (resumed) {
+    std::ifstream in(path);
+    for (std::string line; std::getline(in, line);) {
+      auto value = [&](const std::string& key) { return line.substr(key.size() + 3, line.size() - key.size() - 4); };
+      if (line.rfind("source-version: \"", 0) == 0) started = value("source-version");
+      if (line.rfind("resumed-with: \"", 0) == 0) resumed_with = value("resumed-with");
+    }
+    const std::string now = sourceVersion();
+    if (now != started && resumed_with.find(now) == std::string::npos)
+      resumed_with += (resumed_with.empty() ? "" : " ") + now;
+  }
+  std::ostringstream y;
+  for (const auto& [k, v] : settingsAsText(s)) y << k << ": \"" << v << "\"\n";
+  y << "source-version: \"" << started << "\"\n";
+  if (!resumed_with.empty()) y << "resumed-with: \"" << resumed_with << "\"\n";
+  writeFileAtomically(path, y.str());
+}
+
+std::string fmtDuration(double s) {
+  std::ostringstream os;
+  const int m = static_cast<int>(s / 60);
+  if (m >= 60) os << m / 60 << "h" << std::setw(2) << std::setfill('0') << m % 60 << "m";
+  else os << m << "m" << std::setw(2) << std::setfill('0') << static_cast<int>(s) % 60 << "s";
+  return os.str();
+}
+
+struct Slot {
+  std::unique_ptr<FormationEnv> env;
+  FrameStack stack;
+  int64_t index = 0;
+  double eps = 1.0, ret = 0.0;
+  int phase = 0, length = 0;
+  std::string map_name;
+  std::string curriculum_rng;  ///< the curriculum generator before this episode's draw (re-derives its map)
+};
+
+/// A slot's episode in flight, so that a resumed run continues it instead of dropping it.
+void writeSlot(torch::serialize::OutputArchive& ar, int i, const Slot& sl) {
+  const std::string k = "slot" + std::to_string(i) + "_";
+  const std::vector<double> env = sl.env->saveState();
+  ar.write(k + "env", torch::tensor(env, torch::kFloat64));
+  std::vector<float> st = sl.stack.values();
+  ar.write(k + "stack", torch::from_blob(st.data(), {static_cast<int64_t>(st.size())}).clone());
+  ar.write(k + "meta", torch::tensor({sl.index, int64_t{sl.phase}, int64_t{sl.length}}, torch::kInt64));
+  ar.write(k + "acc", torch::tensor({sl.eps, sl.ret}, torch::kFloat64));
+  ar.write(k + "crng", textTensor(sl.curriculum_rng));
+}
+
+/// Reads what writeSlot wrote; `map_of` re-derives the episode's map from the slot.
+void readSlot(torch::serialize::InputArchive& ar, int i, Slot& sl, const std::function<Map(Slot&)>& map_of) {
+  const std::string k = "slot" + std::to_string(i) + "_";
+  torch::Tensor env, st, meta, acc;
+  ar.read(k + "env", env);
+  ar.read(k + "stack", st);
+  ar.read(k + "meta", meta);
+  ar.read(k + "acc", acc);
+  sl.curriculum_rng = readText(ar, k + "crng");
+  auto m = meta.accessor<int64_t, 1>();
+  sl.index = m[0], sl.phase = static_cast<int>(m[1]), sl.length = static_cast<int>(m[2]);
+  auto a = acc.accessor<double, 1>();
+  sl.eps = a[0], sl.ret = a[1];
+  const Map map = map_of(sl);
+  sl.map_name = map.name;
+  sl.env->restoreState(map, std::vector<double>(env.data_ptr<double>(), env.data_ptr<double>() + env.numel()));
+  sl.stack.restore(std::vector<float>(st.data_ptr<float>(), st.data_ptr<float>() + st.numel()));
+}
+
+/// The training settings a model file records: all but the session controls (time limits),
+/// which do not change the network, so an interrupted and resumed run saves the same bytes.
+std::map<std::string, std::string> modelSettings(const TrainSettings& s) {
+  auto m = settingsAsText(s);
+  m.erase("max-minutes");
+  m.erase("checkpoint-minutes");
+  return m;
+}
+
+/// One run of train_leader: the agent, the replay buffer, the environments in flight, the logs
+/// and the counters that a checkpoint holds, with the steps of the loop as methods.
+class TrainingRun {
+ public:
+  TrainingRun(const TrainSettings& s, const std::filesystem::path& out, bool resume);
+  TrainSummary run();
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  double seconds() const { return std::chrono::duration<double>(Clock::now() - t0_).count(); }
+  EnvSettings envSettings() const;
+  void restore(torch::serialize::InputArchive& saved);
+  void openLogs();
+  void startSlots(torch::serialize::InputArchive& saved);
+  void startEpisode(Slot& sl);
+  Map mapOf(Slot& sl);
+  /// One step of every environment while the learner updates; returns the episodes that ended.
+  std::vector<std::pair<int, Outcome>> vectorStep();
+  /// Logs the ended episodes and starts new ones; true when a validation is due.
+  bool endEpisodes(const std::vector<std::pair<int, Outcome>>& ended);
+  void validateNow();
+  void checkpoint();
+  void progressLine(double now);
+  TrainSummary finish();
+
+  const TrainSettings& s_;
+  const std::filesystem::path out_;
+  const bool resume_;
+  const std::filesystem::path ckpt_, csv_path_, val_path_, diag_path_;
+  const Clock::time_point t0_ = Clock::now();
+  const AgentDesign d_;
+  const EnvSettings es_;
+  DqnAgent agent_;
+  QNetwork actor_, helper_;   ///< the online network as of the last learning step, and a copy
+  GreedyNetwork actor_fast_;  ///< the actor's forward pass, packed from actor_ while the learner works
+  bool actor_stale_ = false;
+  std::unique_ptr<ReplayBuffer> replay_;
+  const uint64_t base_;
+  std::mt19937_64 sample_rng_, action_rng_, curriculum_rng_;
+  CurriculumSettings cs_;
+  const Map fixed_map_;
+  const ModelInfo info_;
+
+  int64_t completed_ = 0, vector_steps_ = 0, updates_ = 0, transitions_ = 0, started_ = 0;
+  TrainSummary sum_;
+  double prior_wall_ = 0.0, last_ckpt_ = 0.0, last_progress_ = -100.0, last_loss_ = 0.0, last_q_ = 0.0;
+  std::deque<uint8_t> recent_;
+  int64_t csv_bytes_ = 0, val_bytes_ = 0, diag_bytes_ = 0;
+  bool diag_resumed_ = false;  ///< the checkpoint holds diagnostics to continue
+  bool resumed_slots_ = false; ///< the checkpoint holds the episodes in flight of this very run
+  int64_t resumed_started_ = 0;
+  int64_t start_updates_ = 0, start_completed_ = 0;
+  LearnerDiagnostics diag_;
+  std::ofstream csv_, val_, diag_csv_;
+  std::vector<Slot> slots_;
+  Worker learner_;
+  std::vector<float> obs_batch_, t_obs_, t_next_, t_rew_;  ///< the actor's batch and the step's transitions
+  std::vector<int> t_act_;
+  std::vector<uint8_t> t_term_;
+  std::uniform_real_distribution<double> u01_{0.0, 1.0};
+  std::uniform_int_distribution<int> any_action_;
+};
+
+EnvSettings TrainingRun::envSettings() const {
+  EnvSettings es;
+  es.collision_backend = s_.backend;
+  es.max_decisions = static_cast<int>(s_.max_decisions);
+  es.reward.follower_safety = d_.follower_safety;
+  es.reward.formation_cap_m = s_.formation_cap;
+  es.guidance = {parseGuidance(s_.guidance), s_.guidance_lookahead, s_.guidance_margin};
+  return es;
+}
+
+std::unique_ptr<ReplayBuffer> makeReplay(const TrainSettings& s, const AgentDesign& d) {
+  if (d.prioritized) return std::make_unique<PrioritizedReplay>(s.buffer, d.net.inputs, s.per_alpha, s.per_eps, s.per_td_clip);
+  return std::make_unique<UniformReplay>(s.buffer, d.net.inputs);
+}
+
+CurriculumSettings curriculumOf(const TrainSettings& s) {
+  CurriculumSettings cs;
+  cs.phase1_end = s.phase1_end, cs.phase2_end = s.phase2_end, cs.phase1_pair_collision_m = s.phase1_pair_collision;
+  cs.family = curriculumFamily(s.layouts);
+  return cs;
+}
+
+/// The network initialisation draws from LibTorch's generator: seeded before the agent exists.
+AgentDesign seededDesign(const TrainSettings& s) {
+  torch::manual_seed(static_cast<uint64_t>(s.seed));
+  return designFor(s);
+}
+
+TrainingRun::TrainingRun(const TrainSettings& s, const std::filesystem::path& out, bool resume)
+    : s_(s), out_(out), resume_(resume), ckpt_(out / "checkpoint.pt"), csv_path_(out / "training.csv"),
+      val_path_(out / "validation.csv"), diag_path_(out / "diagnostics.csv"), d_(seededDesign(s)), es_(envSettings()),
+      agent_(d_.net, AgentSettings{s.gamma, s.lr, s.grad_clip, s.tau, s.double_dqn}), actor_(d_.net), helper_(d_.net),
+      replay_(makeReplay(s, d_)), base_(static_cast<uint64_t>(s.seed)), sample_rng_(splitmix64(base_ * 4 + 1)),
+      action_rng_(splitmix64(base_ * 4 + 2)), curriculum_rng_(splitmix64(base_ * 4 + 3)), cs_(curriculumOf(s)),
+      fixed_map_(s.curriculum ? Map{} : resolveTrainingMap(s.maps)),
+      info_{d_.net, kObservationSize, d_.stack, d_.actions, parseAblations(s.ablation), modelSettings(s), "", es_.guidance} {
+  copyWeights(agent_.online(), actor_);
+  actor_fast_.load(actor_);
+  any_action_ = std::uniform_int_distribution<int>(0, d_.actions.size() - 1);
+  const size_t n = static_cast<size_t>(s.envs), in = static_cast<size_t>(d_.net.inputs);
+  obs_batch_.resize(n * in), t_obs_.resize(n * in), t_next_.resize(n * in), t_rew_.resize(n);
+  t_act_.resize(n), t_term_.resize(n);
+}
+
+void TrainingRun::restore(torch::serialize::InputArchive& saved) {
+  namespace fs = std::filesystem;
+  torch::serialize::InputArchive a_online, a_target, a_opt;
+  saved.read("online", a_online);
+  saved.read("target", a_target);
+  saved.read("optimizer", a_opt);
+  agent_.online()->load(a_online);
+  agent_.target()->load(a_target);
+  agent_.optimizer().load(a_opt);
+  replay_->load(saved);
+  torch::Tensor c, sc, rc;
+  saved.read("counters", c);
+  saved.read("scores", sc);
+  saved.read("recent", rc);
+  auto ca = c.accessor<int64_t, 1>();
+  completed_ = ca[0], vector_steps_ = ca[1], updates_ = ca[2], transitions_ = ca[3];
+  csv_bytes_ = ca[4], val_bytes_ = ca[5], sum_.best_episode = ca[6];
+  auto sa = sc.accessor<double, 1>();
+  sum_.best_score = sa[0], sum_.last_score = sa[1], prior_wall_ = sa[2];
+  for (int64_t i = 0; i < rc.numel(); ++i) recent_.push_back(rc.data_ptr<uint8_t>()[i]);
+  readRng(saved, "rng_sample", sample_rng_);
+  readRng(saved, "rng_action", action_rng_);
+  readRng(saved, "rng_curriculum", curriculum_rng_);
+  copyWeights(agent_.online(), actor_);
+  actor_fast_.load(actor_);
+  torch::Tensor shape, st;
+  resumed_slots_ = saved.try_read("shape", shape) && shape[0].item<int64_t>() == s_.envs &&
+                   shape[1].item<int64_t>() == s_.episodes;
+  resumed_started_ = saved.try_read("started", st) ? st.item<int64_t>() : completed_;
+  if (!resumed_slots_)
+    std::cerr << "train_leader: --envs or --episodes differs from the checkpoint's run; new episodes start from index "
+              << resumed_started_ << " (a continuation, not an exact replay)\n";
+  torch::Tensor db, ds;
+  if (saved.try_read("diagnostics_bytes", db) && saved.try_read("diagnostics", ds) && fs::exists(diag_path_)) {
+    diag_.restore(std::vector<double>(ds.data_ptr<double>(), ds.data_ptr<double>() + ds.numel()));
+    diag_bytes_ = db.item<int64_t>();
+    diag_resumed_ = true;
+  }
+  std::cerr << "train_leader: resuming " << out_.string() << " from its checkpoint at episode " << completed_ << " ("
+            << replay_->size() << " transitions in replay, " << updates_ << " updates)\n";
+}
+
+void TrainingRun::openLogs() {
+  namespace fs = std::filesystem;
+  const bool append = resume_ && completed_ > 0;
+  std::error_code ec;
+  if (append) {  // drop what was written after the checkpoint
+    fs::resize_file(csv_path_, csv_bytes_, ec);
+    fs::resize_file(val_path_, val_bytes_, ec);
+    if (diag_resumed_) fs::resize_file(diag_path_, diag_bytes_, ec);
+  }
+  const bool diag_append = append && diag_resumed_;  // a checkpoint from before diagnostics starts the file anew
+  csv_.open(csv_path_, append ? std::ios::app : std::ios::trunc);
+  val_.open(val_path_, append ? std::ios::app : std::ios::trunc);
+  diag_csv_.open(diag_path_, diag_append ? std::ios::app : std::ios::trunc);
+  if (!csv_ || !val_ || !diag_csv_) throw std::runtime_error(out_.string() + ": cannot write the training logs");
+  if (!append) {
+    csv_ << "episode,start_index,phase,epsilon,outcome,return,length,map\n";
+    val_ << "episode,hard_success,generalization_success,score,best\n";
+  }
+  if (!diag_append) diag_csv_ << LearnerDiagnostics::kHeader << "\n";
+  writeSettings(out_ / "settings.yaml", s_, append);
+}
+
+void TrainingRun::startEpisode(Slot& sl) {
+  sl.index = started_++;
+  Map map;
+  double d_coll = 0.5;
+  sl.curriculum_rng = rngText(curriculum_rng_);
+  if (s_.curriculum) {
+    EpisodeConfig cfg = curriculumEpisode(cs_, sl.index, s_.episodes, curriculum_rng_);
+    sl.phase = cfg.phase;
+    d_coll = cfg.d_collision_m;
+    map = std::move(cfg.map);
+  } else {
+    sl.phase = 0;
+    map = fixed_map_;
+  }
+  sl.env->setPairCollisionDistance(d_coll);
+  sl.map_name = map.name;
+  sl.stack.reset(sl.env->reset(map, splitmix64(base_ * 0x10001ull + static_cast<uint64_t>(sl.index))));
+  sl.eps = epsilonForEpisode(s_, sl.index);
+  sl.ret = 0.0;
+  sl.length = 0;
+}
+
+Map TrainingRun::mapOf(Slot& sl) {
+  if (!s_.curriculum) return fixed_map_;
+  std::mt19937_64 r;
+  std::istringstream(sl.curriculum_rng) >> r;
+  EpisodeConfig cfg = curriculumEpisode(cs_, sl.index, s_.episodes, r);
+  sl.env->setPairCollisionDistance(cfg.d_collision_m);
+  return cfg.map;
+}
+
+void TrainingRun::startSlots(torch::serialize::InputArchive& saved) {
+  started_ = completed_;
+  slots_.resize(static_cast<size_t>(s_.envs));
+  for (auto& sl : slots_) {
+    sl.env = std::make_unique<FormationEnv>(es_);
+    sl.stack = FrameStack(d_.stack);
+  }
+  if (resume_) started_ = std::max(started_, resumed_started_);
+  if (!resumed_slots_) {
+    for (auto& sl : slots_) startEpisode(sl);
+    return;
+  }
+  for (size_t i = 0; i < slots_.size(); ++i) {
+    readSlot(saved, static_cast<int>(i), slots_[i], [this](Slot& sl) { return mapOf(sl); });
+    if (slots_[i].env->outcome() != Outcome::kRunning) startEpisode(slots_[i]);  // ended with the run
+  }
+}
+
+void TrainingRun::validateNow() {
+  const int ve = static_cast<int>(s_.validation_episodes);
+  const Map hard = buildRoom(fixedRoom("hard"));
+  copyWeights(actor_, helper_);
+  OutcomeCounts hard_out{}, gen_out{};
+  Worker side;
+  side.post([&] {
+    hard_out = greedyOutcomes(helper_, d_.stack, d_.actions, es_, [&](int) { return hard; },
+                              [](int i) { return validationSeed(i); }, ve);
+  });
+  gen_out = greedyOutcomes(actor_, d_.stack, d_.actions, es_,
+                           [&](int i) { return validationMap(cs_.family, validationSeed(100000 + i)); },
+                           [](int i) { return validationSeed(200000 + i); }, ve);
+  side.wait();
+  const int hard_ok = hard_out[static_cast<size_t>(Outcome::kSuccess)], gen_ok = gen_out[static_cast<size_t>(Outcome::kSuccess)];
+  const double hr = double(hard_ok) / ve, gr = double(gen_ok) / ve, score = 0.5 * (hr + gr);
+  sum_.last_score = score;
+  const bool best = score > sum_.best_score;
+  if (best) {
+    sum_.best_score = score;
+    sum_.best_episode = completed_;
+    saveModel(out_ / "model_best.pt", actor_, info_);
+    last_ckpt_ = -1e18;  // checkpoint now, so a resumed run knows this best score
+  }
+  val_ << completed_ << "," << hr << "," << gr << "," << score << "," << (best ? 1 : 0) << "\n";
+  val_.flush();
+  diag_csv_ << diag_.closeInterval(completed_, updates_, slots_[0].phase, epsilonForEpisode(s_, started_),
+                                   perBeta(s_, double(completed_) / double(s_.episodes)),
+                                   static_cast<int64_t>(replay_->size()), hard_out, gen_out)
+            << "\n";
+  diag_csv_.flush();
+  std::cerr << "\ntrain_leader: validation at episode " << completed_ << ": hard " << 100 * hr << "%, "
+            << familyValidationName(cs_.family) << " " << 100 * gr << "%"
+            << (best ? " (best so far, saved model_best.pt)" : "") << "\n";
+}
+
+void TrainingRun::checkpoint() {
+  namespace fs = std::filesystem;
+  csv_.flush();
+  val_.flush();
+  diag_csv_.flush();
+  torch::serialize::OutputArchive ar, a_online, a_target, a_opt;
+  agent_.online()->save(a_online);
+  agent_.target()->save(a_target);
+  agent_.optimizer().save(a_opt);
+  ar.write("online", a_online);
+  ar.write("target", a_target);
+  ar.write("optimizer", a_opt);
+  replay_->save(ar);
+  ar.write("counters", torch::tensor({completed_, vector_steps_, updates_, transitions_,
+                                      static_cast<int64_t>(fs::file_size(csv_path_)),
+                                      static_cast<int64_t>(fs::file_size(val_path_)), sum_.best_episode},
+                                     torch::kInt64));
+  ar.write("scores", torch::tensor({sum_.best_score, sum_.last_score, prior_wall_ + seconds()}, torch::kFloat64));
+  std::vector<uint8_t> r(recent_.begin(), recent_.end());
+  ar.write("recent", torch::from_blob(r.data(), {static_cast<int64_t>(r.size())}, torch::kUInt8).clone());
+  ar.write("rng_sample", rngTensor(sample_rng_));
+  ar.write("rng_action", rngTensor(action_rng_));
+  ar.write("rng_curriculum", rngTensor(curriculum_rng_));
+  ar.write("started", torch::tensor({started_}, torch::kInt64));
+  ar.write("diagnostics_bytes", torch::tensor({static_cast<int64_t>(fs::file_size(diag_path_))}, torch::kInt64));
+  const std::vector<double> ds = diag_.state();
+  ar.write("diagnostics", torch::tensor(ds, torch::kFloat64));
+  ar.write("shape", torch::tensor({static_cast<int64_t>(slots_.size()), s_.episodes}, torch::kInt64));
+  for (size_t i = 0; i < slots_.size(); ++i) writeSlot(ar, static_cast<int>(i), slots_[i]);
+  const fs::path tmp = ckpt_.string() + ".tmp";
+  ar.save_to(tmp.string());
+  fs::rename(tmp, ckpt_);
+}
+
+std::vector<std::pair<int, Outcome>> TrainingRun::vectorStep() {
+  const int n = static_cast<int>(slots_.size());
+  const int64_t in_dim = d_.net.inputs;
+  const bool learn = replay_->size() >= s_.learning_starts && s_.updates_per_step > 0;
+  const double beta = perBeta(s_, double(completed_) / double(s_.episodes));
+  if (learn) {
+    learner_.post([this, beta] {
+      for (int64_t k = 0; k < s_.updates_per_step; ++k) {
+        ReplayBatch b = replay_->sample(static_cast<int>(s_.batch), sample_rng_, beta);
+        UpdateStats st = agent_.update(b);
+        replay_->updatePriorities(b.indices, st.td_abs);
+        diag_.add(st);
+        last_loss_ = st.loss;
+        last_q_ = st.mean_q;
+      }
+    });
+  }
+  // Actor: one step of every environment with epsilon-greedy actions of the actor's copy.
+  if (actor_stale_) actor_fast_.load(actor_);
+  actor_stale_ = false;
+  for (int i = 0; i < n; ++i)
+    std::copy(slots_[i].stack.values().begin(), slots_[i].stack.values().end(), obs_batch_.begin() + i * in_dim);
+  const std::vector<int> greedy = actor_fast_.greedy(obs_batch_.data(), n);
+  std::vector<std::pair<int, Outcome>> ended;
+  for (int i = 0; i < n; ++i) {
+    Slot& sl = slots_[i];
+    const int a = u01_(action_rng_) < sl.eps ? any_action_(action_rng_) : greedy[i];
+    std::copy(sl.stack.values().begin(), sl.stack.values().end(), t_obs_.begin() + i * in_dim);
+    const StepResult r = sl.env->step(d_.actions.actions[a]);
+    sl.stack.push(r.observation);
+    std::copy(sl.stack.values().begin(), sl.stack.values().end(), t_next_.begin() + i * in_dim);
+    t_act_[i] = a;
+    t_rew_[i] = static_cast<float>(r.reward);
+    t_term_[i] = storedAsTerminal(r);
+    sl.ret += r.reward;
+    ++sl.length;
+    if (r.terminated || r.truncated) ended.push_back({i, r.outcome});
+  }
+  if (learn) learner_.wait();
+  for (int i = 0; i < n; ++i) replay_->add(&t_obs_[i * in_dim], t_act_[i], t_rew_[i], &t_next_[i * in_dim], t_term_[i]);
+  transitions_ += n;
+  ++vector_steps_;
+  if (learn) {
+    updates_ += s_.updates_per_step;
+    copyWeights(agent_.online(), actor_);
+    actor_stale_ = true;
+  }
+  return ended;
+}
+
+bool TrainingRun::endEpisodes(const std::vector<std::pair<int, Outcome>>& ended) {
+  bool validate_due = false;
+  for (auto [i, outcome] : ended) {
+    Slot& sl = slots_[i];
+    ++completed_;
+    csv_ << completed_ << "," << sl.index << "," << sl.phase << "," << sl.eps << "," << outcomeName(outcome) << ","
+         << sl.ret << "," << sl.length << "," << sl.map_name << "\n";
+    recent_.push_back(outcome == Outcome::kSuccess);
+    if (recent_.size() > 500) recent_.pop_front();
+    if (s_.validate_every > 0 && completed_ % s_.validate_every == 0) validate_due = true;
+    if (completed_ < s_.episodes) startEpisode(sl);
+  }
+  return validate_due;
+}
+
+void TrainingRun::progressLine(double now) {
+  static const bool tty = isatty(STDERR_FILENO);
+  if (now - last_progress_ < (tty ? 1.0 : 30.0)) return;
+  last_progress_ = now;
+  const double succ = recent_.empty() ? 0.0 : 100.0 * std::count(recent_.begin(), recent_.end(), 1) / recent_.size();
+  const double rate = now > 0 ? (completed_ - start_completed_) / now : 0.0;
+  const double eta = rate > 0 ? (s_.episodes - completed_) / rate : 0.0;
+  std::ostringstream line;
+  line << "train_leader: ep " << completed_ << "/" << s_.episodes << " phase " << slots_[0].phase << " eps " << std::fixed
+       << std::setprecision(3) << epsilonForEpisode(s_, started_) << " success " << std::setprecision(1) << succ
+       << "% (last " << recent_.size() << ") " << std::setprecision(0)
+       << (updates_ - start_updates_) / std::max(now, 1e-9) << " upd/s loss " << std::setprecision(3) << last_loss_
+       << " Q " << std::setprecision(1) << last_q_ << " ETA " << fmtDuration(eta);
+  std::cerr << (tty ? "\r" : "") << line.str() << (tty ? "   " : "\n") << std::flush;
+}
+
+TrainSummary TrainingRun::finish() {
+  sum_.episodes_done = completed_;
+  sum_.finished = completed_ >= s_.episodes;
+  // The last network is validated once when the run ends; resuming a finished run changes nothing
+  // and validates nothing again.
+  const bool ended_now = start_completed_ < s_.episodes;
+  if (sum_.finished && ended_now && (s_.validate_every == 0 || completed_ % s_.validate_every != 0)) validateNow();
+  saveModel(out_ / "model_last.pt", agent_.online(), info_);
+  if (sum_.best_score < 0) saveModel(out_ / "model_best.pt", agent_.online(), info_);
+  checkpoint();
+  sum_.wall_s = prior_wall_ + seconds();
+  std::cerr << "\ntrain_leader: " << (sum_.finished ? "finished" : "stopped") << " at episode " << completed_ << " after "
+            << fmtDuration(sum_.wall_s) << " of training; checkpoint and model_last.pt written to " << out_.string() << "\n";
+  return sum_;
+}
+
+TrainSummary TrainingRun::run() {
+  namespace fs = std::filesystem;
+  torch::serialize::InputArchive saved;  // the checkpoint, read once; its slots are restored below
+  if (resume_ && fs::exists(ckpt_)) {
+    saved.load_from(ckpt_.string());
+    restore(saved);
+  } else if (resume_) {
+    std::cerr << "train_leader: no checkpoint in " << out_.string() << "; starting a new run\n";
+  }
+  openLogs();
+  startSlots(saved);
+  start_updates_ = updates_, start_completed_ = completed_;
+  while (completed_ < s_.episodes) {
+    if (g_stop || (s_.max_minutes > 0 && seconds() >= 60.0 * s_.max_minutes)) break;
+    if (endEpisodes(vectorStep())) validateNow();
+    const double now = seconds();
+    progressLine(now);
+    if (now - last_ckpt_ >= 60.0 * s_.checkpoint_minutes) {
+      checkpoint();
+      last_ckpt_ = now;
+    }
+  }
+  return finish();
+}
+
+}  // namespace
+
+void Trainer::requestStop() { g_stop = true; }
+
+Trainer::Trainer(TrainSettings s, std::filesystem::path out, bool resume)
+    : s_(std::move(s)), out_(std::move(out)), resume_(resume) {
+  validate(s_);
+  if (!s_.curriculum) {  // a training map no leader can finish is refused before anything is written
+    ReferencePath path;
+    const std::string why = mapInfeasibility(resolveTrainingMap(s_.maps), &path);
+    if (!why.empty()) throw MapError(why);
+  }
+}
+
+
+TrainSummary Trainer::run() {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(out_, ec);
+  if (!fs::is_directory(out_)) throw std::runtime_error(out_.string() + ": cannot create the output folder");
+  if (!resume_ && fs::exists(out_ / "checkpoint.pt"))
+    throw std::invalid_argument(out_.string() + " already holds a training run; pass --resume or another --out");
+  TrainingRun r(s_, out_, resume_);
+  return r.run();
+}
+
+}  // namespace fb
