@@ -4,9 +4,14 @@
 set -euo pipefail
 bin=build/bin
 out=${1:-results}
-# The shipped leader on the fixed maps and on generalization maps.
-$bin/compare --controllers dqn --maps easy,medium,hard,generalization,varied --episodes 500 --out "$out/dqn"
-$bin/compare --controllers dqn --model data/models/leader_last.pt --maps easy,medium,hard,generalization,varied --episodes 500 --out "$out/dqn_last"
+# The shipped leader (suite curriculum) and its final network on the fixed maps, generalization
+# and varied maps, on the extra rooms and on the suite.
+$bin/compare --controllers dqn,dqn:model=data/models/leader_last.pt --maps easy,medium,hard,generalization,varied --episodes 500 --out "$out/shipped/maps"
+$bin/compare --controllers dqn --maps data/maps/extra --episodes 100 --out "$out/shipped/extra"
+$bin/compare --controllers dqn,dqn:model=data/models/leader_last.pt --maps suite --episodes 600 --out "$out/shipped/suite"
+# The leader shipped before it (varied layouts).
+$bin/compare --controllers dqn --model data/models/leader_varied.pt --maps easy,medium,hard,generalization,varied --episodes 500 --out "$out/dqn"
+$bin/compare --controllers dqn --model data/models/leader_varied_last.pt --maps easy,medium,hard,generalization,varied --episodes 500 --out "$out/dqn_last"
 # The paper's full system, and the uniform-replay leader shipped before the varied curriculum.
 $bin/compare --controllers dqn --model data/models/leader_per.pt --maps easy,medium,hard,generalization --episodes 500 --out "$out/dqn_per"
 $bin/compare --controllers dqn --model data/models/ablations/no-per.pt --maps easy,medium,hard,generalization --episodes 500 --out "$out/no-per"
@@ -15,9 +20,11 @@ $bin/compare --controllers dqn:model=data/models/ablations/no-per.pt,apf,apf:way
 # The OMPL leader by itself (follower and pair collisions do not end episodes).
 $bin/compare --controllers ompl,ompl:follower_aware=1 --maps hard --episodes 100 --leader-only --out "$out/ompl-leader-only"
 # Maps outside the training families (data/maps/extra).
-$bin/compare --controllers dqn,dqn:model=data/models/ablations/no-per.pt,apf:waypoints=1,ompl --maps data/maps/extra --episodes 100 --out "$out/extra"
+$bin/compare --controllers dqn:model=data/models/leader_varied.pt,dqn:model=data/models/ablations/no-per.pt,apf:waypoints=1,ompl --maps data/maps/extra --episodes 100 --out "$out/extra"
 # Every leader on the scenario suite (data/maps/suite), the same 600 episodes (about 17 minutes).
-$bin/compare --controllers apf,apf:waypoints=1,ompl,ompl:follower_aware=1,dqn,dqn:model=data/models/leader_per.pt --maps suite --episodes 600 --out "$out/suite"
+$bin/compare --controllers apf,apf:waypoints=1,ompl,ompl:follower_aware=1,dqn:model=data/models/leader_varied.pt,dqn:model=data/models/leader_per.pt --maps suite --episodes 600 --out "$out/suite"
+# APF on path guidance, tuned on rooms outside the suite, on the same suite episodes.
+$bin/compare --controllers apf:path=1,lookahead=0.8,path_margin=0.25 --maps suite --episodes 600 --out "$out/suite-apf-path"
 # The follower-predicting planner on the same suite episodes (about 25 minutes).
 $bin/compare --controllers ompl,ompl:predict=1 --maps suite --episodes 600 --out "$out/suite-predict"
 # The Reeds-Shepp solvers, paired on hard (about 20 minutes).
