@@ -15,6 +15,8 @@ import math
 import os
 import sys
 
+from study_merge import mcnemar_p  # the study's exact McNemar test, one definition for both
+
 
 def wilson(k, n, z=1.959964):
     if n == 0:
@@ -24,15 +26,6 @@ def wilson(k, n, z=1.959964):
     c = (p + z * z / (2 * n)) / d
     h = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / d
     return (max(0.0, c - h), min(1.0, c + h))
-
-
-def mcnemar_p(a_only, b_only):
-    n = a_only + b_only
-    if n == 0:
-        return 1.0
-    k = min(a_only, b_only)
-    tail = sum(math.comb(n, i) for i in range(k + 1)) / 2 ** n
-    return min(1.0, 2 * tail)
 
 
 def load(paths, labels):

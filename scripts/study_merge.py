@@ -135,8 +135,6 @@ def tables(study):
     return t
 
 
-
-
 def mcnemar_p(a_only, b_only):
     """Exact two-sided McNemar p-value: the binomial test of a_only among the discordant pairs."""
     n = a_only + b_only
