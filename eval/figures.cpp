@@ -123,7 +123,9 @@ void lines(cairo_t* cr, double x, double y, const std::vector<std::string>& ls, 
 }
 
 const double kPalette[][3] = {{0.12, 0.47, 0.71}, {1.0, 0.5, 0.05}, {0.17, 0.63, 0.17}, {0.84, 0.15, 0.16},
-                              {0.58, 0.4, 0.74}, {0.55, 0.34, 0.29}, {0.89, 0.47, 0.76}, {0.5, 0.5, 0.5}};
+                              {0.58, 0.4, 0.74}, {0.55, 0.34, 0.29}, {0.89, 0.47, 0.76}, {0.5, 0.5, 0.5},
+                              {0.74, 0.74, 0.13}, {0.09, 0.75, 0.81}};
+constexpr size_t kColors = sizeof(kPalette) / sizeof(kPalette[0]);
 
 }  // namespace
 
@@ -195,7 +197,7 @@ void writeTrajectoryFigure(const std::vector<TrajectoryPanel>& panels, const std
       cairo_stroke(cr);
       // trajectories: leader solid, follower dashed; one colour per episode
       for (size_t e = 0; e < p.leader.size(); ++e) {
-        const double* col = kPalette[e % 8];
+        const double* col = kPalette[e % kColors];
         auto polyline = [&](const std::vector<Pose2>& t) {
           for (size_t i = 0; i < t.size(); ++i) {
             if (i == 0) cairo_move_to(cr, X(t[i].x), Y(t[i].y));
@@ -283,7 +285,7 @@ void writeFormationErrorFigure(const std::vector<ErrorPanel>& panels, const std:
       text(cr, ox + 8, t - 10, "|d_pair - d_des| (m)", 10);
       for (size_t s = 0; s < p.series.size(); ++s) {
         const auto& se = p.series[s];
-        const double* col = kPalette[s % 8];
+        const double* col = kPalette[s % kColors];
         cairo_set_source_rgb(cr, col[0], col[1], col[2]);
         cairo_set_line_width(cr, 1.6);
         bool started = false;
@@ -345,7 +347,7 @@ void writeSuccessFigure(const std::vector<SuccessCurve>& curves, const SuccessAx
     text(cr, 8, b + 32, "success (95% interval)", 10);
     for (size_t k = 0; k < curves.size(); ++k) {
       const SuccessCurve& c = curves[k];
-      const double* col = kPalette[k % 8];
+      const double* col = kPalette[k % kColors];
       const double off = (static_cast<double>(k) - 0.5 * (curves.size() - 1)) * 3.0;  // keep bars apart
       cairo_set_source_rgb(cr, col[0], col[1], col[2]);
       cairo_set_line_width(cr, 1.8);

@@ -365,8 +365,20 @@ PY
     "$bin/compare" --controllers apf:waypoints=1 --maps hard --episodes 12 --seed 2 --out "$work/c" --quiet >/dev/null || fail "compare c"
     python3 scripts/paired.py "$work/a" "$work/c" --ref apf 2>"$work/err" && fail "paired runs of other episodes"
     grep -q "not the same episodes" "$work/err" || fail "no reason given" ;;
+  plot_runs)
+    # leaders of separate runs in one success-by-difficulty figure; bad input gets one line
+    "$bin/compare" --controllers apf:waypoints=1 --maps suite --episodes 10 --out "$work/a" --quiet >/dev/null || fail "compare a"
+    "$bin/compare" --controllers apf --maps suite --episodes 10 --out "$work/b" --quiet >/dev/null || fail "compare b"
+    "$bin/plot_runs" --maps suite --out "$work/fig" "$work/a" "$work/b/summary.json" 2>"$work/err" || { cat "$work/err"; fail "plot_runs"; }
+    grep -q "2 leaders" "$work/err" || fail "both runs drawn"
+    [ -s "$work/fig.png" ] && [ -s "$work/fig.svg" ] || fail "figure files"
+    expect_error "no such file" "$bin/plot_runs" --out "$work/x" "$work/none"
+    printf 'runs: [' >"$work/bad.json"
+    expect_error "not a readable summary.json" "$bin/plot_runs" --out "$work/x" "$work/bad.json"
+    expect_error "no run with difficulty bins on hard" "$bin/plot_runs" --maps hard --out "$work/x" "$work/a"
+    [ ! -e "$work/x.png" ] || fail "figure written after an error" ;;
   help)
-    for c in compare train_leader make_maps; do "$bin/$c" --help | grep -q "usage:" || fail "$c --help"; done ;;
+    for c in compare train_leader make_maps plot_runs; do "$bin/$c" --help | grep -q "usage:" || fail "$c --help"; done ;;
   *) fail "unknown case $case_name" ;;
 esac
 echo "ok: $case_name"

@@ -1,0 +1,92 @@
+// plot_runs: success by difficulty bin of the leaders of several compare runs in one figure, for
+// leaders evaluated separately on the same map set (the suite's planners take twenty minutes; a
+// new leader should not need them rerun to be drawn beside them). Reads summary.json files.
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <iostream>
+#include <set>
+
+#include "apps/cli.hpp"
+#include "eval/figures.hpp"
+#include "world/descriptors.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+/// "dqn:model=dir/name.pt" -> "dqn name", as compare's own figures label a model.
+std::string shortLabel(const std::string& label) {
+  const std::string key = "dqn:model=";
+  if (label.rfind(key, 0) != 0) return label;
+  return "dqn " + fs::path(label.substr(key.size())).stem().string();
+}
+
+/// The success-by-bin curves of the runs of `maps` in one summary (every run with bins when
+/// `maps` is empty), skipping labels already drawn.
+void addCurves(const fs::path& file, const std::string& maps, std::set<std::string>& seen,
+               std::vector<fb::SuccessCurve>& curves) {
+  const YAML::Node s = YAML::LoadFile(file.string());
+  if (!s["runs"] || !s["runs"].IsSequence()) throw fb::cli::UsageError(file.string() + ": not a compare summary.json (no runs)");
+  for (const auto& r : s["runs"]) {
+    if (!maps.empty() && r["maps"].as<std::string>() != maps) continue;
+    const std::string label = shortLabel(r["label"].as<std::string>());
+    if (!r["by_difficulty"] || r["by_difficulty"].size() == 0 || !seen.insert(label).second) continue;
+    fb::SuccessCurve c;
+    c.label = label;
+    for (const auto& b : r["by_difficulty"]) {
+      c.x.push_back(b["bin"].as<int>());
+      c.success.push_back(b["success_rate"].as<double>());
+      c.lo.push_back(b["success_rate_ci95"][0].as<double>());
+      c.hi.push_back(b["success_rate_ci95"][1].as<double>());
+    }
+    curves.push_back(std::move(c));
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return fb::cli::run("plot_runs", [&] {
+    namespace po = fb::cli::po;
+    std::vector<std::string> inputs;
+    std::string out, maps, title;
+    po::options_description desc("options");
+    desc.add_options()("help", "this help")("out", po::value<std::string>(&out)->required(),
+                                            "figure stem: writes STEM.png and STEM.svg")(
+        "maps", po::value<std::string>(&maps), "the map set whose runs to draw (default: every run with difficulty bins)")(
+        "title", po::value<std::string>(&title)->default_value("success by map difficulty"), "figure title")(
+        "summary", po::value<std::vector<std::string>>(&inputs), "compare output folders or summary.json files");
+    po::positional_options_description pos;
+    pos.add("summary", -1);
+    po::variables_map vm;
+    try {
+      po::store(po::command_line_parser(argc, argv).options(desc).positional(pos).run(), vm);
+      if (vm.count("help")) {
+        std::cout << "usage: plot_runs --out STEM [--maps suite] RUN_DIR_OR_SUMMARY...\n\n" << desc << "\n";
+        return 0;
+      }
+      po::notify(vm);
+    } catch (const po::error& e) {
+      throw fb::cli::UsageError(e.what());
+    }
+    if (inputs.empty()) throw fb::cli::UsageError("give at least one compare output folder or summary.json");
+    std::vector<fb::SuccessCurve> curves;
+    std::set<std::string> seen;
+    for (const auto& in : inputs) {
+      const fs::path file = fs::is_directory(in) ? fs::path(in) / "summary.json" : fs::path(in);
+      if (!fs::exists(file)) throw fb::cli::UsageError(file.string() + ": no such file");
+      try {
+        addCurves(file, maps, seen, curves);
+      } catch (const YAML::Exception& e) {
+        throw fb::cli::UsageError(file.string() + ": not a readable summary.json (" + e.what() + ")");
+      }
+    }
+    if (curves.empty()) throw fb::cli::UsageError("no run with difficulty bins" + (maps.empty() ? "" : " on " + maps));
+    std::vector<std::pair<int, std::string>> ticks;
+    for (int b = 0; b < fb::kDifficultyBins; ++b) ticks.push_back({b + 1, fb::difficultyBinLabel(b)});
+    fb::writeSuccessFigure(curves, {title, "difficulty bin (quintiles of the suite's difficulty index)", ticks}, out);
+    std::cerr << "plot_runs: " << curves.size() << " leaders; wrote " << out << ".{png,svg}\n";
+    return 0;
+  });
+}
