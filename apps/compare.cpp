@@ -67,12 +67,7 @@ void checkWritable(const fs::path& out) {
   fs::remove(probe);
 }
 
-/// A controller's name in figures: a dqn's model by its file name, not its path.
-std::string figureLabel(const fb::ControllerSpec& spec) {
-  if (spec.name == "dqn" && spec.params.count("model"))
-    return "dqn " + std::filesystem::path(spec.params.at("model")).stem().string();
-  return spec.text;
-}
+using fb::figureLabel;
 
 /// The command line as given.
 struct Args {

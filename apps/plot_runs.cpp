@@ -9,18 +9,12 @@
 
 #include "apps/cli.hpp"
 #include "eval/figures.hpp"
+#include "eval/registry.hpp"
 #include "world/descriptors.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
-
-/// "dqn:model=dir/name.pt" -> "dqn name", as compare's own figures label a model.
-std::string shortLabel(const std::string& label) {
-  const std::string key = "dqn:model=";
-  if (label.rfind(key, 0) != 0) return label;
-  return "dqn " + fs::path(label.substr(key.size())).stem().string();
-}
 
 /// The success-by-bin curves of the runs of `maps` in one summary (every run with bins when
 /// `maps` is empty), skipping labels already drawn.
@@ -30,7 +24,7 @@ void addCurves(const fs::path& file, const std::string& maps, std::set<std::stri
   if (!s["runs"] || !s["runs"].IsSequence()) throw fb::cli::UsageError(file.string() + ": not a compare summary.json (no runs)");
   for (const auto& r : s["runs"]) {
     if (!maps.empty() && r["maps"].as<std::string>() != maps) continue;
-    const std::string label = shortLabel(r["label"].as<std::string>());
+    const std::string label = fb::figureLabel(fb::parseControllerSpec(r["label"].as<std::string>()));
     if (!r["by_difficulty"] || r["by_difficulty"].size() == 0 || !seen.insert(label).second) continue;
     fb::SuccessCurve c;
     c.label = label;

@@ -24,6 +24,12 @@ ControllerSpec parseControllerSpec(const std::string& text) {
   return s;
 }
 
+std::string figureLabel(const ControllerSpec& spec) {
+  if (spec.name == "dqn" && spec.params.count("model"))
+    return "dqn " + std::filesystem::path(spec.params.at("model")).stem().string();
+  return spec.text;
+}
+
 std::vector<ControllerSpec> parseControllerList(const std::string& list) {
   std::vector<std::string> items;
   std::stringstream ss(list);

@@ -25,6 +25,8 @@ struct ControllerSpec {
 
 /// Parses NAME[:k=v,k=v].
 ControllerSpec parseControllerSpec(const std::string& text);
+/// A controller's name in figures: a dqn's model by its file name, not its path.
+std::string figureLabel(const ControllerSpec& spec);
 /// Splits a --controllers list: commas separate controllers, except that a k=v token without a
 /// colon continues the parameters of the controller before it.
 std::vector<ControllerSpec> parseControllerList(const std::string& list);
