@@ -198,11 +198,11 @@ void readGuidance(const YAML::Node& h, ModelInfo& info, const Fail& bad) {
   }
   if (!h["guidance_lookahead_m"]) throw bad("model header lacks 'guidance_lookahead_m'");
   const double l = h["guidance_lookahead_m"].as<double>();
-  if (!(std::isfinite(l) && l > 0 && l <= 10)) throw bad("model header field 'guidance_lookahead_m' must be in (0, 10]");
+  if (!validGuidanceLookahead(l)) throw bad("model header field 'guidance_lookahead_m' must be in (0, 10]");
   info.guidance.lookahead_m = l;
   if (!h["guidance_margin_m"]) throw bad("model header lacks 'guidance_margin_m'");
   const double m = h["guidance_margin_m"].as<double>();
-  if (!(std::isfinite(m) && m >= 0 && m <= 1)) throw bad("model header field 'guidance_margin_m' must be in [0, 1]");
+  if (!validGuidanceMargin(m)) throw bad("model header field 'guidance_margin_m' must be in [0, 1]");
   info.guidance.margin_m = m;
 }
 

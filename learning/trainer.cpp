@@ -120,8 +120,8 @@ void validate(const TrainSettings& s) {
   need(s.layouts == "spec" || s.layouts == "paper" || s.layouts == "varied" || s.layouts == "suite",
        "--layouts must be paper (or spec), varied or suite");
   need(s.guidance == "gate" || s.guidance == "path", "--guidance must be gate or path");
-  need(s.guidance_lookahead > 0 && s.guidance_lookahead <= 10, "--guidance-lookahead must be in (0, 10]");
-  need(s.guidance_margin >= 0 && s.guidance_margin <= 1, "--guidance-margin must be in [0, 1]");
+  need(validGuidanceLookahead(s.guidance_lookahead), "--guidance-lookahead must be in (0, 10]");
+  need(validGuidanceMargin(s.guidance_margin), "--guidance-margin must be in [0, 1]");
   need(s.formation_cap > 0 && s.formation_cap <= 20, "--formation-cap must be in (0, 20]");
   const auto names = collisionBackends();
   need(std::find(names.begin(), names.end(), s.backend) != names.end(), "--backend must be bullet or fcl");

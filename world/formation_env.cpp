@@ -51,10 +51,8 @@ Guidance parseGuidance(const std::string& name) {
 
 void validate(const EnvSettings& s) {
   FB_POSITIVE(s.physics_dt_s);
-  need(std::isfinite(s.guidance.lookahead_m) && s.guidance.lookahead_m > 0 && s.guidance.lookahead_m <= 10,
-       "guidance.lookahead_m", "must be in (0, 10]");
-  need(std::isfinite(s.guidance.margin_m) && s.guidance.margin_m >= 0 && s.guidance.margin_m <= 1, "guidance.margin_m",
-       "must be in [0, 1]");
+  need(validGuidanceLookahead(s.guidance.lookahead_m), "guidance.lookahead_m", "must be in (0, 10]");
+  need(validGuidanceMargin(s.guidance.margin_m), "guidance.margin_m", "must be in [0, 1]");
   need(s.substeps >= 1, "substeps", "must be at least 1");
   need(s.max_decisions >= 1, "max_decisions", "must be at least 1");
   FB_POSITIVE(s.robot_radius_m);
@@ -216,10 +214,10 @@ std::vector<double> FormationEnv::saveState() const {
 }
 
 void FormationEnv::restoreState(const Map& map, const std::vector<double>& v) {
-  const size_t kFixed = 19 + (s_.guidance.mode == Guidance::kPath ? 4 : 0);
+  const bool path = s_.guidance.mode == Guidance::kPath;
+  const size_t kFixed = 19 + (path ? 4 : 0);
   const size_t head = kFixed + lidar_m_.size() + obs_.size();
   if (v.size() < head + 3 || (v.size() - head) % 3 != 0) throw std::invalid_argument("not a saved environment state");
-  const bool path = s_.guidance.mode == Guidance::kPath;
   if (path && v[22] != s_.guidance.lookahead_m)
     throw std::invalid_argument("not a saved environment state of these guidance settings");
   setFollowerDelay(static_cast<int>(v[15]));

@@ -4,6 +4,7 @@
 // follower tracks it, then returns the 36-feature observation, the reward of eq. 8 term by term,
 // and the outcome.
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <random>
@@ -60,6 +61,10 @@ struct GuidanceSettings {
     return mode == o.mode && lookahead_m == o.lookahead_m && margin_m == o.margin_m;
   }
 };
+/// The ranges every guidance setting is held to, wherever it comes from (the world's settings,
+/// train_leader's flags, a model file): look-ahead in (0, 10] m, margin in [0, 1] m.
+inline bool validGuidanceLookahead(double m) { return std::isfinite(m) && m > 0 && m <= 10; }
+inline bool validGuidanceMargin(double m) { return std::isfinite(m) && m >= 0 && m <= 1; }
 /// gate or path.
 const char* guidanceName(Guidance g);
 /// Throws std::invalid_argument for a name other than gate or path.
