@@ -474,6 +474,18 @@ TEST(ModelFile, ChecksumCoversTheHeader) {
   std::filesystem::remove_all(dir);
 }
 
+/// Each {from, to, fragment}: the model file `bytes` with that one header edit, resealed, is
+/// refused with a one-line error containing `fragment` (written to `p`).
+void expectEditsRefused(const std::string& bytes, const std::filesystem::path& p,
+                        const std::vector<std::array<std::string, 3>>& edits) {
+  for (const auto& [from, to, fragment] : edits) {
+    if (from == to) continue;
+    SCOPED_TRACE(from + " -> " + to);
+    spit(p, resealed(bytes, from, to));
+    expectModelRefused(p, fragment);
+  }
+}
+
 TEST(ModelFile, EveryHeaderFieldIsValidatedBeforeAnythingIsBuilt) {
   const auto dir = tempDir("model_fields");
   const std::string bytes = slurp(savedModel(dir));
@@ -502,12 +514,7 @@ TEST(ModelFile, EveryHeaderFieldIsValidatedBeforeAnythingIsBuilt) {
       {"expected_output: [", "expected_output: [", ""},
       {"parameters: ", "parameters: 1", "parameter count"},
   };
-  for (const auto& [from, to, fragment] : edits) {
-    if (from == to) continue;
-    SCOPED_TRACE(from + " -> " + to);
-    spit(p, resealed(bytes, from, to));
-    expectModelRefused(p, fragment);
-  }
+  expectEditsRefused(bytes, p, edits);
   std::filesystem::remove_all(dir);
 }
 
@@ -536,11 +543,7 @@ TEST(ModelFile, GuidanceIsRecordedAndValidated) {
       {"guidance_margin_m: 0.25", "guidance_margin_m: 7", "guidance_margin_m"},
       {"guidance_margin_m: 0.25", "guidance_margin: 0.25", "lacks 'guidance_margin_m'"},
   };
-  for (const auto& [from, to, fragment] : edits) {
-    SCOPED_TRACE(from + " -> " + to);
-    spit(p, resealed(bytes, from, to));
-    expectModelRefused(p, fragment);
-  }
+  expectEditsRefused(bytes, p, edits);
   std::filesystem::remove_all(dir);
 }
 
