@@ -373,4 +373,119 @@ void writeSuccessFigure(const std::vector<SuccessCurve>& curves, const SuccessAx
   });
 }
 
+namespace {
+/// A tick step of 1, 2, 2.5 or 5 times a power of ten that splits `span` into about four parts.
+double niceStep(double span) {
+  const double raw = span / 4, mag = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 2.5, 5.0})
+    if (raw <= m * mag) return m * mag;
+  return 10 * mag;
+}
+
+/// The y range of a panel and its tick step: [0, 1] by quarters for percentages, else from
+/// min(0, lowest) to the highest value, widened to whole ticks (a flat series gets a unit range).
+struct YAxis {
+  double lo, hi, step;
+};
+YAxis yAxis(const LinePanel& p) {
+  if (p.percent) return {0.0, 1.0, 0.25};
+  double lo = 0.0, hi = -INFINITY;
+  for (const auto& s : p.series)
+    for (double v : s.y)
+      if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
+  if (!std::isfinite(hi) || hi <= lo) hi = lo + 1.0;
+  const double step = niceStep(hi - lo);
+  return {std::floor(lo / step) * step, std::ceil(hi / step) * step, step};
+}
+
+/// One series as a polyline in the box, broken at non-finite points, and its marks.
+void drawSeries(cairo_t* cr, const LineSeries& s, const std::function<double(double)>& X,
+                const std::function<double(double)>& Y, double t, double b) {
+  cairo_set_line_width(cr, 1.6);
+  bool started = false;
+  for (size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
+    if (!std::isfinite(s.y[i])) {
+      started = false;
+      continue;
+    }
+    if (!started) cairo_move_to(cr, X(s.x[i]), Y(s.y[i])), started = true;
+    else cairo_line_to(cr, X(s.x[i]), Y(s.y[i]));
+  }
+  cairo_stroke(cr);
+  const double dash[] = {4.0, 3.0};
+  cairo_set_dash(cr, dash, 2, 0);
+  cairo_set_line_width(cr, 1.0);
+  for (double m : s.marks) {
+    cairo_move_to(cr, X(m), t);
+    cairo_line_to(cr, X(m), b);
+  }
+  cairo_stroke(cr);
+  cairo_set_dash(cr, nullptr, 0, 0);
+}
+}  // namespace
+
+void writeLineFigure(const std::vector<LinePanel>& panels, const std::string& title, const std::string& x_label,
+                     const std::filesystem::path& stem) {
+  if (panels.empty()) return;
+  const Measure measure;
+  const std::vector<LineSeries>& legend = panels.front().series;
+  double legend_w = 0;
+  for (const auto& s : legend) legend_w = std::max(legend_w, measure.width(s.label, 10));
+  const int cols = std::min<int>(2, panels.size()), rows = (panels.size() + cols - 1) / cols;
+  const double pw = 420, ph = 250, W = cols * pw + 40 + legend_w + 15;
+  const std::vector<std::string> head = measure.wrap(title, 13, true, W - 40);
+  const double top = 20 + 16.0 * head.size();
+  const double H = std::max(top + rows * ph, top + 30 + 16.0 * legend.size());
+  double xmax = 1.0;
+  for (const auto& p : panels)
+    for (const auto& s : p.series)
+      for (double x : s.x) xmax = std::max(xmax, x);
+  render(stem, static_cast<int>(W), static_cast<int>(H), [&](cairo_t* cr) {
+    cairo_set_source_rgb(cr, 1, 1, 1);
+    cairo_paint(cr);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    lines(cr, 20, 24, head, 13, true, 16);
+    for (size_t k = 0; k < panels.size(); ++k) {
+      const LinePanel& p = panels[k];
+      const double ox = (k % cols) * pw, oy = top + (k / cols) * ph;
+      const double l = ox + 60, r = ox + pw - 20, t = oy + 36, b = oy + ph - 42;
+      const YAxis ya = yAxis(p);
+      const double ylo = ya.lo, yhi = ya.hi;
+      auto X = [&](double x) { return l + (r - l) * x / xmax; };
+      auto Y = [&](double y) { return b - (b - t) * (y - ylo) / (yhi - ylo); };
+      const std::string panel_title = measure.wrap(p.title, 12, true, r - l).front();
+      titleAndAxes(cr, {}, 0, l, t, r, b);
+      text(cr, l, oy + 16, panel_title, 12, true);
+      text(cr, l, t - 6, p.y_label, 10);
+      char buf[32];
+      for (int i = 0; ylo + i * ya.step <= yhi + 1e-9 * ya.step; ++i) {
+        const double yv = ylo + i * ya.step;
+        if (p.percent) std::snprintf(buf, sizeof buf, "%.0f%%", 100 * yv);
+        else std::snprintf(buf, sizeof buf, "%.4g", std::abs(yv) < 1e-9 * ya.step ? 0.0 : yv);
+        text(cr, l - 8 - measure.width(buf, 10), Y(yv) + 4, buf, 10);
+      }
+      for (int i = 0; i <= 4; ++i) {
+        std::snprintf(buf, sizeof buf, "%.0f", xmax * i / 4);
+        text(cr, X(xmax * i / 4) - 0.5 * measure.width(buf, 10), b + 14, buf, 10);
+      }
+      text(cr, 0.5 * (l + r) - 0.5 * measure.width(x_label, 11), b + 30, x_label, 11);
+      for (size_t s = 0; s < p.series.size(); ++s) {
+        const double* col = kPalette[s % kColors];
+        cairo_set_source_rgb(cr, col[0], col[1], col[2]);
+        drawSeries(cr, p.series[s], X, Y, t, b);
+      }
+      cairo_set_source_rgb(cr, 0, 0, 0);
+    }
+    const double lx = cols * pw + 20;
+    for (size_t s = 0; s < legend.size(); ++s) {
+      const double* col = kPalette[s % kColors];
+      cairo_set_source_rgb(cr, col[0], col[1], col[2]);
+      cairo_rectangle(cr, lx, top + 36 + 16 * s, 14, 3);
+      cairo_fill(cr);
+      cairo_set_source_rgb(cr, 0, 0, 0);
+      text(cr, lx + 20, top + 41 + 16 * s, legend[s].label, 10);
+    }
+  });
+}
+
 }  // namespace fb

@@ -49,4 +49,21 @@ struct SuccessAxis {
 void writeSuccessFigure(const std::vector<SuccessCurve>& curves, const SuccessAxis& axis,
                         const std::filesystem::path& stem);
 
+/// Curves over a shared x axis (training episodes, say), one panel per quantity: each series has
+/// one colour in every panel, one legend for the figure, and optional marks (dashed vertical
+/// lines in the series' colour, such as the curriculum's phase changes). Points with a non-finite y
+/// are gaps.
+struct LineSeries {
+  std::string label;
+  std::vector<double> x, y;
+  std::vector<double> marks;  ///< x positions
+};
+struct LinePanel {
+  std::string title, y_label;
+  std::vector<LineSeries> series;  ///< the same labels, in the same order, in every panel
+  bool percent = false;            ///< y in [0, 1], drawn as 0-100%
+};
+void writeLineFigure(const std::vector<LinePanel>& panels, const std::string& title, const std::string& x_label,
+                     const std::filesystem::path& stem);
+
 }  // namespace fb

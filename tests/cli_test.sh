@@ -377,8 +377,26 @@ PY
     expect_error "not a readable summary.json" "$bin/plot_runs" --out "$work/x" "$work/bad.json"
     expect_error "no run with difficulty bins on hard" "$bin/plot_runs" --maps hard --out "$work/x" "$work/a"
     [ ! -e "$work/x.png" ] || fail "figure written after an error" ;;
+  plot_training)
+    # validation curves and diagnostics of several runs in one figure; bad input gets one line
+    "$bin/plot_training" --out "$work/fig" data/results/stability/probe-paper-seed-2 data/models/leader.validation.csv 2>"$work/err" || { cat "$work/err"; fail "plot_training"; }
+    grep -q "2 runs, 6 panels" "$work/err" || { cat "$work/err"; fail "both runs, every panel"; }
+    [ -s "$work/fig.png" ] && [ -s "$work/fig.svg" ] || fail "figure files"
+    mkdir -p "$work/val-only" && cp data/models/leader.validation.csv "$work/val-only/validation.csv"
+    "$bin/plot_training" --out "$work/fig2" "$work/val-only" 2>"$work/err" || fail "plot_training without diagnostics"
+    grep -q "1 runs, 2 panels" "$work/err" || { cat "$work/err"; fail "validation panels only"; }
+    expect_error "no such file" "$bin/plot_training" --out "$work/x" "$work/none.validation.csv"
+    expect_error "not a training folder" "$bin/plot_training" --out "$work/x" README.md
+    mkdir -p "$work/bad" && printf 'episode,hard_success\n250,abc\n' >"$work/bad/validation.csv"
+    expect_error "'abc' is not a number" "$bin/plot_training" --out "$work/x" "$work/bad"
+    printf 'episode,hard_success\n250\n' >"$work/bad/validation.csv"
+    expect_error "fewer cells than columns" "$bin/plot_training" --out "$work/x" "$work/bad"
+    printf 'episode,hard_success\n250,1\n' >"$work/bad/validation.csv"
+    expect_error "no column generalization_success" "$bin/plot_training" --out "$work/x" "$work/val-only" "$work/bad" --label a --label b
+    expect_error "1 labels for 2 runs" "$bin/plot_training" --out "$work/x" "$work/val-only" "$work/val-only" --label a
+    [ ! -e "$work/x.png" ] || fail "figure written after an error" ;;
   help)
-    for c in compare train_leader make_maps plot_runs; do "$bin/$c" --help | grep -q "usage:" || fail "$c --help"; done ;;
+    for c in compare train_leader make_maps plot_runs plot_training; do "$bin/$c" --help | grep -q "usage:" || fail "$c --help"; done ;;
   *) fail "unknown case $case_name" ;;
 esac
 echo "ok: $case_name"
