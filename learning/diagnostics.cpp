@@ -21,19 +21,21 @@ void LearnerDiagnostics::add(const UpdateStats& st) {
 }
 
 std::string LearnerDiagnostics::closeInterval(int64_t episode, int64_t updates, int phase, double epsilon,
-                                              double per_beta, int64_t replay_size, const OutcomeCounts& hard,
-                                              const OutcomeCounts& family) {
+                                              double per_beta, int64_t replay_size, const GreedyRecord& hard,
+                                              const GreedyRecord& family) {
   auto mean = [](double sum, double n) { return n > 0 ? sum / n : 0.0; };
   std::ostringstream os;
   os << std::setprecision(6) << episode << "," << updates << "," << mean(loss_, n_) << "," << mean(q_, n_) << ","
      << mean(td_, td_n_) << "," << td_max_ << "," << mean(grad_, n_) << "," << grad_max_ << "," << phase << ","
      << epsilon << "," << per_beta << "," << replay_size;
-  for (const OutcomeCounts* c : {&hard, &family}) {
+  for (const GreedyRecord* g : {&hard, &family}) {
     double total = 0;
-    for (int k : *c) total += k;
+    for (int k : g->outcomes) total += k;
     for (Outcome o : {Outcome::kLeaderCollision, Outcome::kFollowerCollision, Outcome::kPairCollision, Outcome::kTimeout})
-      os << "," << mean((*c)[static_cast<size_t>(o)], total);
+      os << "," << mean(g->outcomes[static_cast<size_t>(o)], total);
   }
+  for (const GreedyRecord* g : {&hard, &family})
+    os << "," << mean(g->q_sum, double(g->decisions)) << "," << mean(g->return_sum, double(g->decisions));
   *this = LearnerDiagnostics{};
   return os.str();
 }

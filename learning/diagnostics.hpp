@@ -16,19 +16,30 @@ namespace fb {
 /// Episodes per Outcome, indexed by the Outcome's value.
 using OutcomeCounts = std::array<int, 6>;
 
+/// What greedy validation episodes did: how they ended, and the network's forecast against what
+/// followed: summed over decisions, max_a Q(s, a) and the discounted return from that decision to
+/// the episode's end (a timeout's return stops at the time limit, so it reads low there).
+struct GreedyRecord {
+  OutcomeCounts outcomes{};
+  double q_sum = 0.0, return_sum = 0.0;
+  int64_t decisions = 0;
+};
+
 class LearnerDiagnostics {
  public:
   static constexpr const char* kHeader =
       "episode,updates,loss_mean,q_mean,td_abs_mean,td_abs_max,grad_norm_mean,grad_norm_max,phase,epsilon,per_beta,"
       "replay_size,hard_leader_collision,hard_follower_collision,hard_pair_collision,hard_timeout,"
-      "family_leader_collision,family_follower_collision,family_pair_collision,family_timeout";
+      "family_leader_collision,family_follower_collision,family_pair_collision,family_timeout,"
+      "hard_greedy_q,hard_greedy_return,family_greedy_q,family_greedy_return";
 
   /// Adds one update's statistics to the current interval.
   void add(const UpdateStats& st);
   /// The interval's line (after `episode` episodes, `updates` in all, with the failures of the
-  /// validation that closes it on hard and on the family's set, as fractions), then a new interval.
+  /// validation that closes it on hard and on the family's set, as fractions, and each set's mean
+  /// greedy Q against its mean discounted return), then a new interval.
   std::string closeInterval(int64_t episode, int64_t updates, int phase, double epsilon, double per_beta,
-                            int64_t replay_size, const OutcomeCounts& hard, const OutcomeCounts& family);
+                            int64_t replay_size, const GreedyRecord& hard, const GreedyRecord& family);
   /// The running sums, for a checkpoint (so that a resumed run writes the same lines).
   std::vector<double> state() const;
   /// Throws std::invalid_argument when `state` is not one of state()'s.

@@ -40,6 +40,10 @@ UpdateStats DqnAgent::update(const ReplayBatch& b) {
   return st;
 }
 
+void DqnAgent::setLearningRate(double lr) {
+  for (auto& g : optim_.param_groups()) static_cast<torch::optim::AdamOptions&>(g.options()).lr(lr);
+}
+
 std::vector<int> greedyActions(QNetwork& net, const torch::Tensor& obs) {
   torch::NoGradGuard g;
   const torch::Tensor a = net->forward(obs).argmax(1).contiguous();

@@ -34,6 +34,8 @@ class DqnAgent {
   UpdateStats update(const ReplayBatch& batch);
   /// Greedy actions for a batch of stacked observations [n, inputs].
   std::vector<int> greedy(const torch::Tensor& obs);
+  /// Sets Adam's learning rate for the following updates.
+  void setLearningRate(double lr);
   QNetwork& online() { return online_; }
   QNetwork& target() { return target_; }
   torch::optim::Adam& optimizer() { return optim_; }

@@ -41,6 +41,7 @@ std::vector<SettingField> settingFields(TrainSettings& s) {
       {"guidance-margin", "path guidance: clearance the path keeps beyond the leader's radius where it can (else 0.1) [m]", &s.guidance_margin},
       {"gamma", "discount factor", &s.gamma},
       {"lr", "Adam learning rate", &s.lr},
+      {"lr-end", "learning rate at the end, reached linearly from --lr over the episodes; negative: --lr throughout (the paper's)", &s.lr_end},
       {"grad-clip", "gradient-norm clip", &s.grad_clip},
       {"tau", "Polyak rate of the target network", &s.tau},
       {"double-dqn", "double-DQN target (online argmax, target value); 0: the plain max of eq. 6", &s.double_dqn},
@@ -96,6 +97,7 @@ void validate(const TrainSettings& s) {
   need(s.seed >= 0, "--seed must be non-negative");
   need(s.gamma >= 0 && s.gamma <= 1, "--gamma must be in [0, 1]");
   need(s.lr > 0, "--lr must be positive");
+  need(s.lr_end <= s.lr, "--lr-end must not exceed --lr (negative: constant --lr)");
   need(s.grad_clip > 0, "--grad-clip must be positive");
   need(s.tau > 0 && s.tau <= 1, "--tau must be in (0, 1]");
   need(s.buffer >= s.batch && s.buffer <= 10000000, "--buffer must be in [batch, 1e7]");
@@ -151,32 +153,46 @@ double perBeta(const TrainSettings& s, double fraction) {
   return s.per_beta_start + (s.per_beta_end - s.per_beta_start) * std::clamp(fraction, 0.0, 1.0);
 }
 
-OutcomeCounts greedyOutcomes(QNetwork& net, int stack, const ActionTable& actions, const EnvSettings& es,
-                             const std::function<Map(int)>& map_for, const std::function<uint64_t(int)>& seed_for,
-                             int episodes) {
+double learningRate(const TrainSettings& s, double fraction) {
+  if (s.lr_end < 0) return s.lr;
+  return s.lr + (s.lr_end - s.lr) * std::clamp(fraction, 0.0, 1.0);
+}
+
+GreedyRecord greedyEpisodes(QNetwork& net, int stack, const ActionTable& actions, const EnvSettings& es, double gamma,
+                            const std::function<Map(int)>& map_for, const std::function<uint64_t(int)>& seed_for,
+                            int episodes) {
   GreedyNetwork fast(net);  // the same decision path as the dqn controller of compare
   FormationEnv env(es);
   FrameStack fs(stack);
-  OutcomeCounts counts{};
+  GreedyRecord rec;
+  std::vector<float> q(static_cast<size_t>(fast.actions()));
+  std::vector<double> rewards;
   for (int i = 0; i < episodes; ++i) {
     fs.reset(env.reset(map_for(i), seed_for(i)));
+    rewards.clear();
     for (;;) {
-      const int a = fast.greedy(fs.values().data());
-      const StepResult r = env.step(actions.actions[a]);
+      fast.qValues(fs.values().data(), 1, q.data());
+      const auto best = std::max_element(q.begin(), q.end());  // the first maximum, as greedy()
+      rec.q_sum += *best;
+      const StepResult r = env.step(actions.actions[static_cast<size_t>(best - q.begin())]);
+      rewards.push_back(r.reward);
       fs.push(r.observation);
       if (r.terminated || r.truncated) {
-        ++counts[static_cast<size_t>(r.outcome)];
+        ++rec.outcomes[static_cast<size_t>(r.outcome)];
         break;
       }
     }
+    double g = 0.0;
+    for (auto it = rewards.rbegin(); it != rewards.rend(); ++it) rec.return_sum += (g = *it + gamma * g);
+    rec.decisions += static_cast<int64_t>(rewards.size());
   }
-  return counts;
+  return rec;
 }
 
 int greedySuccesses(QNetwork& net, int stack, const ActionTable& actions, const EnvSettings& es,
                     const std::function<Map(int)>& map_for, const std::function<uint64_t(int)>& seed_for,
                     int episodes) {
-  return greedyOutcomes(net, stack, actions, es, map_for, seed_for, episodes)[static_cast<size_t>(Outcome::kSuccess)];
+  return greedyEpisodes(net, stack, actions, es, 0.99, map_for, seed_for, episodes).outcomes[static_cast<size_t>(Outcome::kSuccess)];
 }
 
 }  // namespace fb

@@ -46,6 +46,8 @@ struct TrainSettings {
                                    ///< leader that outruns its follower stops paying for it)
   double gamma = 0.99;             ///< discount factor
   double lr = 5e-4;                ///< Adam learning rate
+  double lr_end = -1.0;            ///< learning rate at the end of the run, linear from lr over
+                                   ///< the episodes; negative: lr throughout (the paper's)
   double grad_clip = 10.0;         ///< gradient-norm clip
   double tau = 0.005;              ///< Polyak rate of the target network
   bool double_dqn = AgentSettings{}.double_dqn;  ///< double-DQN target (van Hasselt 2016), as the dueling paper used; 0: eq. 6's max
@@ -94,12 +96,13 @@ struct AgentDesign {
 };
 AgentDesign designFor(const TrainSettings& s);
 
-/// Greedy episodes of a network; returns how many ended in each Outcome. `map_for(i)` and
-/// `seed_for(i)` define episode i. Safe to call from several threads with separate networks.
-OutcomeCounts greedyOutcomes(QNetwork& net, int stack, const ActionTable& actions, const EnvSettings& env,
-                             const std::function<Map(int)>& map_for, const std::function<uint64_t(int)>& seed_for,
-                             int episodes);
-/// The number of successes of greedyOutcomes.
+/// Greedy episodes of a network: how they ended and its Q forecasts against the returns
+/// (discount `gamma`). `map_for(i)` and `seed_for(i)` define episode i. Safe to call from several
+/// threads with separate networks.
+GreedyRecord greedyEpisodes(QNetwork& net, int stack, const ActionTable& actions, const EnvSettings& env, double gamma,
+                            const std::function<Map(int)>& map_for, const std::function<uint64_t(int)>& seed_for,
+                            int episodes);
+/// The number of successes of greedyEpisodes.
 int greedySuccesses(QNetwork& net, int stack, const ActionTable& actions, const EnvSettings& env,
                     const std::function<Map(int)>& map_for, const std::function<uint64_t(int)>& seed_for,
                     int episodes);
@@ -108,6 +111,9 @@ int greedySuccesses(QNetwork& net, int stack, const ActionTable& actions, const 
 double epsilonForEpisode(const TrainSettings& s, int64_t episode);
 /// PER's beta after `fraction` of the episodes: linear from per_beta_start to per_beta_end.
 double perBeta(const TrainSettings& s, double fraction);
+/// The learning rate after `fraction` of the episodes: lr, or linear from lr to lr_end when
+/// lr_end is not negative.
+double learningRate(const TrainSettings& s, double fraction);
 
 
 struct TrainSummary {

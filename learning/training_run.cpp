@@ -415,17 +415,18 @@ void TrainingRun::validateNow() {
   const int ve = static_cast<int>(s_.validation_episodes);
   const Map hard = buildRoom(fixedRoom("hard"));
   copyWeights(actor_, helper_);
-  OutcomeCounts hard_out{}, gen_out{};
+  GreedyRecord hard_out, gen_out;
   Worker side;
   side.post([&] {
-    hard_out = greedyOutcomes(helper_, d_.stack, d_.actions, es_, [&](int) { return hard; },
+    hard_out = greedyEpisodes(helper_, d_.stack, d_.actions, es_, s_.gamma, [&](int) { return hard; },
                               [](int i) { return validationSeed(i); }, ve);
   });
-  gen_out = greedyOutcomes(actor_, d_.stack, d_.actions, es_,
+  gen_out = greedyEpisodes(actor_, d_.stack, d_.actions, es_, s_.gamma,
                            [&](int i) { return validationMap(cs_.family, validationSeed(100000 + i)); },
                            [](int i) { return validationSeed(200000 + i); }, ve);
   side.wait();
-  const int hard_ok = hard_out[static_cast<size_t>(Outcome::kSuccess)], gen_ok = gen_out[static_cast<size_t>(Outcome::kSuccess)];
+  const int hard_ok = hard_out.outcomes[static_cast<size_t>(Outcome::kSuccess)];
+  const int gen_ok = gen_out.outcomes[static_cast<size_t>(Outcome::kSuccess)];
   const double hr = double(hard_ok) / ve, gr = double(gen_ok) / ve, score = 0.5 * (hr + gr);
   sum_.last_score = score;
   const bool best = score > sum_.best_score;
@@ -486,8 +487,10 @@ std::vector<std::pair<int, Outcome>> TrainingRun::vectorStep() {
   const int64_t in_dim = d_.net.inputs;
   const bool learn = replay_->size() >= s_.learning_starts && s_.updates_per_step > 0;
   const double beta = perBeta(s_, double(completed_) / double(s_.episodes));
+  const double lr = learningRate(s_, double(completed_) / double(s_.episodes));
   if (learn) {
-    learner_.post([this, beta] {
+    learner_.post([this, beta, lr] {
+      agent_.setLearningRate(lr);
       for (int64_t k = 0; k < s_.updates_per_step; ++k) {
         ReplayBatch b = replay_->sample(static_cast<int>(s_.batch), sample_rng_, beta);
         UpdateStats st = agent_.update(b);

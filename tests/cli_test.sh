@@ -201,8 +201,9 @@ PY
     "$bin/train_leader" "${args[@]}" --out "$work/ref" >/dev/null 2>&1 || fail "uninterrupted run"
     full=$(wc -l <"$work/ref/training.csv")
     [ "$(wc -l <"$work/ref/diagnostics.csv")" -eq 4 ] || fail "diagnostics.csv: want a header and 3 validations"
-    awk -F, 'NR == 1 { if ($1 != "episode" || $3 != "loss_mean" || $4 != "q_mean") exit 1; next }
-             { if ($2 <= 0 || $4 == "nan" || $5 <= 0 || $7 <= 0 || $9 < 0 || $12 <= 0) exit 1 }' "$work/ref/diagnostics.csv" ||
+    awk -F, 'NR == 1 { if ($1 != "episode" || $3 != "loss_mean" || $4 != "q_mean" || $21 != "hard_greedy_q" || NF != 24) exit 1; next }
+             { if ($2 <= 0 || $4 == "nan" || $5 <= 0 || $7 <= 0 || $9 < 0 || $12 <= 0 || NF != 24) exit 1
+               for (k = 21; k <= 24; ++k) if ($k == "nan" || $k == "inf" || $k == "-nan" || $k == 0) exit 1 }' "$work/ref/diagnostics.csv" ||
       fail "diagnostics.csv: bad header or non-positive statistics: $(cat "$work/ref/diagnostics.csv")"
     # its failure fractions and validation.csv's success add up to 1 on each set
     paste -d, "$work/ref/validation.csv" "$work/ref/diagnostics.csv" | awk -F, 'NR > 1 {

@@ -272,6 +272,40 @@ TEST(Agent, PolyakMovesTheTargetByTau) {
   for (auto& p : b->parameters()) EXPECT_NEAR(p.mean().item<float>(), 0.005f, 1e-7);
 }
 
+TEST(Agent, LearningRateSetsTheStepSize) {
+  torch::manual_seed(3);
+  QNetworkOptions o;
+  o.inputs = 4, o.hidden = 8, o.head = 8, o.actions = 3;
+  DqnAgent agent(o, AgentSettings{});
+  ReplayBatch b;
+  b.obs = torch::randn({4, 4});
+  b.next_obs = torch::randn({4, 4});
+  b.actions = torch::tensor({{0}, {1}, {2}, {1}}, torch::kInt64);
+  b.rewards = torch::tensor({1.0f, -1.0f, 5.0f, 0.0f});
+  b.terminated = torch::zeros({4});
+  b.weights = torch::ones({4});
+  auto weights = [&] {
+    std::vector<torch::Tensor> w;
+    for (const auto& p : agent.online()->parameters()) w.push_back(p.detach().clone());
+    return w;
+  };
+  auto moved = [&](const std::vector<torch::Tensor>& before) {
+    double d = 0;
+    const auto now = agent.online()->parameters();
+    for (size_t i = 0; i < now.size(); ++i) d = std::max(d, (now[i] - before[i]).abs().max().item<double>());
+    return d;
+  };
+  agent.setLearningRate(0.0);
+  auto before = weights();
+  agent.update(b);
+  EXPECT_EQ(moved(before), 0.0);
+  agent.setLearningRate(1e-3);
+  before = weights();
+  agent.update(b);
+  EXPECT_GT(moved(before), 1e-5);  // Adam's first steps move every touched weight by about lr
+  EXPECT_LT(moved(before), 1.1e-3);
+}
+
 TEST(Actions, GoldenRatioAndEvenTables) {
   const ActionTable g = goldenRatioActions();
   ASSERT_EQ(g.size(), 40);
@@ -318,6 +352,14 @@ TEST(Schedules, EpsilonBetaAndCurriculum) {
   EXPECT_DOUBLE_EQ(perBeta(s, 0.0), 0.4);
   EXPECT_NEAR(perBeta(s, 0.5), 0.7, 1e-12);
   EXPECT_DOUBLE_EQ(perBeta(s, 2.0), 1.0);
+  EXPECT_DOUBLE_EQ(learningRate(s, 0.7), 5e-4);  // the paper's: constant
+  TrainSettings anneal;
+  anneal.lr_end = 1e-4;
+  EXPECT_DOUBLE_EQ(learningRate(anneal, 0.0), 5e-4);
+  EXPECT_NEAR(learningRate(anneal, 0.5), 3e-4, 1e-15);
+  EXPECT_DOUBLE_EQ(learningRate(anneal, 3.0), 1e-4);
+  anneal.lr_end = 1e-3;
+  EXPECT_THROW(validate(anneal), std::invalid_argument);  // an "annealing" upward
   CurriculumSettings c;
   std::mt19937_64 rng(1);
   const EpisodeConfig p1 = curriculumEpisode(c, 9999, 40000, rng);
@@ -717,6 +759,53 @@ TEST(Trainer, RejectsBadSettings) {
   TrainSettings u;
   u.ablation = "no-such";
   EXPECT_THROW(validate(u), std::invalid_argument);
+}
+
+/// Validation's forecast record: the summed greedy Q and discounted returns of a rollout
+/// replayed by hand with the same network and world.
+TEST(Trainer, GreedyRecordIsTheRolloutsQAndDiscountedReturn) {
+  const auto dir = tempDir("greedy-record");
+  const Map map = loadMap(openMapFile(dir));
+  torch::manual_seed(5);
+  QNetworkOptions o;
+  o.inputs = kObservationSize * 3, o.hidden = 32, o.head = 16, o.actions = 40;
+  QNetwork net(o);
+  const ActionTable actions = goldenRatioActions();
+  EnvSettings es;
+  es.max_decisions = 30;
+  const double gamma = 0.5;
+  const GreedyRecord rec = greedyEpisodes(net, 3, actions, es, gamma, [&](int) { return map; },
+                                          [](int i) { return validationSeed(i); }, 2);
+  GreedyNetwork fast(net);
+  FormationEnv env(es);
+  FrameStack fs(3);
+  double q_sum = 0, ret_sum = 0;
+  int64_t decisions = 0, episodes = 0;
+  std::vector<float> q(40);
+  for (int i = 0; i < 2; ++i) {
+    fs.reset(env.reset(map, validationSeed(i)));
+    std::vector<double> r;
+    for (bool done = false; !done;) {
+      fast.qValues(fs.values().data(), 1, q.data());
+      q_sum += *std::max_element(q.begin(), q.end());
+      const StepResult st = env.step(actions.actions[fast.greedy(fs.values().data())]);
+      fs.push(st.observation);
+      r.push_back(st.reward);
+      done = st.terminated || st.truncated;
+    }
+    for (size_t t = 0; t < r.size(); ++t)
+      for (size_t k = t; k < r.size(); ++k) ret_sum += std::pow(gamma, double(k - t)) * r[k];
+    decisions += static_cast<int64_t>(r.size());
+    ++episodes;
+  }
+  int total = 0;
+  for (int c : rec.outcomes) total += c;
+  EXPECT_EQ(total, episodes);
+  EXPECT_EQ(rec.decisions, decisions);
+  EXPECT_NEAR(rec.q_sum, q_sum, 1e-6 * std::max(1.0, std::abs(q_sum)));
+  EXPECT_NEAR(rec.return_sum, ret_sum, 1e-9 * std::max(1.0, std::abs(ret_sum)));
+  EXPECT_NE(rec.return_sum, 0.0);
+  std::filesystem::remove_all(dir);
 }
 
 /// A short training run on an open map must learn to reach the goal: the greedy policy succeeds
