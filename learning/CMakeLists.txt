@@ -11,6 +11,7 @@ add_library(fb_learning
   replay.cpp
   dqn_agent.cpp
   diagnostics.cpp
+  n_step.cpp
   model_file.cpp
   curriculum.cpp
   trainer.cpp

@@ -19,11 +19,13 @@ UpdateStats DqnAgent::update(const ReplayBatch& b) {
     } else {
       next_q = std::get<0>(target_->forward(b.next_obs).max(1));
     }
-    target = b.rewards + s_.gamma * (1.0 - b.terminated) * next_q;
+    if (s_.n_step) target = b.rewards + torch::pow(s_.gamma, b.steps) * (1.0 - b.terminated) * next_q;
+    else target = b.rewards + s_.gamma * (1.0 - b.terminated) * next_q;  // one-step, as eq. 6
   }
   const torch::Tensor q = online_->forward(b.obs).gather(1, b.actions).squeeze(1);
-  const torch::Tensor per_sample =
-      torch::smooth_l1_loss(q, target, torch::Reduction::None);
+  const torch::Tensor per_sample = s_.huber_delta == 1.0  // the paper's Smooth L1, bit for bit
+                                       ? torch::smooth_l1_loss(q, target, torch::Reduction::None)
+                                       : torch::huber_loss(q, target, torch::Reduction::None, s_.huber_delta);
   const torch::Tensor loss = (b.weights * per_sample).mean();
   optim_.zero_grad();
   loss.backward();

@@ -18,6 +18,8 @@ struct AgentSettings {
   double tau = 0.005;         ///< Polyak rate of the target network
   bool double_dqn = true;     ///< argmax by the online network, value by the target (van Hasselt
                               ///< 2016, as the dueling paper used); false: eq. 6's plain max
+  double huber_delta = 1.0;   ///< where the Huber loss turns from squared to linear in |TD|
+  bool n_step = false;        ///< transitions sum batch.steps rewards: bootstrap with gamma^steps
 };
 
 struct UpdateStats {

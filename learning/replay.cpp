@@ -49,15 +49,18 @@ ReplayBuffer::ReplayBuffer(int64_t capacity, int64_t obs_dim) : capacity_(capaci
   rewards_.resize(capacity);
   actions_.resize(capacity);
   terminated_.resize(capacity);
+  steps_.assign(capacity, 1);
 }
 
-void ReplayBuffer::add(const float* obs, int action, float reward, const float* next_obs, bool terminated) {
+void ReplayBuffer::add(const float* obs, int action, float reward, const float* next_obs, bool terminated, int steps) {
+  if (steps < 1 || steps > 255) throw std::invalid_argument("replay: a transition sums 1 to 255 rewards");
   const int64_t i = next_;
   std::memcpy(&obs_[i * dim_], obs, dim_ * sizeof(float));
   std::memcpy(&next_obs_[i * dim_], next_obs, dim_ * sizeof(float));
   actions_[i] = action;
   rewards_[i] = reward;
   terminated_[i] = terminated ? 1 : 0;
+  steps_[i] = static_cast<uint8_t>(steps);
   next_ = (next_ + 1) % capacity_;
   size_ = std::min(size_ + 1, capacity_);
   onAdd(i);
@@ -73,6 +76,8 @@ ReplayBatch ReplayBuffer::gather(std::vector<int64_t> indices) const {
   r.actions = torch::empty({b, 1}, torch::kInt64);
   r.rewards = torch::empty({b});
   r.terminated = torch::empty({b});
+  r.steps = torch::empty({b});
+  float* st = r.steps.data_ptr<float>();
   float* o = r.obs.data_ptr<float>();
   float* n = r.next_obs.data_ptr<float>();
   int64_t* a = r.actions.data_ptr<int64_t>();
@@ -85,6 +90,7 @@ ReplayBatch ReplayBuffer::gather(std::vector<int64_t> indices) const {
     a[k] = actions_[i];
     rw[k] = rewards_[i];
     d[k] = terminated_[i];
+    st[k] = steps_[i];
   }
   r.indices = std::move(indices);
   return r;
@@ -109,6 +115,7 @@ void ReplayBuffer::save(torch::serialize::OutputArchive& ar) const {
   ar.write("replay_rewards", blob(rewards_, torch::kFloat32));
   ar.write("replay_actions", blob(actions_, torch::kInt64));
   ar.write("replay_terminated", blob(terminated_, torch::kUInt8));
+  ar.write("replay_steps", blob(steps_, torch::kUInt8));
 }
 
 void ReplayBuffer::load(torch::serialize::InputArchive& ar) {
@@ -123,6 +130,8 @@ void ReplayBuffer::load(torch::serialize::InputArchive& ar) {
   ar.read("replay_rewards", t), unblob(t, rewards_);
   ar.read("replay_actions", t), unblob(t, actions_);
   ar.read("replay_terminated", t), unblob(t, terminated_);
+  if (ar.try_read("replay_steps", t)) unblob(t, steps_);  // a checkpoint from before n-step returns: all 1
+  else std::fill(steps_.begin(), steps_.end(), uint8_t{1});
 }
 
 ReplayBatch UniformReplay::sample(int batch, std::mt19937_64& rng, double) {

@@ -33,14 +33,16 @@ class SumTree {
 struct ReplayBatch {
   std::vector<int64_t> indices;
   torch::Tensor obs, actions, rewards, next_obs, terminated, weights;
+  torch::Tensor steps;  ///< rewards summed per transition (n-step returns; 1 for one-step)
 };
 
 class ReplayBuffer {
  public:
   ReplayBuffer(int64_t capacity, int64_t obs_dim);
   virtual ~ReplayBuffer() = default;
-  /// Stores one transition, overwriting the oldest when full.
-  void add(const float* obs, int action, float reward, const float* next_obs, bool terminated);
+  /// Stores one transition, overwriting the oldest when full; `steps` rewards are summed in
+  /// `reward` (n-step returns), so it bootstraps with gamma^steps.
+  void add(const float* obs, int action, float reward, const float* next_obs, bool terminated, int steps = 1);
   /// A batch with importance weights (all 1 for uniform replay); beta is PER's bias correction.
   virtual ReplayBatch sample(int batch, std::mt19937_64& rng, double beta) = 0;
   /// Feeds back |TD errors| for the sampled indices (ignored by uniform replay).
@@ -59,7 +61,7 @@ class ReplayBuffer {
   int64_t capacity_, dim_, size_ = 0, next_ = 0;
   std::vector<float> obs_, next_obs_, rewards_;
   std::vector<int64_t> actions_;
-  std::vector<uint8_t> terminated_;
+  std::vector<uint8_t> terminated_, steps_;
 };
 
 class UniformReplay final : public ReplayBuffer {

@@ -43,6 +43,8 @@ std::vector<SettingField> settingFields(TrainSettings& s) {
       {"lr", "Adam learning rate", &s.lr},
       {"lr-end", "learning rate at the end, reached linearly from --lr over the episodes; negative: --lr throughout (the paper's)", &s.lr_end},
       {"grad-clip", "gradient-norm clip", &s.grad_clip},
+      {"n-step", "n-step returns: rewards summed per replayed transition, bootstrapping with gamma^n (the paper's: 1)", &s.n_step},
+      {"huber-delta", "where the Huber loss turns from squared to linear in |TD| (the paper's Smooth L1: 1)", &s.huber_delta},
       {"tau", "Polyak rate of the target network", &s.tau},
       {"double-dqn", "double-DQN target (online argmax, target value); 0: the plain max of eq. 6", &s.double_dqn},
       {"buffer", "replay capacity (transitions)", &s.buffer},
@@ -99,6 +101,8 @@ void validate(const TrainSettings& s) {
   need(s.lr > 0, "--lr must be positive");
   need(s.lr_end <= s.lr, "--lr-end must not exceed --lr (negative: constant --lr)");
   need(s.grad_clip > 0, "--grad-clip must be positive");
+  need(s.huber_delta > 0, "--huber-delta must be positive");
+  need(s.n_step >= 1 && s.n_step <= 20, "--n-step must be in [1, 20]");
   need(s.tau > 0 && s.tau <= 1, "--tau must be in (0, 1]");
   need(s.buffer >= s.batch && s.buffer <= 10000000, "--buffer must be in [batch, 1e7]");
   need(s.batch >= 1, "--batch must be at least 1");

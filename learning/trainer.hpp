@@ -49,6 +49,8 @@ struct TrainSettings {
   double lr_end = -1.0;            ///< learning rate at the end of the run, linear from lr over
                                    ///< the episodes; negative: lr throughout (the paper's)
   double grad_clip = 10.0;         ///< gradient-norm clip
+  double huber_delta = 1.0;        ///< the Huber loss's threshold (the paper's Smooth L1: 1)
+  int64_t n_step = 1;              ///< rewards summed per replayed transition (the paper's: 1)
   double tau = 0.005;              ///< Polyak rate of the target network
   bool double_dqn = AgentSettings{}.double_dqn;  ///< double-DQN target (van Hasselt 2016), as the dueling paper used; 0: eq. 6's max
   int64_t buffer = 100000;         ///< replay capacity

@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "learning/diagnostics.hpp"
+#include "learning/n_step.hpp"
 #include "learning/frame_stack.hpp"
 #include "learning/greedy_network.hpp"
 #include "learning/model_file.hpp"
@@ -149,6 +150,7 @@ struct Slot {
   int phase = 0, length = 0;
   std::string map_name;
   std::string curriculum_rng;  ///< the curriculum generator before this episode's draw (re-derives its map)
+  NStepQueue nstep{1, 0.99};    ///< this environment's steps waiting to become n-step transitions
 };
 
 /// A slot's episode in flight, so that a resumed run continues it instead of dropping it.
@@ -161,6 +163,7 @@ void writeSlot(torch::serialize::OutputArchive& ar, int i, const Slot& sl) {
   ar.write(k + "meta", torch::tensor({sl.index, int64_t{sl.phase}, int64_t{sl.length}}, torch::kInt64));
   ar.write(k + "acc", torch::tensor({sl.eps, sl.ret}, torch::kFloat64));
   ar.write(k + "crng", textTensor(sl.curriculum_rng));
+  ar.write(k + "nstep", torch::tensor(sl.nstep.state(), torch::kFloat64));
 }
 
 /// Reads what writeSlot wrote; `map_of` re-derives the episode's map from the slot.
@@ -180,6 +183,9 @@ void readSlot(torch::serialize::InputArchive& ar, int i, Slot& sl, const std::fu
   sl.map_name = map.name;
   sl.env->restoreState(map, std::vector<double>(env.data_ptr<double>(), env.data_ptr<double>() + env.numel()));
   sl.stack.restore(std::vector<float>(st.data_ptr<float>(), st.data_ptr<float>() + st.numel()));
+  torch::Tensor q;
+  if (ar.try_read(k + "nstep", q))  // absent from checkpoints before n-step returns: nothing queued
+    sl.nstep.restore(std::vector<double>(q.data_ptr<double>(), q.data_ptr<double>() + q.numel()), sl.stack.size());
 }
 
 /// The training settings a model file records: all but the session controls (time limits),
@@ -247,9 +253,9 @@ class TrainingRun {
   std::ofstream csv_, val_, diag_csv_;
   std::vector<Slot> slots_;
   Worker learner_;
-  std::vector<float> obs_batch_, t_obs_, t_next_, t_rew_;  ///< the actor's batch and the step's transitions
-  std::vector<int> t_act_;
-  std::vector<uint8_t> t_term_;
+  std::vector<float> obs_batch_, t_next_;  ///< the actor's batch and the stacks after the step
+  std::vector<std::pair<int, NStepQueue::Ready>> t_ready_;  ///< (slot, transition) completed by the step
+  std::vector<NStepQueue::Ready> ready_scratch_;
   std::uniform_real_distribution<double> u01_{0.0, 1.0};
   std::uniform_int_distribution<int> any_action_;
 };
@@ -285,7 +291,7 @@ AgentDesign seededDesign(const TrainSettings& s) {
 TrainingRun::TrainingRun(const TrainSettings& s, const std::filesystem::path& out, bool resume)
     : s_(s), out_(out), resume_(resume), ckpt_(out / "checkpoint.pt"), csv_path_(out / "training.csv"),
       val_path_(out / "validation.csv"), diag_path_(out / "diagnostics.csv"), d_(seededDesign(s)), es_(envSettings()),
-      agent_(d_.net, AgentSettings{s.gamma, s.lr, s.grad_clip, s.tau, s.double_dqn}), actor_(d_.net), helper_(d_.net),
+      agent_(d_.net, AgentSettings{s.gamma, s.lr, s.grad_clip, s.tau, s.double_dqn, s.huber_delta, s.n_step > 1}), actor_(d_.net), helper_(d_.net),
       replay_(makeReplay(s, d_)), base_(static_cast<uint64_t>(s.seed)), sample_rng_(splitmix64(base_ * 4 + 1)),
       action_rng_(splitmix64(base_ * 4 + 2)), curriculum_rng_(splitmix64(base_ * 4 + 3)), cs_(curriculumOf(s)),
       fixed_map_(s.curriculum ? Map{} : resolveTrainingMap(s.maps)),
@@ -294,8 +300,7 @@ TrainingRun::TrainingRun(const TrainSettings& s, const std::filesystem::path& ou
   actor_fast_.load(actor_);
   any_action_ = std::uniform_int_distribution<int>(0, d_.actions.size() - 1);
   const size_t n = static_cast<size_t>(s.envs), in = static_cast<size_t>(d_.net.inputs);
-  obs_batch_.resize(n * in), t_obs_.resize(n * in), t_next_.resize(n * in), t_rew_.resize(n);
-  t_act_.resize(n), t_term_.resize(n);
+  obs_batch_.resize(n * in), t_next_.resize(n * in);
 }
 
 void TrainingRun::restore(torch::serialize::InputArchive& saved) {
@@ -399,6 +404,7 @@ void TrainingRun::startSlots(torch::serialize::InputArchive& saved) {
   for (auto& sl : slots_) {
     sl.env = std::make_unique<FormationEnv>(es_);
     sl.stack = FrameStack(d_.stack);
+    sl.nstep = NStepQueue(static_cast<int>(s_.n_step), s_.gamma);
   }
   if (resume_) started_ = std::max(started_, resumed_started_);
   if (!resumed_slots_) {
@@ -511,19 +517,21 @@ std::vector<std::pair<int, Outcome>> TrainingRun::vectorStep() {
   for (int i = 0; i < n; ++i) {
     Slot& sl = slots_[i];
     const int a = u01_(action_rng_) < sl.eps ? any_action_(action_rng_) : greedy[i];
-    std::copy(sl.stack.values().begin(), sl.stack.values().end(), t_obs_.begin() + i * in_dim);
     const StepResult r = sl.env->step(d_.actions.actions[a]);
+    const bool over = r.terminated || r.truncated;
+    ready_scratch_.clear();
+    sl.nstep.push(sl.stack.values().data(), static_cast<int>(in_dim), a, r.reward, over, storedAsTerminal(r), ready_scratch_);
+    for (auto& t : ready_scratch_) t_ready_.push_back({i, std::move(t)});
     sl.stack.push(r.observation);
     std::copy(sl.stack.values().begin(), sl.stack.values().end(), t_next_.begin() + i * in_dim);
-    t_act_[i] = a;
-    t_rew_[i] = static_cast<float>(r.reward);
-    t_term_[i] = storedAsTerminal(r);
     sl.ret += r.reward;
     ++sl.length;
-    if (r.terminated || r.truncated) ended.push_back({i, r.outcome});
+    if (over) ended.push_back({i, r.outcome});
   }
   if (learn) learner_.wait();
-  for (int i = 0; i < n; ++i) replay_->add(&t_obs_[i * in_dim], t_act_[i], t_rew_[i], &t_next_[i * in_dim], t_term_[i]);
+  for (const auto& [i, t] : t_ready_)
+    replay_->add(t.obs.data(), t.action, t.reward, &t_next_[i * in_dim], t.terminated, t.steps);
+  t_ready_.clear();
   transitions_ += n;
   ++vector_steps_;
   if (learn) {

@@ -256,6 +256,23 @@ PY
     [ "$(cat "$work/f"/validation.csv "$work/f"/diagnostics.csv "$work/f"/training.csv "$work/f"/model_*.pt | md5sum)" = "$before" ] ||
       fail "resuming a finished run changed its logs or networks"
     expect_error "--resume" "$bin/train_leader" "${args[@]}" --out "$work/c" ;;
+  train_leader_nstep_resume)
+    # --n-step 3: the steps waiting to become n-step transitions are in the checkpoint, so a run
+    # stopped and resumed gives the uninterrupted run's bytes; and the switch changes the run
+    args=(--maps easy --episodes 240 --envs 4 --hidden 32 --head 16 --buffer 4000 --batch 32
+          --learning-starts 64 --validate-every 80 --validation-episodes 4)
+    "$bin/train_leader" "${args[@]}" --out "$work/one" >/dev/null 2>&1 || fail "one-step run"
+    args+=(--n-step 3)
+    "$bin/train_leader" "${args[@]}" --out "$work/ref" >/dev/null 2>&1 || fail "uninterrupted run"
+    grep -q '^n-step: "3"$' "$work/ref/settings.yaml" || fail "settings.yaml lacks n-step"
+    cmp -s "$work/ref/training.csv" "$work/one/training.csv" && fail "--n-step 3 trained as --n-step 1"
+    "$bin/train_leader" "${args[@]}" --out "$work/a" --max-minutes 0.03 >/dev/null 2>&1 || fail "max-minutes run"
+    [ "$(wc -l <"$work/a/training.csv")" -lt "$(wc -l <"$work/ref/training.csv")" ] || fail "the run was not interrupted"
+    "$bin/train_leader" "${args[@]}" --out "$work/a" --resume >/dev/null 2>&1 || fail "resume"
+    for f in training.csv validation.csv diagnostics.csv model_last.pt model_best.pt; do
+      cmp -s "$work/ref/$f" "$work/a/$f" || fail "$f differs from the uninterrupted run"
+    done
+    expect_error "--n-step must be in" "$bin/train_leader" --n-step 0 --out "$work/x" ;;
   compare_ompl_log)
     # OMPL benchmark logs -> Debian's ompl_benchmark_statistics -> the SQLite database of
     # Planner Arena: one experiment per map set and delay, one planner config per controller,

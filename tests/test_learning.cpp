@@ -15,6 +15,7 @@
 #include "learning/frame_stack.hpp"
 #include "learning/greedy_network.hpp"
 #include "learning/model_file.hpp"
+#include "learning/n_step.hpp"
 #include "learning/q_network.hpp"
 #include "learning/replay.hpp"
 #include "learning/trainer.hpp"
@@ -147,6 +148,31 @@ TEST(UniformReplay, OverwritesOldestAndGathersRows) {
   }
 }
 
+TEST(UniformReplay, KeepsEachTransitionsStepsThroughACheckpoint) {
+  UniformReplay r(4, 2);
+  const float o[2] = {1, 2}, n[2] = {3, 4};
+  r.add(o, 0, 1.0f, n, false, 1);
+  r.add(o, 1, 2.0f, n, true, 5);
+  EXPECT_THROW(r.add(o, 1, 2.0f, n, false, 0), std::invalid_argument);
+  std::stringstream buf;
+  {
+    torch::serialize::OutputArchive ar;
+    r.save(ar);
+    ar.save_to(buf);
+  }
+  UniformReplay back(4, 2);
+  torch::serialize::InputArchive in;
+  in.load_from(buf);
+  back.load(in);
+  std::mt19937_64 rng(1);
+  const ReplayBatch b = back.sample(32, rng, 0.0);
+  for (int k = 0; k < 32; ++k) {
+    const int64_t i = b.indices[k];
+    EXPECT_EQ(b.steps[k].item<float>(), i == 0 ? 1.0f : 5.0f);
+    EXPECT_EQ(b.terminated[k].item<float>(), i == 0 ? 0.0f : 1.0f);
+  }
+}
+
 TEST(QNetwork, DuelingCombinationIsEq5AndSizeMatchesThePaper) {
   torch::manual_seed(0);
   QNetwork net(QNetworkOptions{});
@@ -270,6 +296,115 @@ TEST(Agent, PolyakMovesTheTargetByTau) {
   for (auto& p : b->parameters()) p.fill_(0.0);
   polyakUpdate(a, b, 0.005);
   for (auto& p : b->parameters()) EXPECT_NEAR(p.mean().item<float>(), 0.005f, 1e-7);
+}
+
+TEST(NStep, SumsDiscountedRewardsAndFlushesAtTheEpisodesEnd) {
+  NStepQueue q(3, 0.5);
+  std::vector<NStepQueue::Ready> out;
+  auto push = [&](float o, double r, bool ended, bool term) { q.push(&o, 1, static_cast<int>(o), r, ended, term, out); };
+  push(1, 1.0, false, false);
+  push(2, 2.0, false, false);
+  EXPECT_TRUE(out.empty());
+  push(3, 3.0, false, false);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].obs[0], 1.0f);
+  EXPECT_EQ(out[0].action, 1);
+  EXPECT_FLOAT_EQ(out[0].reward, 1 + 0.5 * 2 + 0.25 * 3);
+  EXPECT_EQ(out[0].steps, 3);
+  EXPECT_FALSE(out[0].terminated);
+  push(4, 4.0, false, false);
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_FLOAT_EQ(out[1].reward, 2 + 0.5 * 3 + 0.25 * 4);
+  // a checkpoint between steps: a copy restored from the state continues the same way
+  NStepQueue copy(3, 0.5);
+  copy.restore(q.state(), 1);
+  EXPECT_EQ(copy.pending(), 2u);
+  push(5, 5.0, true, true);  // the episode ends: everything queued comes out, terminal
+  ASSERT_EQ(out.size(), 5u);
+  const double want[] = {3 + 0.5 * 4 + 0.25 * 5, 4 + 0.5 * 5, 5};
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_FLOAT_EQ(out[2 + k].reward, want[k]);
+    EXPECT_EQ(out[2 + k].steps, 3 - k);
+    EXPECT_TRUE(out[2 + k].terminated);
+  }
+  EXPECT_EQ(q.pending(), 0u);
+  std::vector<NStepQueue::Ready> out2;
+  float five = 5;
+  copy.push(&five, 1, 5, 5.0, true, false, out2);  // a truncation: bootstraps, with gamma^steps
+  ASSERT_EQ(out2.size(), 3u);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_FLOAT_EQ(out2[k].reward, want[k]);
+    EXPECT_FALSE(out2[k].terminated);
+  }
+  EXPECT_THROW(copy.restore({5.0}, 1), std::invalid_argument);  // more queued than n - 1
+  EXPECT_THROW(copy.restore({1.0, 0.0, 1.0}, 1), std::invalid_argument);  // a step without its observation
+  EXPECT_THROW(NStepQueue(0, 0.9), std::invalid_argument);
+}
+
+TEST(NStep, OneStepPassesEveryStepThroughUnchanged) {
+  NStepQueue q(1, 0.99);
+  std::vector<NStepQueue::Ready> out;
+  const float o[2] = {0.25f, -1.0f};
+  q.push(o, 2, 7, 0.123456789, false, false, out);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].reward, static_cast<float>(0.123456789));
+  EXPECT_EQ(out[0].steps, 1);
+  EXPECT_EQ(out[0].obs, std::vector<float>(o, o + 2));
+  EXPECT_EQ(q.pending(), 0u);
+}
+
+TEST(Agent, NStepTargetsBootstrapWithGammaToTheSteps) {
+  torch::manual_seed(4);
+  QNetworkOptions o;
+  o.inputs = 4, o.hidden = 8, o.head = 8, o.actions = 3;
+  AgentSettings s;
+  s.gamma = 0.9;
+  s.double_dqn = false;
+  s.n_step = true;
+  DqnAgent agent(o, s);
+  ReplayBatch b;
+  b.obs = torch::randn({3, 4});
+  b.next_obs = torch::randn({3, 4});
+  b.actions = torch::tensor({{0}, {1}, {2}}, torch::kInt64);
+  b.rewards = torch::tensor({1.0f, 2.0f, 3.0f});
+  b.terminated = torch::tensor({0.0f, 0.0f, 1.0f});
+  b.steps = torch::tensor({3.0f, 1.0f, 2.0f});
+  b.weights = torch::ones({3});
+  torch::Tensor q, next_max;
+  {
+    torch::NoGradGuard g;
+    q = agent.online()->forward(b.obs).gather(1, b.actions).squeeze(1);
+    next_max = std::get<0>(agent.target()->forward(b.next_obs).max(1));
+  }
+  const UpdateStats st = agent.update(b);
+  EXPECT_NEAR(st.td_abs[0], std::abs(1.0f + 0.729f * next_max[0].item<float>() - q[0].item<float>()), 1e-5);
+  EXPECT_NEAR(st.td_abs[1], std::abs(2.0f + 0.9f * next_max[1].item<float>() - q[1].item<float>()), 1e-5);
+  EXPECT_NEAR(st.td_abs[2], std::abs(3.0f - q[2].item<float>()), 1e-5);  // terminal: no bootstrap
+}
+
+TEST(Agent, HuberDeltaSetsWhereTheLossTurnsLinear) {
+  for (double delta : {1.0, 2.0, 10.0}) {
+    torch::manual_seed(2);
+    QNetworkOptions o;
+    o.inputs = 4, o.hidden = 8, o.head = 8, o.actions = 3;
+    AgentSettings s;
+    s.huber_delta = delta;
+    DqnAgent agent(o, s);
+    ReplayBatch b;
+    b.obs = torch::randn({1, 4});
+    b.next_obs = torch::randn({1, 4});
+    b.actions = torch::tensor({{1}}, torch::kInt64);
+    b.terminated = torch::ones({1});  // the target is the reward
+    b.weights = torch::ones({1});
+    float q = 0;
+    {
+      torch::NoGradGuard g;
+      q = agent.online()->forward(b.obs)[0][1].item<float>();
+    }
+    b.rewards = torch::tensor({q + 3.0f});  // |TD| = 3
+    const double want = 3.0 < delta ? 0.5 * 9.0 : delta * (3.0 - 0.5 * delta);
+    EXPECT_NEAR(agent.update(b).loss, want, 1e-4) << "delta " << delta;
+  }
 }
 
 TEST(Agent, LearningRateSetsTheStepSize) {
