@@ -1,14 +1,16 @@
-// Bullet backend: the boxes live in a btCollisionWorld (dynamic AABB tree broadphase). Rays use
-// btCollisionWorld::rayTest against a triangle mesh of the boxes' side faces (Bullet's ray test
+// Bullet backend: the boxes live in a btCollisionWorld (dynamic AABB tree broadphase). Rays ask
+// the broadphase once per query (a scan's whole fan) for the boxes within range, then run
+// Bullet's slab test (btRayAabb, exact for a box) in each box's own frame; Bullet's ray test
 // against convex boxes goes through an iterative convex cast that misses grazing rays by
-// centimetres; ray-triangle is exact); overlap uses contactTest; clearance asks the broadphase for the boxes
-// whose bounds come within the cap, then runs Bullet's GJK (EPA for deep penetration) per box.
+// centimetres, and its triangle-mesh ray test, exact too, walks a BVH per ray at several times
+// the cost. Overlap uses contactTest; clearance asks the broadphase for the boxes whose bounds
+// come within the cap, then runs Bullet's GJK (EPA for deep penetration) per box.
 #include <btBulletCollisionCommon.h>
-#include <BulletCollision/NarrowPhaseCollision/btRaycastCallback.h>
 #include <BulletCollision/NarrowPhaseCollision/btGjkEpaPenetrationDepthSolver.h>
 #include <BulletCollision/NarrowPhaseCollision/btGjkPairDetector.h>
 #include <BulletCollision/NarrowPhaseCollision/btPointCollector.h>
 #include <BulletCollision/NarrowPhaseCollision/btVoronoiSimplexSolver.h>
+#include <LinearMath/btAabbUtil2.h>
 
 #include <algorithm>
 #include <cmath>
@@ -34,8 +36,6 @@ class BulletWorld final : public CollisionWorld {
       : CollisionWorld(std::move(boxes)),
         dispatcher_(&config_),
         world_(&dispatcher_, &broadphase_, &config_),
-        ray_dispatcher_(&config_),
-        ray_world_(&ray_dispatcher_, &ray_broadphase_, &config_),
         query_sphere_(1.0) {
     shapes_.reserve(boxes_.size());
     objects_.reserve(boxes_.size());
@@ -56,59 +56,33 @@ class BulletWorld final : public CollisionWorld {
     query_.setCollisionShape(&query_sphere_);
 
     for (const Box& b : boxes_) {
-      const double c = std::cos(b.yaw_rad), s = std::sin(b.yaw_rad);
-      const double hx = 0.5 * b.size.x(), hy = 0.5 * b.size.y();
-      btVector3 corner[4];
-      const double sx[4] = {-1, 1, 1, -1}, sy[4] = {-1, -1, 1, 1};
-      for (int k = 0; k < 4; ++k) {
-        const double lx = sx[k] * hx, ly = sy[k] * hy;
-        corner[k] = btVector3(b.center.x() + c * lx - s * ly, b.center.y() + s * lx + c * ly, 0.0);
-      }
-      for (int k = 0; k < 4; ++k) {
-        const btVector3 a = corner[k], e = corner[(k + 1) % 4];
-        const btVector3 lo(0, 0, -kHalfHeight), hi(0, 0, kHalfHeight);
-        mesh_.addTriangle(a + lo, e + lo, e + hi);
-        mesh_.addTriangle(a + lo, e + hi, a + hi);
-      }
-    }
-    if (!boxes_.empty()) {
-      mesh_shape_ = std::make_unique<btBvhTriangleMeshShape>(&mesh_, true);
-      mesh_object_.setCollisionShape(mesh_shape_.get());
-      ray_world_.addCollisionObject(&mesh_object_);
-      ray_world_.updateAabbs();
+      const btVector3 half(0.5 * b.size.x(), 0.5 * b.size.y(), kHalfHeight);
+      local_.push_back({b.center, std::cos(b.yaw_rad), std::sin(b.yaw_rad), -half, half});
     }
   }
 
   ~BulletWorld() override {
     for (auto& o : objects_) world_.removeCollisionObject(o.get());
-    if (mesh_shape_) ray_world_.removeCollisionObject(&mesh_object_);
   }
 
   std::string_view backend() const override { return "bullet"; }
 
   double rayCast(const Vec2& origin, const Vec2& dir, double max_range) const override {
-    const btVector3 from(origin.x(), origin.y(), 0.0);
-    const btVector3 to(origin.x() + dir.x() * max_range, origin.y() + dir.y() * max_range, 0.0);
-    btCollisionWorld::ClosestRayResultCallback cb(from, to);
-    ray_world_.rayTest(from, to, cb);
-    if (!cb.hasHit()) return max_range;
-    return cb.m_closestHitFraction * max_range;
+    boxesNear(origin, max_range);
+    return nearestHit(origin, dir, max_range);
+  }
+
+  void scan(const Vec2& origin, double heading_rad, const std::vector<double>& angles_rad, double max_range,
+            std::vector<double>& out) const override {
+    boxesNear(origin, max_range);
+    for (size_t i = 0; i < angles_rad.size(); ++i) {
+      const double a = heading_rad + angles_rad[i];
+      out[i] = nearestHit(origin, Vec2{std::cos(a), std::sin(a)}, max_range);
+    }
   }
 
   double clearance(const Disc& disc, double cap) const override {
-    struct Collect : btBroadphaseAabbCallback {
-      std::vector<int>* out;
-      bool process(const btBroadphaseProxy* proxy) override {
-        out->push_back(static_cast<const btCollisionObject*>(proxy->m_clientObject)->getUserIndex());
-        return true;
-      }
-    } collect;
-    candidates_.clear();
-    collect.out = &candidates_;
-    const double reach = disc.radius_m + (std::isfinite(cap) ? std::max(cap, 0.0) : 1e6);
-    const btVector3 lo(disc.center.x() - reach, disc.center.y() - reach, -kHalfHeight);
-    const btVector3 hi(disc.center.x() + reach, disc.center.y() + reach, kHalfHeight);
-    world_.getBroadphase()->aabbTest(lo, hi, collect);
+    boxesNear(disc.center, disc.radius_m + (std::isfinite(cap) ? std::max(cap, 0.0) : 1e6));
 
     double best = cap;
     query_sphere_.setUnscaledRadius(disc.radius_m);
@@ -143,20 +117,53 @@ class BulletWorld final : public CollisionWorld {
   }
 
  private:
+  /// A box in its own frame: centre, yaw's cosine and sine, and its bounds there.
+  struct LocalBox {
+    Vec2 center;
+    double c, s;
+    btVector3 lo, hi;
+  };
+
+  /// The boxes whose bounds come within `reach` of `p` (the broadphase's answer) into candidates_.
+  void boxesNear(const Vec2& p, double reach) const {
+    struct Collect : btBroadphaseAabbCallback {
+      std::vector<int>* out;
+      bool process(const btBroadphaseProxy* proxy) override {
+        out->push_back(static_cast<const btCollisionObject*>(proxy->m_clientObject)->getUserIndex());
+        return true;
+      }
+    } collect;
+    candidates_.clear();
+    collect.out = &candidates_;
+    const btVector3 lo(p.x() - reach, p.y() - reach, -kHalfHeight), hi(p.x() + reach, p.y() + reach, kHalfHeight);
+    world_.getBroadphase()->aabbTest(lo, hi, collect);
+  }
+
+  /// The nearest hit of the ray among candidates_ (max_range when none), each box's slab test in
+  /// its own frame, where the ray runs from the origin to max_range along `dir`.
+  double nearestHit(const Vec2& origin, const Vec2& dir, double max_range) const {
+    btScalar best = 1.0;  // as a fraction of max_range
+    for (int i : candidates_) {
+      const LocalBox& b = local_[i];
+      const Vec2 o = origin - b.center;
+      const btVector3 from(b.c * o.x() + b.s * o.y(), -b.s * o.x() + b.c * o.y(), 0.0);
+      const btVector3 d(max_range * (b.c * dir.x() + b.s * dir.y()), max_range * (-b.s * dir.x() + b.c * dir.y()), 0.0);
+      btScalar param = best;
+      btVector3 normal;
+      if (btRayAabb(from, from + d, b.lo, b.hi, param, normal)) best = std::min(best, param);
+    }
+    return best * max_range;
+  }
+
   btDefaultCollisionConfiguration config_;
   btCollisionDispatcher dispatcher_;
   btDbvtBroadphase broadphase_;
   mutable btCollisionWorld world_;
-  btCollisionDispatcher ray_dispatcher_;
-  btDbvtBroadphase ray_broadphase_;
-  mutable btCollisionWorld ray_world_;
-  btTriangleMesh mesh_{true, false};
-  std::unique_ptr<btBvhTriangleMeshShape> mesh_shape_;
-  btCollisionObject mesh_object_;
   std::vector<std::unique_ptr<btBoxShape>> shapes_;
   std::vector<std::unique_ptr<btCollisionObject>> objects_;
   mutable btSphereShape query_sphere_;
   mutable btCollisionObject query_;
+  std::vector<LocalBox> local_;
   mutable std::vector<int> candidates_;
 };
 
