@@ -23,12 +23,14 @@ inline void requireFinite(double v, const std::string& name) {
   if (!std::isfinite(v)) throw UsageError("--" + name + " must be a finite number");
 }
 
-/// Parses argv; prints help and exits 0 on --help.
+/// Parses argv (with positional arguments when `pos` is given); prints help and exits 0 on --help.
 inline po::variables_map parse(int argc, char** argv, const po::options_description& desc,
-                               const std::string& usage) {
+                               const std::string& usage, const po::positional_options_description* pos = nullptr) {
   po::variables_map vm;
   try {
-    po::store(po::command_line_parser(argc, argv).options(desc).run(), vm);
+    auto parser = po::command_line_parser(argc, argv).options(desc);
+    if (pos) parser.positional(*pos);
+    po::store(parser.run(), vm);
     if (vm.count("help")) {
       std::cout << usage << "\n\n" << desc << "\n";
       std::exit(0);

@@ -53,17 +53,7 @@ int main(int argc, char** argv) {
         "summary", po::value<std::vector<std::string>>(&inputs), "compare output folders or summary.json files");
     po::positional_options_description pos;
     pos.add("summary", -1);
-    po::variables_map vm;
-    try {
-      po::store(po::command_line_parser(argc, argv).options(desc).positional(pos).run(), vm);
-      if (vm.count("help")) {
-        std::cout << "usage: plot_runs --out STEM [--maps suite] RUN_DIR_OR_SUMMARY...\n\n" << desc << "\n";
-        return 0;
-      }
-      po::notify(vm);
-    } catch (const po::error& e) {
-      throw fb::cli::UsageError(e.what());
-    }
+    fb::cli::parse(argc, argv, desc, "usage: plot_runs --out STEM [--maps suite] RUN_DIR_OR_SUMMARY...", &pos);
     if (inputs.empty()) throw fb::cli::UsageError("give at least one compare output folder or summary.json");
     std::vector<fb::SuccessCurve> curves;
     std::set<std::string> seen;

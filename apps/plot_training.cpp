@@ -125,17 +125,7 @@ int main(int argc, char** argv) {
         "run", po::value<std::vector<std::string>>(&inputs), "train_leader output folders or MODEL.validation.csv files");
     po::positional_options_description pos;
     pos.add("run", -1);
-    po::variables_map vm;
-    try {
-      po::store(po::command_line_parser(argc, argv).options(desc).positional(pos).run(), vm);
-      if (vm.count("help")) {
-        std::cout << "usage: plot_training --out STEM [--label NAME]... RUN_DIR_OR_VALIDATION_CSV...\n\n" << desc << "\n";
-        return 0;
-      }
-      po::notify(vm);
-    } catch (const po::error& e) {
-      throw fb::cli::UsageError(e.what());
-    }
+    fb::cli::parse(argc, argv, desc, "usage: plot_training --out STEM [--label NAME]... RUN_DIR_OR_VALIDATION_CSV...", &pos);
     if (inputs.empty()) throw fb::cli::UsageError("give at least one training folder or *.validation.csv");
     if (!labels.empty() && labels.size() != inputs.size())
       throw fb::cli::UsageError(std::to_string(labels.size()) + " labels for " + std::to_string(inputs.size()) + " runs");
