@@ -248,6 +248,7 @@ class TrainingRun {
   bool diag_resumed_ = false;  ///< the checkpoint holds diagnostics to continue
   bool resumed_slots_ = false; ///< the checkpoint holds the episodes in flight of this very run
   int64_t resumed_started_ = 0;
+  int64_t last_validation_ = -1;  ///< the episode count of this session's last validation
   int64_t start_updates_ = 0, start_completed_ = 0;
   LearnerDiagnostics diag_;
   std::ofstream csv_, val_, diag_csv_;
@@ -431,6 +432,7 @@ void TrainingRun::validateNow() {
                            [&](int i) { return validationMap(cs_.family, validationSeed(100000 + i)); },
                            [](int i) { return validationSeed(200000 + i); }, ve);
   side.wait();
+  last_validation_ = completed_;
   const int hard_ok = hard_out.outcomes[static_cast<size_t>(Outcome::kSuccess)];
   const int gen_ok = gen_out.outcomes[static_cast<size_t>(Outcome::kSuccess)];
   const double hr = double(hard_ok) / ve, gr = double(gen_ok) / ve, score = 0.5 * (hr + gr);
@@ -579,7 +581,8 @@ TrainSummary TrainingRun::finish() {
   // The last network is validated once when the run ends; resuming a finished run changes nothing
   // and validates nothing again.
   const bool ended_now = start_completed_ < s_.episodes;
-  if (sum_.finished && ended_now && (s_.validate_every == 0 || completed_ % s_.validate_every != 0)) validateNow();
+  const bool validated_here = last_validation_ == completed_ || (s_.validate_every > 0 && completed_ % s_.validate_every == 0);
+  if (sum_.finished && ended_now && !validated_here) validateNow();
   saveModel(out_ / "model_last.pt", agent_.online(), info_);
   if (sum_.best_score < 0) saveModel(out_ / "model_best.pt", agent_.online(), info_);
   checkpoint();
