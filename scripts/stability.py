@@ -4,12 +4,15 @@
 For each run (a train_leader output folder, or a model's NAME.validation.csv) it reads
 validation.csv and gives: the episode at which hard validation first reached --reach (95%), the
 lowest hard validation at any later check (the stability criterion: a run that has learned the
-task should not fall back), and the last check's hard and family-set success.
+task should not fall back), and the last check's hard and family-set success; where the run's
+folder holds final_network.summary.json (compare's summary of its model_last.pt), the final
+network's success through compare on each map set it ran.
 
 Usage: scripts/stability.py [--reach 0.95] [--labels A,B,...] RUN [RUN ...]
 """
 import argparse
 import csv
+import json
 import os
 import sys
 
@@ -38,6 +41,17 @@ def read(path):
     return rows
 
 
+def final_network(path):
+    """compare's success per map set of the run's final network, or None."""
+    f = os.path.join(path, "final_network.summary.json") if os.path.isdir(path) else None
+    if not f or not os.path.exists(f):
+        return None
+    try:
+        return " / ".join("%s %.1f%%" % (r["maps"], 100 * r["success_rate"]) for r in json.load(open(f))["runs"])
+    except (ValueError, KeyError, TypeError):
+        raise SystemExit("stability: %s is not a compare summary.json" % f)
+
+
 def summary(rows, reach):
     """(first episode with hard >= reach or None, lowest hard after it or None, last hard, last family)."""
     first = next((i for i, r in enumerate(rows) if r[1] >= reach - 1e-12), None)
@@ -61,12 +75,16 @@ def main():
     if len(labels) != len(a.runs):
         raise SystemExit("stability: %d labels for %d runs" % (len(labels), len(a.runs)))
     runs = [read(r) for r in a.runs]  # every input checked before a line is written
-    print("| run | checks | hard first >= %s at episode | lowest hard after it | last check: hard / family set |" % pct(a.reach))
-    print("| --- | --- | --- | --- | --- |")
-    for label, rows in zip(labels, runs):
+    finals = [final_network(r) for r in a.runs]
+    extra = any(f is not None for f in finals)
+    print("| run | checks | hard first >= %s at episode | lowest hard after it | last check: hard / family set |%s"
+          % (pct(a.reach), " final network through compare |" if extra else ""))
+    print("| --- | --- | --- | --- | --- |" + (" --- |" if extra else ""))
+    for label, rows, fin in zip(labels, runs, finals):
         first, low, hard, fam = summary(rows, a.reach)
-        print("| %s | %d | %s | %s | %s / %s |" % (label, len(rows), "never" if first is None else "{:,}".format(first),
-                                                   pct(low), pct(hard), pct(fam)))
+        print("| %s | %d | %s | %s | %s / %s |%s" % (label, len(rows), "never" if first is None else "{:,}".format(first),
+                                                     pct(low), pct(hard), pct(fam),
+                                                     (" %s |" % (fin or "-")) if extra else ""))
 
 
 if __name__ == "__main__":

@@ -395,6 +395,16 @@ PY
     expect_error "not a readable summary.json" "$bin/plot_runs" --out "$work/x" "$work/bad.json"
     expect_error "no run with difficulty bins on hard" "$bin/plot_runs" --maps hard --out "$work/x" "$work/a"
     [ ! -e "$work/x.png" ] || fail "figure written after an error" ;;
+  stability_script)
+    # the stability criterion of a run's validation: first check at 95% hard, lowest after it
+    python3 scripts/stability.py data/results/stability/probe-paper-seed-2 data/results/stability/probe-tau0.001-seed-2 >"$work/t" || fail "stability.py"
+    grep -q '^| probe-paper-seed-2 | 20 | 250 | 0% | 100% / 100% |$' "$work/t" || { cat "$work/t"; fail "paper probe row"; }
+    grep -q '^| probe-tau0.001-seed-2 | 20 | 500 | 0% | 26% / 12% |$' "$work/t" || { cat "$work/t"; fail "tau probe row"; }
+    python3 scripts/stability.py --labels s2 data/results/stability/screening/lr1e4-now-s2 >"$work/t" || fail "stability.py with a final network"
+    grep -q '^| s2 | 12 | 2,000 | 90% | 100% / 100% | hard 100.0% / generalization 98.0% |$' "$work/t" || { cat "$work/t"; fail "final network column"; }
+    python3 scripts/stability.py --reach 1.01 data/models/leader.validation.csv 2>"$work/err" && fail "--reach above 1"
+    python3 scripts/stability.py README.md 2>"$work/err" && fail "not a run"
+    grep -q "not a training folder" "$work/err" || fail "no reason given" ;;
   plot_training)
     # validation curves and diagnostics of several runs in one figure; bad input gets one line
     "$bin/plot_training" --out "$work/fig" data/results/stability/probe-paper-seed-2 data/models/leader.validation.csv 2>"$work/err" || { cat "$work/err"; fail "plot_training"; }

@@ -197,6 +197,14 @@ TEST(QNetwork, DuelingCombinationIsEq5AndSizeMatchesThePaper) {
   EXPECT_LT(parameterCount(s), parameterCount(net));
 }
 
+/// Before an update: the online network's Q of each sample's action, and the target network's
+/// largest Q at the next state (eq. 6's bootstrap).
+std::pair<torch::Tensor, torch::Tensor> chosenQAndNextMax(DqnAgent& agent, const ReplayBatch& b) {
+  torch::NoGradGuard g;
+  return {agent.online()->forward(b.obs).gather(1, b.actions).squeeze(1),
+          std::get<0>(agent.target()->forward(b.next_obs).max(1))};
+}
+
 TEST(Agent, TerminationsCutTheBootstrapTruncationsKeepIt) {
   torch::manual_seed(1);
   QNetworkOptions o;
@@ -212,12 +220,7 @@ TEST(Agent, TerminationsCutTheBootstrapTruncationsKeepIt) {
   b.rewards = torch::tensor({1.0f, 1.0f});
   b.terminated = torch::tensor({1.0f, 0.0f});
   b.weights = torch::ones({2});
-  torch::Tensor q, next_max;
-  {
-    torch::NoGradGuard g;
-    q = agent.online()->forward(b.obs).gather(1, b.actions).squeeze(1);
-    next_max = std::get<0>(agent.target()->forward(b.next_obs).max(1));
-  }
+  const auto [q, next_max] = chosenQAndNextMax(agent, b);
   const UpdateStats st = agent.update(b);
   EXPECT_NEAR(st.td_abs[0], std::abs(1.0f - q[0].item<float>()), 1e-5);  // no bootstrap
   EXPECT_NEAR(st.td_abs[1], std::abs(1.0f + 0.9f * next_max[1].item<float>() - q[1].item<float>()), 1e-5);
@@ -370,12 +373,7 @@ TEST(Agent, NStepTargetsBootstrapWithGammaToTheSteps) {
   b.terminated = torch::tensor({0.0f, 0.0f, 1.0f});
   b.steps = torch::tensor({3.0f, 1.0f, 2.0f});
   b.weights = torch::ones({3});
-  torch::Tensor q, next_max;
-  {
-    torch::NoGradGuard g;
-    q = agent.online()->forward(b.obs).gather(1, b.actions).squeeze(1);
-    next_max = std::get<0>(agent.target()->forward(b.next_obs).max(1));
-  }
+  const auto [q, next_max] = chosenQAndNextMax(agent, b);
   const UpdateStats st = agent.update(b);
   EXPECT_NEAR(st.td_abs[0], std::abs(1.0f + 0.729f * next_max[0].item<float>() - q[0].item<float>()), 1e-5);
   EXPECT_NEAR(st.td_abs[1], std::abs(2.0f + 0.9f * next_max[1].item<float>() - q[1].item<float>()), 1e-5);
