@@ -48,17 +48,13 @@ class BulletWorld final : public CollisionWorld {
       obj->setCollisionShape(shape.get());
       obj->setWorldTransform(planarTransform(b.center, b.yaw_rad));
       obj->setUserIndex(static_cast<int>(i));
+      frames_.push_back(boxFrame(b));
       world_.addCollisionObject(obj.get());
       shapes_.push_back(std::move(shape));
       objects_.push_back(std::move(obj));
     }
     world_.updateAabbs();
     query_.setCollisionShape(&query_sphere_);
-
-    for (const Box& b : boxes_) {
-      const btVector3 half(0.5 * b.size.x(), 0.5 * b.size.y(), kHalfHeight);
-      local_.push_back({b.center, std::cos(b.yaw_rad), std::sin(b.yaw_rad), -half, half});
-    }
   }
 
   ~BulletWorld() override {
@@ -117,13 +113,6 @@ class BulletWorld final : public CollisionWorld {
   }
 
  private:
-  /// A box in its own frame: centre, yaw's cosine and sine, and its bounds there.
-  struct LocalBox {
-    Vec2 center;
-    double c, s;
-    btVector3 lo, hi;
-  };
-
   /// The boxes whose bounds come within `reach` of `p` (the broadphase's answer) into candidates_.
   void boxesNear(const Vec2& p, double reach) const {
     struct Collect : btBroadphaseAabbCallback {
@@ -144,13 +133,14 @@ class BulletWorld final : public CollisionWorld {
   double nearestHit(const Vec2& origin, const Vec2& dir, double max_range) const {
     btScalar best = 1.0;  // as a fraction of max_range
     for (int i : candidates_) {
-      const LocalBox& b = local_[i];
+      const BoxFrame& b = frames_[i];
       const Vec2 o = origin - b.center;
       const btVector3 from(b.c * o.x() + b.s * o.y(), -b.s * o.x() + b.c * o.y(), 0.0);
       const btVector3 d(max_range * (b.c * dir.x() + b.s * dir.y()), max_range * (-b.s * dir.x() + b.c * dir.y()), 0.0);
+      const btVector3 half(b.half.x(), b.half.y(), kHalfHeight);
       btScalar param = best;
       btVector3 normal;
-      if (btRayAabb(from, from + d, b.lo, b.hi, param, normal)) best = std::min(best, param);
+      if (btRayAabb(from, from + d, -half, half, param, normal)) best = std::min(best, param);
     }
     return best * max_range;
   }
@@ -163,7 +153,7 @@ class BulletWorld final : public CollisionWorld {
   std::vector<std::unique_ptr<btCollisionObject>> objects_;
   mutable btSphereShape query_sphere_;
   mutable btCollisionObject query_;
-  std::vector<LocalBox> local_;
+  std::vector<BoxFrame> frames_;  ///< each box with its yaw's sine and cosine, for rays in its frame
   mutable std::vector<int> candidates_;
 };
 
