@@ -5,6 +5,6 @@ target_link_libraries(train_leader PRIVATE fb_learning Boost::program_options fb
 add_executable(compare compare.cpp)
 target_link_libraries(compare PRIVATE fb_eval Boost::program_options fb_warnings)
 add_executable(plot_runs plot_runs.cpp)
+target_link_libraries(plot_runs PRIVATE fb_eval Boost::program_options fb_warnings)
 add_executable(plot_training plot_training.cpp)
 target_link_libraries(plot_training PRIVATE fb_eval Boost::program_options fb_warnings)
-target_link_libraries(plot_runs PRIVATE fb_eval Boost::program_options fb_warnings)
