@@ -255,8 +255,8 @@ class TrainingRun {
   std::vector<Slot> slots_;
   Worker learner_;
   std::vector<float> obs_batch_, t_next_;  ///< the actor's batch and the stacks after the step
-  std::vector<std::pair<int, NStepQueue::Ready>> t_ready_;  ///< (slot, transition) completed by the step
-  std::vector<NStepQueue::Ready> ready_scratch_;
+  std::vector<NStepQueue::Ready> t_ready_;  ///< the transitions the step completed
+  std::vector<int> t_slot_;                 ///< ... and the slot of each (whose t_next_ they end in)
   std::uniform_real_distribution<double> u01_{0.0, 1.0};
   std::uniform_int_distribution<int> any_action_;
 };
@@ -521,9 +521,8 @@ std::vector<std::pair<int, Outcome>> TrainingRun::vectorStep() {
     const int a = u01_(action_rng_) < sl.eps ? any_action_(action_rng_) : greedy[i];
     const StepResult r = sl.env->step(d_.actions.actions[a]);
     const bool over = r.terminated || r.truncated;
-    ready_scratch_.clear();
-    sl.nstep.push(sl.stack.values().data(), static_cast<int>(in_dim), a, r.reward, over, storedAsTerminal(r), ready_scratch_);
-    for (auto& t : ready_scratch_) t_ready_.push_back({i, std::move(t)});
+    sl.nstep.push(sl.stack.values().data(), static_cast<int>(in_dim), a, r.reward, over, storedAsTerminal(r), t_ready_);
+    t_slot_.resize(t_ready_.size(), i);
     sl.stack.push(r.observation);
     std::copy(sl.stack.values().begin(), sl.stack.values().end(), t_next_.begin() + i * in_dim);
     sl.ret += r.reward;
@@ -531,9 +530,11 @@ std::vector<std::pair<int, Outcome>> TrainingRun::vectorStep() {
     if (over) ended.push_back({i, r.outcome});
   }
   if (learn) learner_.wait();
-  for (const auto& [i, t] : t_ready_)
-    replay_->add(t.obs.data(), t.action, t.reward, &t_next_[i * in_dim], t.terminated, t.steps);
-  t_ready_.clear();
+  for (size_t k = 0; k < t_ready_.size(); ++k) {
+    const NStepQueue::Ready& t = t_ready_[k];
+    replay_->add(t.obs.data(), t.action, t.reward, &t_next_[t_slot_[k] * in_dim], t.terminated, t.steps);
+  }
+  t_ready_.clear(), t_slot_.clear();
   transitions_ += n;
   ++vector_steps_;
   if (learn) {
@@ -578,11 +579,11 @@ void TrainingRun::progressLine(double now) {
 TrainSummary TrainingRun::finish() {
   sum_.episodes_done = completed_;
   sum_.finished = completed_ >= s_.episodes;
-  // The last network is validated once when the run ends; resuming a finished run changes nothing
-  // and validates nothing again.
+  // The last network is validated once when the run ends, unless the loop's last step just did
+  // (the run finished in this session, so that validation is this session's); resuming a finished
+  // run changes nothing and validates nothing again.
   const bool ended_now = start_completed_ < s_.episodes;
-  const bool validated_here = last_validation_ == completed_ || (s_.validate_every > 0 && completed_ % s_.validate_every == 0);
-  if (sum_.finished && ended_now && !validated_here) validateNow();
+  if (sum_.finished && ended_now && last_validation_ != completed_) validateNow();
   saveModel(out_ / "model_last.pt", agent_.online(), info_);
   if (sum_.best_score < 0) saveModel(out_ / "model_best.pt", agent_.online(), info_);
   checkpoint();
