@@ -41,6 +41,7 @@ FB_INLINE void block(const float* w, int stride, const float* b, int in, const f
     for (int s = 0; s < S; ++s) acc[s][v] = bias;
   }
   for (int i = 0; i < in; ++i, w += stride) {
+    __builtin_prefetch(w + 8 * stride);
     v8 wv[V];
     for (int v = 0; v < V; ++v) wv[v] = load(w + 8 * v);
     for (int s = 0; s < S; ++s) {

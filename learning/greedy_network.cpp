@@ -56,15 +56,14 @@ void GreedyNetwork::apply(const Dense& l, const float* in, int in_stride, int n,
 
 void GreedyNetwork::normRelu(const Norm& norm, int width, int stride, int n, float* h) {
   // LayerNorm over each sample: biased variance, eps 1e-5 as torch's default.
+  const float* gamma = norm.gamma.data();
+  const float* beta = norm.beta.data();
   for (int s = 0; s < n; ++s) {
     float* row = h + static_cast<size_t>(s) * stride;
-    float sum = 0.0f;
-    for (int k = 0; k < width; ++k) sum += row[k];
-    const float mean = sum / static_cast<float>(width);
-    float sq = 0.0f;
-    for (int k = 0; k < width; ++k) sq += (row[k] - mean) * (row[k] - mean);
+    const float mean = kernel::laneSum(row, width, [](float v) { return v; }) / static_cast<float>(width);
+    const float sq = kernel::laneSum(row, width, [mean](float v) { return (v - mean) * (v - mean); });
     const float inv = 1.0f / std::sqrt(sq / static_cast<float>(width) + 1e-5f);
-    for (int k = 0; k < width; ++k) row[k] = std::max((row[k] - mean) * inv * norm.gamma[k] + norm.beta[k], 0.0f);
+    for (int k = 0; k < width; ++k) row[k] = std::max((row[k] - mean) * inv * gamma[k] + beta[k], 0.0f);
   }
 }
 
