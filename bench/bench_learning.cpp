@@ -25,10 +25,15 @@ std::unique_ptr<fb::ReplayBuffer> filledReplay(bool prioritized, int64_t n = 100
   return r;
 }
 
-// Arg: OpenBLAS threads for the update's matrix products.
-void BM_DqnUpdate(benchmark::State& state) {
-  fb::setBlasThreads(static_cast<int>(state.range(0)));
-  fb::DqnAgent agent(fb::QNetworkOptions{}, fb::AgentSettings{});
+// BM_DqnUpdate is the hand-written update the trainer runs (Arg: its threads, OpenBLAS on one);
+// BM_DqnUpdateTorch the LibTorch autograd path it replaced (Arg: OpenBLAS threads), same batches.
+void dqnUpdate(benchmark::State& state, fb::Learner learner) {
+  const int threads = static_cast<int>(state.range(0));
+  fb::setBlasThreads(learner == fb::Learner::kTorch ? threads : 1);
+  fb::AgentSettings s;
+  s.learner = learner;
+  s.update_threads = threads;
+  fb::DqnAgent agent(fb::QNetworkOptions{}, s);
   auto replay = filledReplay(true, 20000);
   std::mt19937_64 rng(2);
   for (auto _ : state) {
@@ -40,7 +45,10 @@ void BM_DqnUpdate(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
   fb::setBlasThreads(1);
 }
-BENCHMARK(BM_DqnUpdate)->Arg(1)->Arg(2)->ArgName("blas_threads")->Unit(benchmark::kMillisecond)->MinTime(3.0);
+void BM_DqnUpdate(benchmark::State& state) { dqnUpdate(state, fb::Learner::kNative); }
+void BM_DqnUpdateTorch(benchmark::State& state) { dqnUpdate(state, fb::Learner::kTorch); }
+BENCHMARK(BM_DqnUpdate)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK(BM_DqnUpdateTorch)->Arg(1)->Arg(2)->ArgName("blas_threads")->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
 // Acting: the LibTorch-free forward (GreedyNetwork, what the dqn controller and the trainer's
 // actor use) beside the LibTorch path it replaced, in the same run; batch 1 is a controller's

@@ -10,6 +10,8 @@ add_library(fb_learning
   q_network.cpp
   replay.cpp
   dqn_agent.cpp
+  native_update.cpp
+  update_kernels.cpp
   diagnostics.cpp
   n_step.cpp
   model_file.cpp
@@ -22,4 +24,7 @@ add_library(fb_learning
   runtime.cpp)
 add_dependencies(fb_learning fb_source_version)
 target_include_directories(fb_learning PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(fb_learning PUBLIC fb_world ${TORCH_LIBRARIES} Threads::Threads PRIVATE fb_warnings)
+# CBLAS for the native update's matrix products: libblas.so.3, which Debian's alternatives point
+# at OpenBLAS (libopenblas0-pthread), the library LibTorch's own products go to.
+find_library(FB_CBLAS NAMES blas REQUIRED)
+target_link_libraries(fb_learning PUBLIC fb_world ${TORCH_LIBRARIES} Threads::Threads PRIVATE ${FB_CBLAS} fb_warnings)

@@ -3,12 +3,17 @@
 namespace fb {
 
 DqnAgent::DqnAgent(const QNetworkOptions& net, const AgentSettings& s)
-    : s_(s), online_(net), target_(net), optim_(online_->parameters(), torch::optim::AdamOptions(s.lr)) {
+    : s_(s), online_(net), target_(net), optim_(online_->parameters(), torch::optim::AdamOptions(s.lr)), native_(net) {
   copyWeights(online_, target_);
   target_->eval();
 }
 
 UpdateStats DqnAgent::update(const ReplayBatch& b) {
+  if (s_.learner == Learner::kNative) return native_.update(online_, target_, optim_, s_, b);
+  return torchUpdate(b);
+}
+
+UpdateStats DqnAgent::torchUpdate(const ReplayBatch& b) {
   torch::Tensor target;
   {
     torch::NoGradGuard g;

@@ -6,10 +6,15 @@
 
 #include <vector>
 
+#include "learning/native_update.hpp"
 #include "learning/q_network.hpp"
 #include "learning/replay.hpp"
 
 namespace fb {
+
+/// Who computes an update: the hand-written one (learning/native_update.hpp, the default) or
+/// LibTorch's autograd and optimiser (the path it replaced, kept as its test oracle and benchmark).
+enum class Learner { kNative, kTorch };
 
 struct AgentSettings {
   double gamma = 0.99;        ///< discount factor
@@ -20,6 +25,8 @@ struct AgentSettings {
                               ///< 2016, as the dueling paper used); false: eq. 6's plain max
   double huber_delta = 1.0;   ///< where the Huber loss turns from squared to linear in |TD|
   bool n_step = false;        ///< transitions sum batch.steps rewards: bootstrap with gamma^steps
+  Learner learner = Learner::kNative;
+  int update_threads = 1;     ///< threads of a native update (1 or 2); its result does not depend on them
 };
 
 struct UpdateStats {
@@ -47,6 +54,8 @@ class DqnAgent {
   AgentSettings s_;
   QNetwork online_, target_;
   torch::optim::Adam optim_;
+  NativeUpdate native_;
+  UpdateStats torchUpdate(const ReplayBatch& batch);
 };
 
 /// Greedy action of one network for a batch [n, inputs] (no gradient).

@@ -5,13 +5,10 @@
 
 #include <atomic>
 #include <chrono>
-#include <condition_variable>
 #include <deque>
-#include <exception>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
-#include <mutex>
 #include <sstream>
 #include <thread>
 
@@ -21,6 +18,7 @@
 #include "learning/greedy_network.hpp"
 #include "learning/model_file.hpp"
 #include "learning/trainer.hpp"
+#include "learning/worker.hpp"
 #include "world/map_generator.hpp"
 #include "world/suite_generator.hpp"
 
@@ -28,63 +26,6 @@ namespace fb {
 namespace {
 
 std::atomic<bool> g_stop{false};
-
-/// A persistent helper thread that runs one posted job at a time.
-class Worker {
- public:
-  Worker() : thread_([this] { loop(); }) {}
-  ~Worker() {
-    {
-      std::lock_guard<std::mutex> l(m_);
-      quit_ = true;
-    }
-    cv_.notify_all();
-    thread_.join();
-  }
-  void post(std::function<void()> job) {
-    {
-      std::lock_guard<std::mutex> l(m_);
-      job_ = std::move(job);
-      busy_ = true;
-    }
-    cv_.notify_all();
-  }
-  void wait() {
-    std::unique_lock<std::mutex> l(m_);
-    done_cv_.wait(l, [&] { return !busy_; });
-    if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
-  }
-
- private:
-  void loop() {
-    configureThread();
-    std::unique_lock<std::mutex> l(m_);
-    for (;;) {
-      cv_.wait(l, [&] { return quit_ || (busy_ && job_); });
-      if (quit_) return;
-      auto job = std::move(job_);
-      job_ = nullptr;
-      l.unlock();
-      try {
-        job();
-      } catch (...) {
-        l.lock();
-        error_ = std::current_exception();
-        l.unlock();
-      }
-      l.lock();
-      busy_ = false;
-      done_cv_.notify_all();
-    }
-  }
-  static void configureThread() { torch::set_num_threads(1); }
-  std::mutex m_;
-  std::condition_variable cv_, done_cv_;
-  std::function<void()> job_;
-  bool busy_ = false, quit_ = false;
-  std::exception_ptr error_;
-  std::thread thread_;
-};
 
 std::string rngText(const std::mt19937_64& r) {
   std::ostringstream os;
@@ -283,6 +224,15 @@ CurriculumSettings curriculumOf(const TrainSettings& s) {
   return cs;
 }
 
+/// The learner's settings. Its update runs on two threads where the machine has two cores: the
+/// actor's step is short beside an update, so the second core is mostly idle (the update's result
+/// does not depend on its threads).
+AgentSettings agentSettings(const TrainSettings& s) {
+  AgentSettings a{s.gamma, s.lr, s.grad_clip, s.tau, s.double_dqn, s.huber_delta, s.n_step > 1};
+  a.update_threads = std::thread::hardware_concurrency() > 1 ? 2 : 1;
+  return a;
+}
+
 /// The network initialisation draws from LibTorch's generator: seeded before the agent exists.
 AgentDesign seededDesign(const TrainSettings& s) {
   torch::manual_seed(static_cast<uint64_t>(s.seed));
@@ -292,7 +242,7 @@ AgentDesign seededDesign(const TrainSettings& s) {
 TrainingRun::TrainingRun(const TrainSettings& s, const std::filesystem::path& out, bool resume)
     : s_(s), out_(out), resume_(resume), ckpt_(out / "checkpoint.pt"), csv_path_(out / "training.csv"),
       val_path_(out / "validation.csv"), diag_path_(out / "diagnostics.csv"), d_(seededDesign(s)), es_(envSettings()),
-      agent_(d_.net, AgentSettings{s.gamma, s.lr, s.grad_clip, s.tau, s.double_dqn, s.huber_delta, s.n_step > 1}), actor_(d_.net), helper_(d_.net),
+      agent_(d_.net, agentSettings(s)), actor_(d_.net), helper_(d_.net),
       replay_(makeReplay(s, d_)), base_(static_cast<uint64_t>(s.seed)), sample_rng_(splitmix64(base_ * 4 + 1)),
       action_rng_(splitmix64(base_ * 4 + 2)), curriculum_rng_(splitmix64(base_ * 4 + 3)), cs_(curriculumOf(s)),
       fixed_map_(s.curriculum ? Map{} : resolveTrainingMap(s.maps)),
