@@ -68,6 +68,7 @@ std::vector<SettingField> settingFields(TrainSettings& s) {
       {"validation-episodes", "validation episodes per map set (hard, generalization)", &s.validation_episodes},
       {"checkpoint-minutes", "checkpoint interval [min]", &s.checkpoint_minutes},
       {"max-minutes", "stop cleanly with a checkpoint after this long [min]; 0: no limit", &s.max_minutes},
+      {"update-threads", "threads of each gradient update: 1, 2, or 0 for 2 where the machine has two cores (the result is the same)", &s.update_threads},
       {"max-decisions", "episode time limit [decisions]", &s.max_decisions},
   };
 }
@@ -118,6 +119,7 @@ void validate(const TrainSettings& s) {
   need(s.validate_every >= 0 && s.validation_episodes >= 1, "--validate-every must be >= 0 and --validation-episodes >= 1");
   need(s.checkpoint_minutes > 0, "--checkpoint-minutes must be positive");
   need(s.max_minutes >= 0, "--max-minutes must be non-negative");
+  need(s.update_threads >= 0 && s.update_threads <= 2, "--update-threads must be 0, 1 or 2");
   need(s.max_decisions >= 1, "--max-decisions must be at least 1");
   CurriculumSettings c;
   c.phase1_end = s.phase1_end, c.phase2_end = s.phase2_end, c.phase1_pair_collision_m = s.phase1_pair_collision;

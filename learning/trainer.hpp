@@ -74,6 +74,7 @@ struct TrainSettings {
   int64_t validation_episodes = 50;  ///< per validation map set (hard, generalization)
   double checkpoint_minutes = 5.0; ///< checkpoint interval
   double max_minutes = 0.0;        ///< stop cleanly (with a checkpoint) after this long; 0 = no limit
+  int64_t update_threads = 0;      ///< threads of each update (1, 2; 0: 2 where there are two cores); same result
   int64_t max_decisions = 400;     ///< episode time limit in decisions
 };
 

@@ -129,12 +129,13 @@ void readSlot(torch::serialize::InputArchive& ar, int i, Slot& sl, const std::fu
     sl.nstep.restore(std::vector<double>(q.data_ptr<double>(), q.data_ptr<double>() + q.numel()), sl.stack.size());
 }
 
-/// The training settings a model file records: all but the session controls (time limits),
+/// The training settings a model file records: all but the session controls (time limits, threads),
 /// which do not change the network, so an interrupted and resumed run saves the same bytes.
 std::map<std::string, std::string> modelSettings(const TrainSettings& s) {
   auto m = settingsAsText(s);
   m.erase("max-minutes");
   m.erase("checkpoint-minutes");
+  m.erase("update-threads");
   return m;
 }
 
@@ -224,12 +225,13 @@ CurriculumSettings curriculumOf(const TrainSettings& s) {
   return cs;
 }
 
-/// The learner's settings. Its update runs on two threads where the machine has two cores: the
-/// actor's step is short beside an update, so the second core is mostly idle (the update's result
-/// does not depend on its threads).
+/// The learner's settings. By default its update runs on two threads where the machine has two
+/// cores: the actor's step is short beside an update (the update's result does not depend on its
+/// threads).
 AgentSettings agentSettings(const TrainSettings& s) {
   AgentSettings a{s.gamma, s.lr, s.grad_clip, s.tau, s.double_dqn, s.huber_delta, s.n_step > 1};
-  a.update_threads = std::thread::hardware_concurrency() > 1 ? 2 : 1;
+  a.update_threads = s.update_threads > 0 ? static_cast<int>(s.update_threads)
+                                          : (std::thread::hardware_concurrency() > 1 ? 2 : 1);
   return a;
 }
 

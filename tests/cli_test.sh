@@ -178,11 +178,11 @@ PY
     args=(--curriculum --layouts suite --guidance path --guidance-margin 0.25 --phase1-end 0.05 --phase2-end 0.15
           --episodes 160 --envs 4 --hidden 32 --head 16 --buffer 4000 --batch 32 --learning-starts 64
           --validate-every 80 --validation-episodes 4)
-    "$bin/train_leader" "${args[@]}" --out "$work/ref" >/dev/null 2>&1 || fail "uninterrupted run"
+    "$bin/train_leader" "${args[@]}" --out "$work/ref" --update-threads 1 >/dev/null 2>&1 || fail "uninterrupted run"
     grep -q 'guidance: path' "$work/ref/model_last.pt" || fail "model_last.pt does not record its guidance"
-    "$bin/train_leader" "${args[@]}" --out "$work/a" --max-minutes 0.03 >/dev/null 2>&1 || fail "max-minutes run"
+    "$bin/train_leader" "${args[@]}" --out "$work/a" --max-minutes 0.03 --update-threads 2 >/dev/null 2>&1 || fail "max-minutes run"
     [ "$(wc -l <"$work/a/training.csv")" -lt "$(wc -l <"$work/ref/training.csv")" ] || fail "the run was not interrupted"
-    "$bin/train_leader" "${args[@]}" --out "$work/a" --resume >/dev/null 2>&1 || fail "resume"
+    "$bin/train_leader" "${args[@]}" --out "$work/a" --resume --update-threads 2 >/dev/null 2>&1 || fail "resume"
     for f in training.csv validation.csv model_last.pt; do
       cmp -s "$work/ref/$f" "$work/a/$f" || fail "$f differs from the uninterrupted run"
     done ;;
@@ -198,7 +198,7 @@ PY
     # learner statistics.
     args=(--maps easy --episodes 240 --envs 4 --hidden 32 --head 16 --buffer 4000 --batch 32
           --learning-starts 64 --validate-every 80 --validation-episodes 4)
-    "$bin/train_leader" "${args[@]}" --out "$work/ref" >/dev/null 2>&1 || fail "uninterrupted run"
+    "$bin/train_leader" "${args[@]}" --out "$work/ref" --update-threads 1 >/dev/null 2>&1 || fail "uninterrupted run"
     full=$(wc -l <"$work/ref/training.csv")
     [ "$(wc -l <"$work/ref/diagnostics.csv")" -eq 4 ] || fail "diagnostics.csv: want a header and 3 validations"
     awk -F, 'NR == 1 { if ($1 != "episode" || $3 != "loss_mean" || $4 != "q_mean" || $21 != "hard_greedy_q" || NF != 24) exit 1; next }
@@ -258,21 +258,24 @@ PY
     expect_error "--resume" "$bin/train_leader" "${args[@]}" --out "$work/c" ;;
   train_leader_nstep_resume)
     # --n-step 3: the steps waiting to become n-step transitions are in the checkpoint, so a run
-    # stopped and resumed gives the uninterrupted run's bytes; and the switch changes the run
+    # stopped and resumed gives the uninterrupted run's bytes; and the switch changes the run.
+    # The uninterrupted run updates on one thread, the other on two: the same bytes again (the
+    # model file does not record the threads).
     args=(--maps easy --episodes 240 --envs 4 --hidden 32 --head 16 --buffer 4000 --batch 32
           --learning-starts 64 --validate-every 80 --validation-episodes 4)
     "$bin/train_leader" "${args[@]}" --out "$work/one" >/dev/null 2>&1 || fail "one-step run"
     args+=(--n-step 3)
-    "$bin/train_leader" "${args[@]}" --out "$work/ref" >/dev/null 2>&1 || fail "uninterrupted run"
+    "$bin/train_leader" "${args[@]}" --out "$work/ref" --update-threads 1 >/dev/null 2>&1 || fail "uninterrupted run"
     grep -q '^n-step: "3"$' "$work/ref/settings.yaml" || fail "settings.yaml lacks n-step"
     cmp -s "$work/ref/training.csv" "$work/one/training.csv" && fail "--n-step 3 trained as --n-step 1"
-    "$bin/train_leader" "${args[@]}" --out "$work/a" --max-minutes 0.03 >/dev/null 2>&1 || fail "max-minutes run"
+    "$bin/train_leader" "${args[@]}" --out "$work/a" --max-minutes 0.03 --update-threads 2 >/dev/null 2>&1 || fail "max-minutes run"
     [ "$(wc -l <"$work/a/training.csv")" -lt "$(wc -l <"$work/ref/training.csv")" ] || fail "the run was not interrupted"
-    "$bin/train_leader" "${args[@]}" --out "$work/a" --resume >/dev/null 2>&1 || fail "resume"
+    "$bin/train_leader" "${args[@]}" --out "$work/a" --resume --update-threads 2 >/dev/null 2>&1 || fail "resume"
     for f in training.csv validation.csv diagnostics.csv model_last.pt model_best.pt; do
       cmp -s "$work/ref/$f" "$work/a/$f" || fail "$f differs from the uninterrupted run"
     done
-    expect_error "--n-step must be in" "$bin/train_leader" --n-step 0 --out "$work/x" ;;
+    expect_error "--n-step must be in" "$bin/train_leader" --n-step 0 --out "$work/x"
+    expect_error "--update-threads must be 0, 1 or 2" "$bin/train_leader" --update-threads 3 --out "$work/x" ;;
   compare_ompl_log)
     # OMPL benchmark logs -> Debian's ompl_benchmark_statistics -> the SQLite database of
     # Planner Arena: one experiment per map set and delay, one planner config per controller,
