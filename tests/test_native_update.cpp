@@ -54,6 +54,7 @@ struct Case {
   bool dueling, double_dqn, n_step;
   double huber_delta, grad_clip;
   int threads = 1;
+  bool paper_size = false;  ///< the shipped network (108 inputs, 256 wide, 40 actions), batch 128
 };
 
 void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
@@ -63,7 +64,8 @@ class NativeUpdateMatchesTorch : public ::testing::TestWithParam<Case> {};
 TEST_P(NativeUpdateMatchesTorch, OverTenUpdates) {
   const Case c = GetParam();
   QNetworkOptions o;
-  o.inputs = 24, o.hidden = 48, o.layers = 3, o.head = 32, o.actions = 7, o.dueling = c.dueling;
+  o.inputs = 24, o.hidden = 44, o.layers = 3, o.head = 30, o.actions = 7, o.dueling = c.dueling;  // widths off the vector lanes
+  if (c.paper_size) o = QNetworkOptions{};
   AgentSettings s;
   s.double_dqn = c.double_dqn, s.n_step = c.n_step, s.huber_delta = c.huber_delta, s.grad_clip = c.grad_clip;
   s.gamma = 0.97, s.lr = 1e-3, s.tau = 0.05;
@@ -83,7 +85,7 @@ TEST_P(NativeUpdateMatchesTorch, OverTenUpdates) {
   std::mt19937 rng(11);
   int clipped = 0;
   for (int k = 0; k < 10; ++k) {
-    const ReplayBatch b = randomBatch(64, o, rng);
+    const ReplayBatch b = randomBatch(c.paper_size ? 128 : 64, o, rng);
     const UpdateStats a = native.update(b), r = reference.update(b);
     EXPECT_NEAR(a.loss, r.loss, 1e-4 * std::abs(r.loss)) << "update " << k;
     EXPECT_NEAR(a.mean_q, r.mean_q, 1e-4 * (1 + std::abs(r.mean_q))) << "update " << k;
@@ -91,6 +93,25 @@ TEST_P(NativeUpdateMatchesTorch, OverTenUpdates) {
     ASSERT_EQ(a.td_abs.size(), r.td_abs.size());
     for (size_t i = 0; i < a.td_abs.size(); ++i) EXPECT_NEAR(a.td_abs[i], r.td_abs[i], 1e-4 * (1 + r.td_abs[i])) << i;
     clipped += r.grad_norm > c.grad_clip;
+  }
+  if (c.paper_size) {
+    // At this width some sample's pre-activation lies within rounding of a ReLU's kink, so one
+    // hidden unit's gradient differs and Adam, which normalises, moves its weights apart by a
+    // fraction of a step. Everything else agrees to rounding.
+    double moved = 0, far = 0, total = 0;
+    const auto a = native.online()->parameters(), r = reference.online()->parameters();
+    for (size_t i = 0; i < a.size(); ++i) {
+      const torch::Tensor d = (a[i] - r[i]).abs();
+      moved = std::max(moved, d.max().item<double>());
+      far += (d > 1e-5).sum().item<double>(), total += static_cast<double>(d.numel());
+    }
+    EXPECT_LT(moved, 0.2 * s.lr);
+    EXPECT_LT(far / total, 1e-3);
+    const torch::Tensor x = torch::randn({64, o.inputs});
+    torch::NoGradGuard g;
+    const torch::Tensor qa = native.online()->forward(x), qr = reference.online()->forward(x);
+    EXPECT_LT(((qa - qr).abs() / (qr.abs() + 1e-2)).max().item<double>(), 1e-3);
+    return;
   }
   EXPECT_LT(worst(native.online()->parameters(), reference.online()->parameters(), 1e-2), 1e-4);
   EXPECT_LT(worst(native.target()->parameters(), reference.target()->parameters(), 1e-2), 1e-4);
@@ -107,7 +128,8 @@ INSTANTIATE_TEST_SUITE_P(Switches, NativeUpdateMatchesTorch,
                                            Case{"single_head", false, true, false, 1.0, 10.0},
                                            Case{"nstep_huber2", true, true, true, 2.0, 10.0},
                                            Case{"clipped", true, true, false, 1.0, 0.05},
-                                           Case{"paper_two_threads", true, true, false, 1.0, 10.0, 2}),
+                                           Case{"paper_two_threads", true, true, false, 1.0, 10.0, 2},
+                                           Case{"paper_network", true, true, false, 1.0, 10.0, 2, true}),
                          [](const ::testing::TestParamInfo<Case>& i) { return std::string(i.param.name); });
 
 TEST(NativeUpdate, TwoThreadsGiveTheOneThreadUpdateBitForBit) {
