@@ -23,6 +23,9 @@ add_library(fb_learning
   greedy_network.cpp
   runtime.cpp)
 add_dependencies(fb_learning fb_source_version)
+# sqrt without errno (the only effect of the flag): GCC then vectorises Adam's square roots, which
+# it must otherwise call one by one in case one sets errno.
+set_source_files_properties(update_kernels.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 target_include_directories(fb_learning PUBLIC ${PROJECT_SOURCE_DIR})
 # CBLAS for the native update's matrix products: libblas.so.3, which Debian's alternatives point
 # at OpenBLAS (libopenblas0-pthread), the library LibTorch's own products go to.
