@@ -47,8 +47,8 @@ void dqnUpdate(benchmark::State& state, fb::Learner learner) {
 }
 void BM_DqnUpdate(benchmark::State& state) { dqnUpdate(state, fb::Learner::kNative); }
 void BM_DqnUpdateTorch(benchmark::State& state) { dqnUpdate(state, fb::Learner::kTorch); }
-BENCHMARK(BM_DqnUpdate)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMillisecond)->MinTime(3.0);
-BENCHMARK(BM_DqnUpdateTorch)->Arg(1)->Arg(2)->ArgName("blas_threads")->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK(BM_DqnUpdate)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
+BENCHMARK(BM_DqnUpdateTorch)->Arg(1)->Arg(2)->ArgName("blas_threads")->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
 
 // Acting: the LibTorch-free forward (GreedyNetwork, what the dqn controller and the trainer's
 // actor use) beside the LibTorch path it replaced, in the same run; batch 1 is a controller's

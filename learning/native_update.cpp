@@ -192,7 +192,9 @@ void NativeUpdate::forEachPart(const std::function<void(int)>& f) {
     for (int k = 0; k < kParts; ++k) f(k);
     return;
   }
-  helper_->post([&f] { f(1); });
+  helper_->post([&f] {
+    for (int k = 1; k < kParts; ++k) f(k);
+  });
   f(0);
   helper_->wait();
 }

@@ -77,13 +77,13 @@ class NativeUpdate {
   double sumGradients();
   /// Adam on the online network with its gradient times `scale` (the clip), then Polyak.
   void adamAndPolyak(QNetwork& online, QNetwork& target, torch::optim::Adam& optim, double tau, float scale);
-  /// f(k) for every part k, on this thread and the helper when there is one.
+  /// f(k) for every part k: part 0 on this thread, the others on the helper when there is one.
   void forEachPart(const std::function<void(int)>& f);
   static std::pair<size_t, size_t> share(size_t n, int k);
 
   QNetworkOptions o_;
   std::array<Shard, kParts> shards_;
-  std::unique_ptr<Worker> helper_;  ///< runs part 1 when update_threads > 1
+  std::unique_ptr<Worker> helper_;  ///< runs parts 1.. when update_threads > 1
 };
 
 }  // namespace fb
