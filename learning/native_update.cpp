@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <exception>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -195,8 +196,14 @@ void NativeUpdate::forEachPart(const std::function<void(int)>& f) {
   helper_->post([&f] {
     for (int k = 1; k < kParts; ++k) f(k);
   });
-  f(0);
+  std::exception_ptr error;
+  try {
+    f(0);
+  } catch (...) {
+    error = std::current_exception();  // the helper still uses f: wait for it first
+  }
   helper_->wait();
+  if (error) std::rethrow_exception(error);
 }
 
 void NativeUpdate::shardPass(const AgentSettings& s, const ReplayBatch& b, const Net& on, const Net& tg, Shard& sh,
