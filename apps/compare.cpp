@@ -8,6 +8,7 @@
 #include <memory>
 #include <chrono>
 #include <filesystem>
+#include <iomanip>
 #include <iostream>
 #include <mutex>
 #include <sstream>
@@ -387,7 +388,7 @@ int main(int argc, char** argv) {
       if (!a.ompl_log.empty()) fb::writeOmplLogs(a.ompl_log, experiments);
       if (!a.sqlite.empty()) fb::writeBenchmarkDatabase(a.sqlite, experiments);
     }
-    std::cerr << "compare: " << runs.size() << " runs in " << static_cast<int>(wall) << " s; wrote " << a.out
+    std::cerr << "compare: " << runs.size() << " runs in " << std::fixed << std::setprecision(1) << wall << " s; wrote " << a.out
               << "/{summary.json, episodes.csv, trajectories.png, trajectories.svg"
               << (p.sweep ? ", formation_error.{png,svg}, success_vs_delay*.{png,svg}" : "")
               << (difficulty_stems.empty() ? "" : ", success_vs_difficulty*.{png,svg}") << "}\n";
