@@ -41,16 +41,17 @@ void packDense(const float* w, const float* b, int out, int in, DenseWeights& l)
 /// o < out_pad (padding outputs are 0), then max(., 0) when relu. y_stride >= out_pad.
 void dense(const DenseWeights& l, const float* x, int x_stride, int n, float* y, int y_stride, bool relu);
 
-/// Sum of f(p[k]) over n floats in 8 interleaved partial sums, a form the compiler turns into
-/// vector adds (one running sum is a chain of dependent scalar adds).
-template <class F>
-float laneSum(const float* p, int n, F f) {
-  float lanes[8] = {};
+/// Sum of f(k) for k < n in `Lanes` interleaved partial sums (lane j takes k = j mod Lanes, in
+/// order), then the terms past the last full group, then the lanes in order: a form the compiler
+/// turns into vector adds, where one running sum is a chain of dependent scalar adds.
+template <int Lanes, class F>
+inline float laneSum(int n, F f) {
+  float lanes[Lanes] = {};
   int k = 0;
-  for (; k + 8 <= n; k += 8)
-    for (int j = 0; j < 8; ++j) lanes[j] += f(p[k + j]);
+  for (; k + Lanes <= n; k += Lanes)
+    for (int j = 0; j < Lanes; ++j) lanes[j] += f(k + j);
   float sum = 0.0f;
-  for (; k < n; ++k) sum += f(p[k]);
+  for (; k < n; ++k) sum += f(k);
   for (float l : lanes) sum += l;
   return sum;
 }

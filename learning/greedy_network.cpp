@@ -60,8 +60,8 @@ void GreedyNetwork::normRelu(const Norm& norm, int width, int stride, int n, flo
   const float* beta = norm.beta.data();
   for (int s = 0; s < n; ++s) {
     float* row = h + static_cast<size_t>(s) * stride;
-    const float mean = kernel::laneSum(row, width, [](float v) { return v; }) / static_cast<float>(width);
-    const float sq = kernel::laneSum(row, width, [mean](float v) { return (v - mean) * (v - mean); });
+    const float mean = kernel::laneSum<8>(width, [row](int k) { return row[k]; }) / static_cast<float>(width);
+    const float sq = kernel::laneSum<8>(width, [row, mean](int k) { return (row[k] - mean) * (row[k] - mean); });
     const float inv = 1.0f / std::sqrt(sq / static_cast<float>(width) + 1e-5f);
     for (int k = 0; k < width; ++k) row[k] = std::max((row[k] - mean) * inv * gamma[k] + beta[k], 0.0f);
   }

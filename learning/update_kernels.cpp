@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "learning/dense_kernel.hpp"
+
 #if defined(__x86_64__)
 #define FB_KERNEL_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #else
@@ -16,21 +18,11 @@ FB_KERNEL_CLONES void layerNormRelu(int rows, int width, float* __restrict z, fl
                                     const float* __restrict beta) {
   const float inv_w = 1.0f / static_cast<float>(width);
   for (int r = 0; r < rows; ++r, z += width, xhat += width) {
-    float lanes[16] = {}, sum = 0.0f;
-    int k = 0;
-    for (; k + 16 <= width; k += 16)
-      for (int j = 0; j < 16; ++j) lanes[j] += z[k + j];
-    for (; k < width; ++k) sum += z[k];
-    for (float l : lanes) sum += l;
-    const float mean = sum * inv_w;
-    float sq_lanes[16] = {}, sq = 0.0f;
-    for (k = 0; k + 16 <= width; k += 16)
-      for (int j = 0; j < 16; ++j) sq_lanes[j] += (z[k + j] - mean) * (z[k + j] - mean);
-    for (; k < width; ++k) sq += (z[k] - mean) * (z[k] - mean);
-    for (float l : sq_lanes) sq += l;
+    const float mean = laneSum<16>(width, [z](int k) { return z[k]; }) * inv_w;
+    const float sq = laneSum<16>(width, [z, mean](int k) { return (z[k] - mean) * (z[k] - mean); });
     const float inv = 1.0f / std::sqrt(sq * inv_w + 1e-5f);
     rstd[r] = inv;
-    for (k = 0; k < width; ++k) {
+    for (int k = 0; k < width; ++k) {
       xhat[k] = (z[k] - mean) * inv;
       z[k] = std::max(xhat[k] * gamma[k] + beta[k], 0.0f);
     }
@@ -46,29 +38,15 @@ FB_KERNEL_CLONES void layerNormReluBackward(int rows, int width, const float* __
   std::fill(gbeta, gbeta + width, 0.0f);
   const float inv_w = 1.0f / static_cast<float>(width);
   for (int r = 0; r < rows; ++r, h += width, xhat += width, dh += width, dz += width) {
-    float l1[16] = {}, l2[16] = {};
-    int k = 0;
-    for (; k + 16 <= width; k += 16)
-      for (int j = 0; j < 16; ++j) {
-        const float dy = h[k + j] > 0.0f ? dh[k + j] : 0.0f;
-        ggamma[k + j] += dy * xhat[k + j];
-        gbeta[k + j] += dy;
-        dz[k + j] = dy * gamma[k + j];
-        l1[j] += dz[k + j];
-        l2[j] += dz[k + j] * xhat[k + j];
-      }
-    float m1 = 0.0f, m2 = 0.0f;
-    for (; k < width; ++k) {
+    for (int k = 0; k < width; ++k) {
       const float dy = h[k] > 0.0f ? dh[k] : 0.0f;
       ggamma[k] += dy * xhat[k];
       gbeta[k] += dy;
-      dz[k] = dy * gamma[k];
-      m1 += dz[k];
-      m2 += dz[k] * xhat[k];
+      dz[k] = dy * gamma[k];  // dL/dxhat
     }
-    for (int j = 0; j < 16; ++j) m1 += l1[j], m2 += l2[j];
-    m1 *= inv_w, m2 *= inv_w;
-    for (k = 0; k < width; ++k) dz[k] = rstd[r] * (dz[k] - m1 - xhat[k] * m2);
+    const float m1 = laneSum<16>(width, [dz](int k) { return dz[k]; }) * inv_w;
+    const float m2 = laneSum<16>(width, [dz, xhat](int k) { return dz[k] * xhat[k]; }) * inv_w;
+    for (int k = 0; k < width; ++k) dz[k] = rstd[r] * (dz[k] - m1 - xhat[k] * m2);
   }
 }
 
