@@ -37,7 +37,11 @@ void reluBackward(const std::vector<float>& h, std::vector<float>& g) {
 }  // namespace
 
 NativeUpdate::Net NativeUpdate::bind(QNetwork& net, std::vector<std::vector<float>>* grads) const {
-  std::map<std::string, std::pair<float*, float*>> p;  // name -> (value, gradient)
+  struct Param {
+    float *value, *grad;
+    int64_t size;
+  };
+  std::map<std::string, Param> p;
   const auto named = net->named_parameters();
   if (grads) grads->resize(named.size());
   for (size_t i = 0; i < named.size(); ++i) {
@@ -48,7 +52,7 @@ NativeUpdate::Net NativeUpdate::bind(QNetwork& net, std::vector<std::vector<floa
       (*grads)[i].resize(static_cast<size_t>(t.numel()));
       g = (*grads)[i].data();
     }
-    p[named[i].key()] = {data(t), g};
+    p[named[i].key()] = {data(t), g, t.numel()};
   }
   auto at = [&](const std::string& k) {
     const auto it = p.find(k);
@@ -56,11 +60,11 @@ NativeUpdate::Net NativeUpdate::bind(QNetwork& net, std::vector<std::vector<floa
     return it->second;
   };
   auto linear = [&](const std::string& k, int in, int out) {
-    if (net->named_parameters()[k + ".weight"].numel() != int64_t{in} * out)
+    const Param w = at(k + ".weight"), b = at(k + ".bias");
+    if (w.size != int64_t{in} * out)
       throw std::invalid_argument("native update: " + k + " is not " + std::to_string(out) + " x " + std::to_string(in));
     Linear l;
-    std::tie(l.w, l.gw) = at(k + ".weight");
-    std::tie(l.b, l.gb) = at(k + ".bias");
+    l.w = w.value, l.gw = w.grad, l.b = b.value, l.gb = b.grad;
     l.in = in, l.out = out;
     return l;
   };
@@ -68,11 +72,9 @@ NativeUpdate::Net NativeUpdate::bind(QNetwork& net, std::vector<std::vector<floa
   const int hidden = static_cast<int>(o_.hidden), head = static_cast<int>(o_.head);
   for (int64_t i = 0; i < o_.layers; ++i) {
     n.trunk.push_back(linear("trunk." + std::to_string(3 * i), i == 0 ? static_cast<int>(o_.inputs) : hidden, hidden));
-    Norm m;
     const std::string k = "trunk." + std::to_string(3 * i + 1);
-    std::tie(m.gamma, m.ggamma) = at(k + ".weight");
-    std::tie(m.beta, m.gbeta) = at(k + ".bias");
-    n.norms.push_back(m);
+    const Param gamma = at(k + ".weight"), beta = at(k + ".bias");
+    n.norms.push_back({gamma.value, beta.value, gamma.grad, beta.grad});
   }
   const std::string adv = o_.dueling ? "advantage" : "q";
   n.a1 = linear(adv + ".0", hidden, head);
@@ -300,8 +302,6 @@ UpdateStats NativeUpdate::update(QNetwork& online, QNetwork& target, torch::opti
                                  const ReplayBatch& b) {
   torch::NoGradGuard no_grad;
   const int rows = static_cast<int>(b.obs.size(0));
-  if (s.update_threads > 1 && !helper_) helper_ = std::make_unique<Worker>();
-  if (s.update_threads <= 1) helper_.reset();
   UpdateStats st;
   st.td_abs.resize(rows);
   std::array<Net, kParts> on;

@@ -25,7 +25,9 @@ struct UpdateStats;
 
 class NativeUpdate {
  public:
-  explicit NativeUpdate(const QNetworkOptions& o) : o_(o) {}
+  /// Runs the parts on `threads` threads (1: all on the caller's; more: the caller's and a helper).
+  NativeUpdate(const QNetworkOptions& o, int threads)
+      : o_(o), helper_(threads > 1 ? std::make_unique<Worker>() : nullptr) {}
   /// One gradient step of `online` on the batch, Adam's state and learning rate from `optim`
   /// (built over online's parameters, in their order), then the Polyak step of `target`.
   UpdateStats update(QNetwork& online, QNetwork& target, torch::optim::Adam& optim, const AgentSettings& s,
@@ -33,7 +35,7 @@ class NativeUpdate {
 
   /// The batch is always cut in this many parts (rows [k B / parts, (k + 1) B / parts)), each
   /// with its own forward, backward and gradient, summed in part order: the result does not depend
-  /// on how many threads run the parts (AgentSettings::update_threads).
+  /// on how many threads run the parts.
   static constexpr int kParts = 2;
 
  private:
