@@ -180,7 +180,7 @@ PY
           --validate-every 80 --validation-episodes 4)
     "$bin/train_leader" "${args[@]}" --out "$work/ref" --update-threads 1 >/dev/null 2>&1 || fail "uninterrupted run"
     grep -q 'guidance: path' "$work/ref/model_last.pt" || fail "model_last.pt does not record its guidance"
-    "$bin/train_leader" "${args[@]}" --out "$work/a" --max-minutes 0.03 --update-threads 2 >/dev/null 2>&1 || fail "max-minutes run"
+    "$bin/train_leader" "${args[@]}" --out "$work/a" --max-minutes 0.01 --update-threads 2 >/dev/null 2>&1 || fail "max-minutes run"
     [ "$(wc -l <"$work/a/training.csv")" -lt "$(wc -l <"$work/ref/training.csv")" ] || fail "the run was not interrupted"
     "$bin/train_leader" "${args[@]}" --out "$work/a" --resume --update-threads 2 >/dev/null 2>&1 || fail "resume"
     for f in training.csv validation.csv model_last.pt; do
@@ -220,8 +220,8 @@ PY
     stopped_early() {  # $1: run folder, $2: how
       [ "$(wc -l <"$1/training.csv")" -lt "$full" ] || fail "$2: the run was not interrupted (too fast a machine?)"
     }
-    # 1. --max-minutes
-    "$bin/train_leader" "${args[@]}" --out "$work/a" --max-minutes 0.03 >/dev/null 2>&1 || fail "max-minutes run"
+    # 1. --max-minutes (0.6 s of training, about a third of this run on the development machine)
+    "$bin/train_leader" "${args[@]}" --out "$work/a" --max-minutes 0.01 >/dev/null 2>&1 || fail "max-minutes run"
     stopped_early "$work/a" "--max-minutes"
     "$bin/train_leader" "${args[@]}" --out "$work/a" --resume >/dev/null 2>"$work/err" || { cat "$work/err"; fail "resume"; }
     grep -q "resuming" "$work/err" || fail "resume did not say so"
@@ -268,7 +268,7 @@ PY
     "$bin/train_leader" "${args[@]}" --out "$work/ref" --update-threads 1 >/dev/null 2>&1 || fail "uninterrupted run"
     grep -q '^n-step: "3"$' "$work/ref/settings.yaml" || fail "settings.yaml lacks n-step"
     cmp -s "$work/ref/training.csv" "$work/one/training.csv" && fail "--n-step 3 trained as --n-step 1"
-    "$bin/train_leader" "${args[@]}" --out "$work/a" --max-minutes 0.03 --update-threads 2 >/dev/null 2>&1 || fail "max-minutes run"
+    "$bin/train_leader" "${args[@]}" --out "$work/a" --max-minutes 0.01 --update-threads 2 >/dev/null 2>&1 || fail "max-minutes run"
     [ "$(wc -l <"$work/a/training.csv")" -lt "$(wc -l <"$work/ref/training.csv")" ] || fail "the run was not interrupted"
     "$bin/train_leader" "${args[@]}" --out "$work/a" --resume --update-threads 2 >/dev/null 2>&1 || fail "resume"
     for f in training.csv validation.csv diagnostics.csv model_last.pt model_best.pt; do
