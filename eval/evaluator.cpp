@@ -136,6 +136,7 @@ std::vector<EpisodeResult> runEpisodes(const ControllerRegistry& registry, const
       auto ctrl = registry.create(spec, ctx);
       EnvSettings es = o.env;
       if (const auto g = ctrl->guidance()) es.guidance = *g;  // what a learned leader was trained to observe
+      if (const auto sn = ctrl->sensing()) es.sensing = *sn;
       FormationEnv env(es);
       env.setFollowerDelay(o.delay);
       for (int i = next++; i < o.episodes; i = next++) {

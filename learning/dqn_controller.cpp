@@ -4,7 +4,7 @@ namespace fb {
 
 DqnController::DqnController(const std::filesystem::path& path) : DqnController(loadModel(path)) {}
 
-DqnController::DqnController(const LoadedModel& m) : info_(m.info), net_(m.info.arch), stack_(m.info.stack) {
+DqnController::DqnController(const LoadedModel& m) : info_(m.info), net_(m.info.arch), stack_(m.info.stack, m.info.observation_size) {
   QNetwork src = m.net;
   copyWeights(src, net_);
   net_->eval();

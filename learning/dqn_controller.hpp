@@ -19,6 +19,8 @@ class DqnController final : public Controller {
   ControlOutput command(const LeaderView& view) override;
   /// The model's guidance: the world must observe for it as it did in training.
   std::optional<GuidanceSettings> guidance() const override { return info_.guidance; }
+  /// The model's sensing, which fixes its observation.
+  std::optional<Sensing> sensing() const override { return info_.sensing; }
   const ModelInfo& info() const { return info_; }
 
  private:

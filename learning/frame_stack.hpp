@@ -11,13 +11,17 @@ namespace fb {
 
 class FrameStack {
  public:
-  explicit FrameStack(int depth = 3) : depth_(depth), data_(depth * kObservationSize, 0.0f) {}
+  /// `features`: the observation's size (observationSize() of the world's sensing).
+  explicit FrameStack(int depth = 3, int features = kObservationSize)
+      : depth_(depth), features_(features), data_(size_t(depth) * features, 0.0f) {}
   void reset(const Observation& first) {
-    for (int k = 0; k < depth_; ++k) std::copy(first.begin(), first.end(), data_.begin() + k * kObservationSize);
+    check(first);
+    for (int k = 0; k < depth_; ++k) std::copy(first.begin(), first.end(), data_.begin() + k * features_);
   }
   void push(const Observation& o) {
-    std::copy(data_.begin() + kObservationSize, data_.end(), data_.begin());
-    std::copy(o.begin(), o.end(), data_.end() - kObservationSize);
+    check(o);
+    std::copy(data_.begin() + features_, data_.end(), data_.begin());
+    std::copy(o.begin(), o.end(), data_.end() - features_);
   }
   const std::vector<float>& values() const { return data_; }
   /// Sets the stacked values (a checkpoint's); throws std::invalid_argument on a size mismatch.
@@ -26,10 +30,14 @@ class FrameStack {
     data_ = values;
   }
   int depth() const { return depth_; }
+  int features() const { return features_; }
   int size() const { return static_cast<int>(data_.size()); }
 
  private:
-  int depth_;
+  void check(const Observation& o) const {
+    if (static_cast<int>(o.size()) != features_) throw std::invalid_argument("observation of the wrong size for the frame stack");
+  }
+  int depth_, features_;
   std::vector<float> data_;
 };
 

@@ -17,7 +17,6 @@ namespace fb {
 namespace {
 
 constexpr const char* kChecksumPrefix = "fnv1a64:";
-constexpr int kObservationFeatures = 36;
 
 std::vector<float> exampleInput(int64_t n) {
   std::mt19937 rng(12345);
@@ -79,6 +78,7 @@ void saveModel(const std::filesystem::path& path, QNetwork& net, const ModelInfo
     h << YAML::Key << "guidance_lookahead_m" << YAML::Value << info.guidance.lookahead_m;
     h << YAML::Key << "guidance_margin_m" << YAML::Value << info.guidance.margin_m;
   }
+  if (info.sensing != Sensing::kPaper) h << YAML::Key << "sensing" << YAML::Value << sensingName(info.sensing);
   h << YAML::Key << "settings" << YAML::Value << YAML::BeginMap;
   for (const auto& [k, v] : info.settings) h << YAML::Key << k << YAML::Value << v;
   h << YAML::EndMap;
@@ -149,10 +149,24 @@ int64_t intField(const YAML::Node& n, const std::string& name, int64_t lo, int64
   return v;
 }
 
+/// The header's sensing (absent: the paper's).
+Sensing readSensing(const YAML::Node& h, const Fail& bad) {
+  if (!h["sensing"]) return Sensing::kPaper;
+  const std::string name = h["sensing"].as<std::string>();
+  try {
+    return parseSensing(name);
+  } catch (const std::invalid_argument&) {
+    throw bad("model names an unknown sensing '" + name + "' (known: paper, follower)");
+  }
+}
+
 void readArchitecture(const YAML::Node& h, ModelInfo& info, const Fail& bad) {
+  info.sensing = readSensing(h, bad);
   info.observation_size = static_cast<int>(intField(h["observation_size"], "observation_size", 1, 4096, bad));
-  if (info.observation_size != kObservationFeatures)
-    throw bad("model expects " + std::to_string(info.observation_size) + " observation features; this world gives 36");
+  const int world = observationSize(info.sensing);
+  if (info.observation_size != world)
+    throw bad("model expects " + std::to_string(info.observation_size) + " observation features; this world gives " +
+              std::to_string(world) + " with " + sensingName(info.sensing) + " sensing");
   info.stack = static_cast<int>(intField(h["stack"], "stack", 1, 16, bad));
   info.arch.inputs = intField(h["inputs"], "inputs", 1, 4096 * 16, bad);
   if (info.arch.inputs != int64_t{info.observation_size} * info.stack)

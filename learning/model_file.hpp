@@ -36,6 +36,8 @@ struct ModelInfo {
   GuidanceSettings guidance;                    ///< the waypoint guidance it was trained with (header
                                                 ///< fields guidance, guidance_lookahead_m,
                                                 ///< guidance_margin_m; absent: gate)
+  Sensing sensing = Sensing::kPaper;            ///< what it observed (header field sensing; absent:
+                                                ///< paper); fixes observation_size
 };
 
 struct LoadedModel {

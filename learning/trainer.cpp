@@ -37,6 +37,7 @@ std::vector<SettingField> settingFields(TrainSettings& s) {
       {"backend", "collision backend of the training world: bullet|fcl", &s.backend},
       {"guidance", "where the observation's waypoint points: gate (the next gate's midpoint, the paper's) or path (a point ahead on the map's reference path; progress along it); recorded in the model", &s.guidance},
       {"guidance-lookahead", "path guidance: how far ahead of the leader's progress the waypoint lies [m]", &s.guidance_lookahead},
+      {"sensing", "what the leader observes: paper (its 36 features) or follower (adds the follower's clearance, 12 rays around the follower and 8 leader rays behind the LiDAR's fan); recorded in the model", &s.sensing},
       {"formation-cap", "the formation term's cap on |d_pair - d_des| [m]; the paper's 1 m stops charging a leader that outruns its follower", &s.formation_cap},
       {"guidance-margin", "path guidance: clearance the path keeps beyond the leader's radius where it can (else 0.1) [m]", &s.guidance_margin},
       {"gamma", "discount factor", &s.gamma},
@@ -130,6 +131,7 @@ void validate(const TrainSettings& s) {
   need(s.guidance == "gate" || s.guidance == "path", "--guidance must be gate or path");
   need(validGuidanceLookahead(s.guidance_lookahead), "--guidance-lookahead must be in (0, 10]");
   need(validGuidanceMargin(s.guidance_margin), "--guidance-margin must be in [0, 1]");
+  need(s.sensing == "paper" || s.sensing == "follower", "--sensing must be paper or follower");
   need(s.formation_cap > 0 && s.formation_cap <= 20, "--formation-cap must be in (0, 20]");
   const auto names = collisionBackends();
   need(std::find(names.begin(), names.end(), s.backend) != names.end(), "--backend must be bullet or fcl");
@@ -143,7 +145,8 @@ AgentDesign designFor(const TrainSettings& s) {
   d.prioritized = !has("no-per");
   d.actions = has("no-golden-ratio") ? evenlySpacedActions() : goldenRatioActions();
   d.follower_safety = !has("no-follower-safety");
-  d.net.inputs = kObservationSize * d.stack;
+  d.features = observationSize(parseSensing(s.sensing));
+  d.net.inputs = int64_t{d.features} * d.stack;
   d.net.hidden = s.hidden;
   d.net.head = s.head;
   d.net.actions = d.actions.size();
@@ -169,7 +172,7 @@ GreedyRecord greedyEpisodes(QNetwork& net, int stack, const ActionTable& actions
                             int episodes) {
   GreedyNetwork fast(net);  // the same decision path as the dqn controller of compare
   FormationEnv env(es);
-  FrameStack fs(stack);
+  FrameStack fs(stack, observationSize(es.sensing));
   GreedyRecord rec;
   std::vector<float> q(static_cast<size_t>(fast.actions()));
   std::vector<double> rewards;

@@ -42,6 +42,7 @@ struct TrainSettings {
   std::string guidance = "gate";   ///< the observation's waypoint: gate (the paper's) or path
   double guidance_lookahead = 1.5; ///< path guidance: look-ahead along the reference path [m]
   double guidance_margin = 0.1;    ///< path guidance: clearance of the path beyond the leader's radius [m]
+  std::string sensing = "paper";   ///< what the leader senses: paper (36 features) or follower (57)
   double formation_cap = 1.0;      ///< r_form's cap on |d_pair - d_des| [m] (paper: 1 m, where a
                                    ///< leader that outruns its follower stops paying for it)
   double gamma = 0.99;             ///< discount factor
@@ -93,6 +94,7 @@ void validate(const TrainSettings& s);
 struct AgentDesign {
   QNetworkOptions net;
   int stack = 3;
+  int features = kObservationSize;  ///< observation size of the world's sensing
   bool prioritized = true;
   ActionTable actions;
   bool follower_safety = true;

@@ -210,6 +210,7 @@ EnvSettings TrainingRun::envSettings() const {
   es.reward.follower_safety = d_.follower_safety;
   es.reward.formation_cap_m = s_.formation_cap;
   es.guidance = {parseGuidance(s_.guidance), s_.guidance_lookahead, s_.guidance_margin};
+  es.sensing = parseSensing(s_.sensing);
   return es;
 }
 
@@ -248,7 +249,8 @@ TrainingRun::TrainingRun(const TrainSettings& s, const std::filesystem::path& ou
       replay_(makeReplay(s, d_)), base_(static_cast<uint64_t>(s.seed)), sample_rng_(splitmix64(base_ * 4 + 1)),
       action_rng_(splitmix64(base_ * 4 + 2)), curriculum_rng_(splitmix64(base_ * 4 + 3)), cs_(curriculumOf(s)),
       fixed_map_(s.curriculum ? Map{} : resolveTrainingMap(s.maps)),
-      info_{d_.net, kObservationSize, d_.stack, d_.actions, parseAblations(s.ablation), modelSettings(s), "", es_.guidance} {
+      info_{d_.net, d_.features, d_.stack, d_.actions, parseAblations(s.ablation), modelSettings(s), "", es_.guidance,
+            es_.sensing} {
   copyWeights(agent_.online(), actor_);
   actor_fast_.load(actor_);
   any_action_ = std::uniform_int_distribution<int>(0, d_.actions.size() - 1);
@@ -356,7 +358,7 @@ void TrainingRun::startSlots(torch::serialize::InputArchive& saved) {
   slots_.resize(static_cast<size_t>(s_.envs));
   for (auto& sl : slots_) {
     sl.env = std::make_unique<FormationEnv>(es_);
-    sl.stack = FrameStack(d_.stack);
+    sl.stack = FrameStack(d_.stack, d_.features);
     sl.nstep = NStepQueue(static_cast<int>(s_.n_step), s_.gamma);
   }
   if (resume_) started_ = std::max(started_, resumed_started_);

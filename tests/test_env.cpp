@@ -70,6 +70,33 @@ TEST(Env, SmoothAlignAndLidarTerms) {
   EXPECT_NEAR(r.terms.lidar, -0.5 * std::pow(1.0 - lmin, 4.0), 1e-12);
 }
 
+TEST(Env, FollowerSensingAddsTheFollowersClearanceAndTheRaysAroundIt) {
+  Map m = openMap();
+  m.obstacles.push_back({{1.0, 1.15}, {2.0, 0.3}, 0.0});  // top face at y = 1.3, below the follower
+  m.obstacles.push_back({{0.5, 2.0}, {0.2, 4.0}, 0.0});   // face at x = 0.6, 0.8 m behind the follower
+  EnvSettings paper;
+  FormationEnv plain(paper);
+  EnvSettings s;
+  s.sensing = Sensing::kFollower;
+  FormationEnv env(s);
+  const Observation o = env.reset(m, {2.0, 1.6, 0}, {1.4, 1.6, 0});
+  const Observation p = plain.reset(m, {2.0, 1.6, 0}, {1.4, 1.6, 0});
+  ASSERT_EQ(o.size(), 57u);
+  ASSERT_EQ(p.size(), 36u);
+  for (int i = 0; i < 36; ++i) EXPECT_EQ(o[i], p[i]) << i;  // the paper's features come first, unchanged
+  EXPECT_NEAR(o[36], 0.3, 1e-6);                             // follower centre 0.3 m above the block
+  // Follower rays from its heading (0) every 30 degrees, 1.5 m: straight ahead free, straight
+  // down (270 degrees) 0.3 m to the block, straight back (180 degrees) 0.8 m to the wall.
+  EXPECT_NEAR(o[37 + 0], 1.0, 1e-6);
+  EXPECT_NEAR(o[37 + 9], 0.3 / 1.5, 1e-6);
+  EXPECT_NEAR(o[37 + 6], 0.8 / 1.5, 1e-6);
+  EXPECT_NEAR(o[37 + 8], (0.3 / std::cos(M_PI / 6)) / 1.5, 1e-6);  // 240 degrees: 30 off the normal
+  // Leader rear rays at 75, 105, ..., 285 degrees, 3 m: the one at 255 degrees meets the block's
+  // top face 0.3 m below the leader's y (1.3 against 1.6) at 0.3 / sin(75) m.
+  EXPECT_NEAR(o[49 + 6], 0.3 / std::sin(75 * M_PI / 180) / 3.0, 1e-6);
+  EXPECT_NEAR(o[49 + 0], 1.0, 1e-6);  // 75 degrees: up and a little ahead, free
+}
+
 TEST(Env, FollowerSafetyAndPairPenalties) {
   Map m = openMap();
   m.obstacles.push_back({{1.0, 1.15}, {2.0, 0.3}, 0.0});  // top face at y = 1.3

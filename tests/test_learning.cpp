@@ -458,7 +458,7 @@ TEST(Actions, GoldenRatioAndEvenTables) {
 
 TEST(FrameStack, PadsWithTheFirstFrameAndKeepsOrder) {
   FrameStack fs(3);
-  Observation a{}, b{}, c{};
+  Observation a(36, 0.0f), b(36, 0.0f), c(36, 0.0f);
   a[0] = 1, b[0] = 2, c[0] = 3;
   fs.reset(a);
   EXPECT_EQ(fs.size(), 108);
@@ -475,6 +475,16 @@ TEST(FrameStack, PadsWithTheFirstFrameAndKeepsOrder) {
   one.push(c);
   EXPECT_EQ(one.size(), 36);
   EXPECT_EQ(one.values()[0], 3);
+  // Follower sensing's 57 features per frame; an observation of another size is refused.
+  FrameStack wide(3, observationSize(Sensing::kFollower));
+  EXPECT_EQ(wide.size(), 171);
+  EXPECT_THROW(wide.reset(a), std::invalid_argument);
+  Observation d(57, 0.0f);
+  d[56] = 4;
+  wide.reset(d);
+  EXPECT_EQ(wide.values()[56], 4);
+  EXPECT_EQ(wide.values()[113], 4);
+  EXPECT_THROW(fs.push(d), std::invalid_argument);
 }
 
 TEST(Schedules, EpsilonBetaAndCurriculum) {
@@ -722,6 +732,32 @@ TEST(ModelFile, GuidanceIsRecordedAndValidated) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(ModelFile, SensingIsRecordedAndFixesTheObservationSize) {
+  const auto dir = tempDir("model_sensing");
+  torch::manual_seed(4);
+  QNetworkOptions o;
+  o.inputs = 57 * 3, o.hidden = 16, o.head = 8;
+  QNetwork net(o);
+  ModelInfo info{o, 57, 3, goldenRatioActions(), {}, {{"episodes", "1"}}, "", {}, Sensing::kFollower};
+  const auto path = dir / "follower.pt";
+  saveModel(path, net, info);
+  const LoadedModel m = loadModel(path);
+  EXPECT_EQ(m.info.sensing, Sensing::kFollower);
+  EXPECT_EQ(m.info.observation_size, 57);
+  EXPECT_EQ(DqnController(m).sensing(), Sensing::kFollower);
+  // Without the field a model senses as the paper's.
+  EXPECT_EQ(loadModel(savedModel(dir)).info.sensing, Sensing::kPaper);
+  const std::string bytes = slurp(path);
+  const auto p = dir / "bad.pt";
+  const std::vector<std::array<std::string, 3>> edits{
+      {"sensing: follower", "sensing: sonar", "unknown sensing 'sonar'"},
+      // A 57-feature model without its sensing field does not fit the paper's 36 features.
+      {"sensing: follower", "sensinq: follower", "this world gives 36 with paper sensing"},
+  };
+  expectEditsRefused(bytes, p, edits);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(ModelFile, OlderFormatIsRefusedWithTheWayToConvertIt) {
   const auto dir = tempDir("model_v1");
   std::string bytes = slurp(savedModel(dir));
@@ -738,6 +774,7 @@ TEST(DqnController, ActsGreedilyWithItsOwnFrameStack) {
   DqnController c(path);
   LoadedModel m = loadModel(path);
   LeaderView v;
+  v.features.resize(36);
   for (int i = 0; i < 36; ++i) v.features[i] = 0.01f * i;
   c.reset(Map{}, Pose2{}, 0);
   const ControlOutput out = c.command(v);

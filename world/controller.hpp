@@ -44,6 +44,9 @@ class Controller {
   /// recorded in its model file); nullopt: the world's setting. Guidance changes what the leader
   /// observes and where view.waypoint points, never the physics or the outcome rules.
   virtual std::optional<GuidanceSettings> guidance() const { return std::nullopt; }
+  /// What the controller needs the world to sense for it (a learned leader's, as recorded in its
+  /// model file); nullopt: the world's setting. Like guidance, it changes only the observation.
+  virtual std::optional<Sensing> sensing() const { return std::nullopt; }
 };
 
 }  // namespace fb

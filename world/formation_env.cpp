@@ -49,6 +49,18 @@ Guidance parseGuidance(const std::string& name) {
   throw std::invalid_argument("guidance must be gate or path (got '" + name + "')");
 }
 
+int observationSize(Sensing s) {
+  return s == Sensing::kFollower ? kObservationSize + 1 + kFollowerRays + kRearRays : kObservationSize;
+}
+
+const char* sensingName(Sensing s) { return s == Sensing::kFollower ? "follower" : "paper"; }
+
+Sensing parseSensing(const std::string& name) {
+  if (name == "paper") return Sensing::kPaper;
+  if (name == "follower") return Sensing::kFollower;
+  throw std::invalid_argument("sensing must be paper or follower (got '" + name + "')");
+}
+
 void validate(const EnvSettings& s) {
   FB_POSITIVE(s.physics_dt_s);
   need(validGuidanceLookahead(s.guidance.lookahead_m), "guidance.lookahead_m", "must be in (0, 10]");
@@ -91,12 +103,19 @@ void validate(const EnvSettings& s) {
 
 FormationEnv::FormationEnv(EnvSettings settings) : s_(std::move(settings)), pd_(s_.follower) {
   validate(s_);
+  obs_.assign(observationSize(s_.sensing), 0.0f);
   lidar_m_.assign(s_.lidar_rays, s_.lidar_range_m);
   lidar_angles_.resize(s_.lidar_rays);
   for (int i = 0; i < s_.lidar_rays; ++i)
     lidar_angles_[i] = s_.lidar_rays == 1 ? 0.0
                                           : -0.5 * s_.lidar_fov_rad +
                                                 s_.lidar_fov_rad * i / (s_.lidar_rays - 1);
+  if (s_.sensing != Sensing::kFollower) return;
+  for (int i = 0; i < kFollowerRays; ++i) follower_ray_angles_.push_back(2.0 * M_PI * i / kFollowerRays);
+  const double back = 2.0 * M_PI - s_.lidar_fov_rad;  // the arc the front fan leaves out
+  for (int i = 0; i < kRearRays; ++i) rear_angles_.push_back(0.5 * s_.lidar_fov_rad + back * (i + 0.5) / kRearRays);
+  follower_rays_m_.assign(kFollowerRays, kFollowerRayRange_m);
+  rear_rays_m_.assign(kRearRays, s_.lidar_range_m);
 }
 
 void FormationEnv::setPairCollisionDistance(double d) {
@@ -265,7 +284,7 @@ Observation FormationEnv::observe() {
   follower_obs_m_ = std::min(world_->clearance({follower_.position(), 0.0}, s_.clearance_cap_m),
                              boundsDistance(follower_.position()));
 
-  Observation o{};
+  Observation o(observationSize(s_.sensing), 0.0f);
   const double c = std::cos(leader_.theta), sn = std::sin(leader_.theta);
   auto toLeader = [&](const Vec2& p) {
     const Vec2 d = p - leader_.position();
@@ -294,8 +313,18 @@ Observation FormationEnv::observe() {
   o[14] = static_cast<float>(std::cos(alpha));
   for (int i = 0; i < 21 && i < s_.lidar_rays; ++i)
     o[15 + i] = static_cast<float>(lidar_m_[i] / s_.lidar_range_m);
+  if (s_.sensing == Sensing::kFollower) observeSurroundings(o);
   obs_ = o;
   return o;
+}
+
+void FormationEnv::observeSurroundings(Observation& o) {
+  world_->scan(follower_.position(), follower_.theta, follower_ray_angles_, kFollowerRayRange_m, follower_rays_m_);
+  world_->scan(leader_.position(), leader_.theta, rear_angles_, s_.lidar_range_m, rear_rays_m_);
+  int k = kObservationSize;
+  o[k++] = static_cast<float>(std::max(0.0, follower_obs_m_) / s_.clearance_cap_m);
+  for (double r : follower_rays_m_) o[k++] = static_cast<float>(r / kFollowerRayRange_m);
+  for (double r : rear_rays_m_) o[k++] = static_cast<float>(r / s_.lidar_range_m);
 }
 
 StepResult FormationEnv::step(Command cmd) {

@@ -1,8 +1,8 @@
 #pragma once
 // FormationEnv: the leader-follower world of SPEC sections 1, 3 and 4. reset(map, seed) draws
 // the starts; step(command) holds the leader's command for 4 physics steps while the delayed PD
-// follower tracks it, then returns the 36-feature observation, the reward of eq. 8 term by term,
-// and the outcome.
+// follower tracks it, then returns the observation (the paper's 36 features, or 57 with follower
+// sensing), the reward of eq. 8 term by term, and the outcome.
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -70,6 +70,22 @@ const char* guidanceName(Guidance g);
 /// Throws std::invalid_argument for a name other than gate or path.
 Guidance parseGuidance(const std::string& name);
 
+/// What the leader senses. kPaper (SPEC section 3): the 36 features, its LiDAR a +-60 degree fan.
+/// kFollower adds 21: the follower's centre distance to the map (what the follower-safety term
+/// penalises), 12 rays from the follower's centre (30 degrees apart from its heading, 1.5 m), and
+/// 8 leader rays over the 240 degrees behind the fan (30 degrees apart, the LiDAR's range), so the
+/// leader sees what its follower will pass.
+enum class Sensing { kPaper, kFollower };
+inline constexpr int kObservationSize = 36;  ///< the paper's observation
+inline constexpr int kFollowerRays = 12, kRearRays = 8;
+inline constexpr double kFollowerRayRange_m = 1.5;
+/// 36 for kPaper, 57 for kFollower.
+int observationSize(Sensing s);
+/// paper or follower.
+const char* sensingName(Sensing s);
+/// Throws std::invalid_argument for a name other than paper or follower.
+Sensing parseSensing(const std::string& name);
+
 /// Every geometric, timing and sensing setting of the world, with the spec's defaults.
 struct EnvSettings {
   double physics_dt_s = 0.05;        ///< integration step
@@ -94,6 +110,7 @@ struct EnvSettings {
                                      ///< standing still, the follower stays collision-free (map, bounds
                                      ///< and pair distance) this long; 0 turns the check off
   GuidanceSettings guidance;
+  Sensing sensing = Sensing::kPaper;
   FollowerSettings follower;
   RewardSettings reward;
 };
@@ -101,8 +118,8 @@ struct EnvSettings {
 /// Throws std::invalid_argument naming the first setting that is non-finite or out of range.
 void validate(const EnvSettings& s);
 
-inline constexpr int kObservationSize = 36;
-using Observation = std::array<float, kObservationSize>;
+/// observationSize(settings.sensing) features.
+using Observation = std::vector<float>;
 
 /// Eq. 8 term by term, each with the sign it enters the reward with.
 struct RewardTerms {
@@ -202,6 +219,8 @@ class FormationEnv {
  private:
   void setMap(const Map& map);
   Observation observe();
+  /// kFollower sensing: appends the follower's clearance and the follower and rear rays to `o`.
+  void observeSurroundings(Observation& o);
   bool inBounds(const Vec2& p) const;
   /// fairStart() on the current map (sampleStart has set it once for all its candidates).
   bool followerStaysClear(const Pose2& leader, const Pose2& follower) const;
@@ -220,6 +239,7 @@ class FormationEnv {
   Outcome outcome_ = Outcome::kRunning;
   double follower_obs_m_ = 0, leader_clear_m_ = 0, follower_clear_m_ = 0;
   std::vector<double> lidar_m_, lidar_angles_;
+  std::vector<double> follower_ray_angles_, follower_rays_m_, rear_angles_, rear_rays_m_;
   bool pathGuided() const { return s_.guidance.mode == Guidance::kPath && guide_.active(); }
   /// Under path guidance: the reference path of map_ from `start`, the leader's start.
   void buildGuide(const Vec2& start);
