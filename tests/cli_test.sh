@@ -171,15 +171,24 @@ PY
     expect_error "--layouts" "$bin/train_leader" --curriculum --layouts sideways --out "$work/t"
     expect_error "--guidance must be gate or path" "$bin/train_leader" --guidance teleport --out "$work/t"
     expect_error "--guidance-margin" "$bin/train_leader" --guidance path --guidance-margin 2 --out "$work/t"
-    expect_error "--formation-cap" "$bin/train_leader" --formation-cap 0 --out "$work/t" ;;
+    expect_error "--formation-cap" "$bin/train_leader" --formation-cap 0 --out "$work/t"
+    expect_error "--sensing must be paper or follower" "$bin/train_leader" --sensing sonar --out "$work/t" ;;
   train_leader_resume_path)
-    # A path-guided run in suite rooms stopped by --max-minutes and resumed gives the bytes of
-    # the uninterrupted run: the guide's progress and route are in the environment states.
-    args=(--curriculum --layouts suite --guidance path --guidance-margin 0.25 --phase1-end 0.05 --phase2-end 0.15
+    # A path-guided run with follower sensing in suite rooms stopped by --max-minutes and resumed
+    # gives the bytes of the uninterrupted run: the guide's progress and route and the 57-feature
+    # observations are in the environment states.
+    args=(--curriculum --layouts suite --guidance path --guidance-margin 0.25 --sensing follower --phase1-end 0.05 --phase2-end 0.15
           --episodes 160 --envs 4 --hidden 32 --head 16 --buffer 4000 --batch 32 --learning-starts 64
           --validate-every 80 --validation-episodes 4)
     "$bin/train_leader" "${args[@]}" --out "$work/ref" --update-threads 1 >/dev/null 2>&1 || fail "uninterrupted run"
     grep -q 'guidance: path' "$work/ref/model_last.pt" || fail "model_last.pt does not record its guidance"
+    grep -aq '^sensing: follower' "$work/ref/model_last.pt" && grep -aq '^observation_size: 57' "$work/ref/model_last.pt" ||
+      fail "model_last.pt does not record its sensing"
+    # compare gives the model the world it was trained in (a 57-feature model in a 36-feature
+    # world would be refused)
+    "$bin/compare" --controllers dqn:model="$work/ref/model_last.pt" --maps suite --episodes 2 --out "$work/c" --quiet >/dev/null 2>&1 ||
+      fail "compare with a follower-sensing model"
+    grep -q '"episodes": 2' "$work/c/summary.json" || fail "compare summary of the follower-sensing model"
     "$bin/train_leader" "${args[@]}" --out "$work/a" --max-minutes 0.01 --update-threads 2 >/dev/null 2>&1 || fail "max-minutes run"
     [ "$(wc -l <"$work/a/training.csv")" -lt "$(wc -l <"$work/ref/training.csv")" ] || fail "the run was not interrupted"
     "$bin/train_leader" "${args[@]}" --out "$work/a" --resume --update-threads 2 >/dev/null 2>&1 || fail "resume"
