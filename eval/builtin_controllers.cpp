@@ -20,9 +20,18 @@ std::string plannerList() {
 ControllerRegistry builtinControllers() {
   ControllerRegistry r;
   r.add({"dqn", "the trained Dueling DQN leader (greedy)",
-         {{"model", {"", "model file (empty: --model, whose default is data/models/leader.pt)"}}},
+         {{"model", {"", "model file (empty: --model, whose default is data/models/leader.pt)"}},
+          {"shield", {"0", "1: follower shield: drive the best-Q actions first in a copy of the world (the same delayed PD follower) and take the first after which neither robot collides within the horizon"}},
+          {"horizon", {"15", "with shield=1: decisions predicted per candidate"}},
+          {"candidates", {"40", "with shield=1: actions tried, best Q first (all of them when it exceeds the action table)"}},
+          {"hold", {"5", "with shield=1: decisions a candidate is held before the network's greedy actions"}}},
          [](const Params& p, const ControllerContext& ctx) -> std::unique_ptr<Controller> {
-           return std::make_unique<DqnController>(dqnModelPath(p, ctx));
+           ShieldSettings s;
+           s.on = paramBool(p, "dqn", "shield");
+           s.horizon = static_cast<int>(paramInt(p, "dqn", "horizon", 1, 400));
+           s.candidates = static_cast<int>(paramInt(p, "dqn", "candidates", 1, 1024));
+           s.hold = static_cast<int>(paramInt(p, "dqn", "hold", 1, 400));
+           return std::make_unique<DqnController>(dqnModelPath(p, ctx), s);
          }});
   r.add({"apf", "Artificial Potential Field: pull to the goal, push from LiDAR returns and clearance",
          {{"waypoints", {"0", "1: pull toward the next gate instead of the goal"}},

@@ -1,17 +1,39 @@
 #include "learning/dqn_controller.hpp"
 
+#include <algorithm>
+#include <numeric>
+#include <stdexcept>
+
 namespace fb {
 
-DqnController::DqnController(const std::filesystem::path& path) : DqnController(loadModel(path)) {}
+DqnController::DqnController(const std::filesystem::path& path, ShieldSettings shield)
+    : DqnController(loadModel(path), shield) {}
 
-DqnController::DqnController(const LoadedModel& m) : info_(m.info), net_(m.info.arch), stack_(m.info.stack, m.info.observation_size) {
+DqnController::DqnController(const LoadedModel& m, ShieldSettings shield)
+    : info_(m.info), net_(m.info.arch), stack_(m.info.stack, m.info.observation_size), shield_(shield),
+      sim_stack_(stack_) {
+  if (shield_.on && (shield_.horizon < 1 || shield_.candidates < 1 || shield_.hold < 1))
+    throw std::invalid_argument("dqn: the shield's horizon, candidates and hold must be at least 1");
   QNetwork src = m.net;
   copyWeights(src, net_);
   net_->eval();
   fast_.load(net_);
+  q_.resize(static_cast<size_t>(fast_.actions()));
 }
 
-void DqnController::reset(const Map&, const Pose2&, uint64_t) { fresh_ = true; }
+void DqnController::reset(const Map&, const Pose2&, uint64_t) {
+  fresh_ = true;
+  mirror_.reset();  // no world to copy: no shield
+}
+
+void DqnController::resetInWorld(const FormationEnv& env, uint64_t seed) {
+  reset(env.map(), env.leader(), seed);
+  if (!shield_.on) return;
+  mirror_ = std::make_unique<FormationEnv>(env.settings());
+  mirror_->restoreState(env.map(), env.saveState());
+  if (!sim_ || !(sim_->settings().follower.delay_decisions == env.settings().follower.delay_decisions))
+    sim_ = std::make_unique<FormationEnv>(env.settings());
+}
 
 ControlOutput DqnController::command(const LeaderView& view) {
   if (fresh_) {
@@ -20,8 +42,40 @@ ControlOutput DqnController::command(const LeaderView& view) {
   } else {
     stack_.push(view.features);
   }
-  const int a = fast_.greedy(stack_.values().data());
-  return {info_.actions.actions[a], ControlStatus::kOk};
+  const bool shielding = mirror_ && mirror_->outcome() == Outcome::kRunning;
+  const int a = shielding ? shielded() : fast_.greedy(stack_.values().data());
+  const Command c = info_.actions.actions[a];
+  if (shielding) mirror_->step(c);
+  return {c, ControlStatus::kOk};
+}
+
+int DqnController::shielded() {
+  fast_.qValues(stack_.values().data(), 1, q_.data());
+  std::vector<int> order(q_.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return q_[a] > q_[b]; });  // greedy's first maximum first
+  const std::vector<double> from = mirror_->saveState();
+  const int tried = std::min<int>(shield_.candidates, static_cast<int>(order.size()));
+  int best = order[0], best_len = -1;
+  for (int k = 0; k < tried; ++k) {
+    const int len = lasts(order[k], from);
+    if (len > shield_.horizon) return order[k];
+    if (len > best_len) best = order[k], best_len = len;
+  }
+  return best;
+}
+
+int DqnController::lasts(int action, const std::vector<double>& from) {
+  sim_->restoreState(mirror_->map(), from);
+  sim_stack_ = stack_;
+  for (int d = 0; d < shield_.horizon; ++d) {
+    const int a = d < shield_.hold ? action : fast_.greedy(sim_stack_.values().data());
+    const StepResult r = sim_->step(info_.actions.actions[a]);
+    if (r.outcome == Outcome::kSuccess || r.truncated) return shield_.horizon + 1;
+    if (r.terminated) return d;
+    sim_stack_.push(r.observation);
+  }
+  return shield_.horizon + 1;
 }
 
 }  // namespace fb

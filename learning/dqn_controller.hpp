@@ -1,6 +1,8 @@
 #pragma once
-// The `dqn` leader: greedy actions of a trained model (SPEC section 5), with its own frame stack.
+// The `dqn` leader: greedy actions of a trained model (SPEC section 5), with its own frame stack,
+// optionally behind a follower shield.
 #include <filesystem>
+#include <memory>
 
 #include "learning/frame_stack.hpp"
 #include "learning/greedy_network.hpp"
@@ -9,13 +11,29 @@
 
 namespace fb {
 
+/// The follower shield (`dqn:shield=1`): before each decision the leader drives its candidate
+/// actions, best Q first, in a copy of the world (the same delayed PD follower, as
+/// `ompl:predict=1` does with its plans): the candidate held for `hold` decisions, then the
+/// network's greedy actions, `horizon` decisions in all. It takes the first candidate after which
+/// neither robot collides within the horizon; when none of the `candidates` does, the one that
+/// lasts longest (the higher Q on a tie). Off, the leader is the network's greedy policy. The
+/// defaults were tuned on 150 generated suite-family rooms outside data/maps/suite.
+struct ShieldSettings {
+  bool on = false;
+  int horizon = 15;     ///< decisions predicted per candidate (3 s)
+  int candidates = 40;  ///< actions tried, in order of Q (more than the table: all of them)
+  int hold = 5;         ///< decisions each candidate is held (1 s) before the greedy continuation
+};
+
 class DqnController final : public Controller {
  public:
   /// Loads and verifies the model (throws ModelError).
-  explicit DqnController(const std::filesystem::path& model_path);
+  explicit DqnController(const std::filesystem::path& model_path, ShieldSettings shield = {});
   /// Shares an already loaded model (its network is copied, so threads do not share state).
-  explicit DqnController(const LoadedModel& model);
+  explicit DqnController(const LoadedModel& model, ShieldSettings shield = {});
   void reset(const Map& map, const Pose2& leader_start, uint64_t seed) override;
+  /// With the shield: keeps a mirror of the world, stepped with every command.
+  void resetInWorld(const FormationEnv& env, uint64_t seed) override;
   ControlOutput command(const LeaderView& view) override;
   /// The model's guidance: the world must observe for it as it did in training.
   std::optional<GuidanceSettings> guidance() const override { return info_.guidance; }
@@ -24,11 +42,21 @@ class DqnController final : public Controller {
   const ModelInfo& info() const { return info_; }
 
  private:
+  /// The shield's choice from the Q-values of the current stack.
+  int shielded();
+  /// Decisions the pair lasts after `action` (held `hold` decisions, then greedy) from the
+  /// mirror's state `from`; horizon + 1 when it lasts the horizon or the episode ends in success.
+  int lasts(int action, const std::vector<double>& from);
+
   ModelInfo info_;
   QNetwork net_{nullptr};
   GreedyNetwork fast_;  ///< the decisions: LibTorch-free forward of net_
   FrameStack stack_;
   bool fresh_ = true;
+  ShieldSettings shield_;
+  std::unique_ptr<FormationEnv> mirror_, sim_;  ///< the world's copy, and the one predictions run in
+  FrameStack sim_stack_;
+  std::vector<float> q_;
 };
 
 }  // namespace fb

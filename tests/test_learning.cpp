@@ -20,6 +20,7 @@
 #include "learning/replay.hpp"
 #include "learning/trainer.hpp"
 #include "world/map_generator.hpp"
+#include "world/seeding.hpp"
 
 namespace fb {
 namespace {
@@ -815,6 +816,113 @@ TEST(DqnController, FrameStackBeyondTheFirstDecision) {
   std::filesystem::remove_all(dir);
 }
 
+/// Decisions the pair lasts in a copy of `env` after `a` held for `hold` decisions, then the
+/// greedy actions of `m` (stack `fs`), over `horizon` decisions: horizon + 1 when it lasts.
+int lastsInCopy(const FormationEnv& env, LoadedModel& m, FrameStack fs, int a, const ShieldSettings& s) {
+  FormationEnv sim(env.settings());
+  sim.restoreState(env.map(), env.saveState());
+  GreedyNetwork g(m.net);
+  for (int d = 0; d < s.horizon; ++d) {
+    const int act = d < s.hold ? a : g.greedy(fs.values().data());
+    const StepResult r = sim.step(m.info.actions.actions[act]);
+    if (r.outcome == Outcome::kSuccess || r.truncated) return s.horizon + 1;
+    if (r.terminated) return d;
+    fs.push(r.observation);
+  }
+  return s.horizon + 1;
+}
+
+TEST(DqnController, ShieldOverridesOnlyActionsPredictedToEndInACollision) {
+  // An untrained network drives into walls: wherever the shielded leader does not take the
+  // greedy action, that action, driven in a copy of the world, ends in a collision within the
+  // horizon while the one taken lasts at least as long; and the shield does override.
+  const auto dir = tempDir("model_shield");
+  const auto path = savedModel(dir);
+  LoadedModel m = loadModel(path);
+  ShieldSettings s;
+  s.on = true, s.horizon = 6, s.hold = 2;
+  DqnController shielded(m, s), plain(m);
+  GreedyNetwork g(m.net);
+  FormationEnv env;
+  const Map hard = buildRoom(fixedRoom("hard"));
+  int overrides = 0, decisions = 0, collisions = 0;
+  for (uint64_t ep = 0; ep < 4; ++ep) {
+    FrameStack fs(3);
+    fs.reset(env.reset(hard, ep));
+    shielded.resetInWorld(env, ep);
+    for (;;) {
+      const Command c = shielded.command(env.view()).command;
+      const int greedy = g.greedy(fs.values().data());
+      int taken = -1;
+      for (int i = 0; i < m.info.actions.size(); ++i)
+        if (m.info.actions.actions[i].v == c.v && m.info.actions.actions[i].w == c.w) taken = i;
+      ASSERT_GE(taken, 0);
+      if (taken != greedy) {
+        ++overrides;
+        const int lg = lastsInCopy(env, m, fs, greedy, s);
+        EXPECT_LE(lg, s.horizon) << "overrode a greedy action that lasts the horizon";
+        EXPECT_GE(lastsInCopy(env, m, fs, taken, s), lg);
+      }
+      ++decisions;
+      const StepResult r = env.step(c);
+      if (r.terminated || r.truncated) {
+        collisions += r.terminated && r.outcome != Outcome::kSuccess;
+        break;
+      }
+      fs.push(r.observation);
+    }
+  }
+  EXPECT_GT(overrides, 0);
+  EXPECT_GT(decisions, 4 * s.horizon);
+  // Without the world (reset instead of resetInWorld) the shield has nothing to predict in: the
+  // greedy policy, as the plain controller.
+  FrameStack fs(3);
+  fs.reset(env.reset(hard, 9));
+  shielded.reset(hard, env.leader(), 9);
+  plain.reset(hard, env.leader(), 9);
+  for (int k = 0; k < 20; ++k) {
+    const Command a = shielded.command(env.view()).command, b = plain.command(env.view()).command;
+    ASSERT_EQ(a.v, b.v);
+    ASSERT_EQ(a.w, b.w);
+    const StepResult r = env.step(a);
+    if (r.terminated || r.truncated) break;
+  }
+  ShieldSettings bad;
+  bad.on = true, bad.horizon = 0;
+  EXPECT_THROW(DqnController(m, bad), std::invalid_argument);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(DqnController, ShieldKeepsTheShippedLeadersFollowerSafeWhereTheNetworkAloneFails) {
+  // Twenty suite episodes (compare's seed 1) that the shipped network alone failed in its
+  // committed results and on the machine the test was written on; a machine whose CPU rounds the
+  // network's sums differently may rescue a few. With the shield, nearly all succeed.
+  LoadedModel m = loadModel("data/models/leader.pt");
+  EnvSettings es;
+  es.guidance = m.info.guidance, es.sensing = m.info.sensing;
+  ShieldSettings on;
+  on.on = true;
+  DqnController plain(m), shielded(m, on);
+  FormationEnv env(es);
+  int plain_ok = 0, shielded_ok = 0;
+  for (int i : {1, 4, 7, 9, 10, 12, 19, 21, 22, 24, 25, 26, 28, 29, 32, 36, 37, 38, 44, 47}) {
+    char name[64];
+    std::snprintf(name, sizeof name, "data/maps/suite/suite-%05d.yaml", i % 300 + 1);
+    const Map map = loadMap(name);
+    const uint64_t seed = episodeSeed(1, i);
+    for (DqnController* c : {&plain, &shielded}) {
+      env.reset(map, seed);
+      c->resetInWorld(env, seed);
+      StepResult r;
+      do r = env.step(c->command(env.view()).command);
+      while (!r.terminated && !r.truncated);
+      (c == &plain ? plain_ok : shielded_ok) += r.outcome == Outcome::kSuccess;
+    }
+  }
+  EXPECT_LE(plain_ok, 10);
+  EXPECT_GE(shielded_ok, 17);
+}
+
 // --- the trainer --------------------------------------------------------------------------------
 
 /// An open 5 x 4 m room, goal 2.5 m ahead of the start region, no gates.
@@ -1093,8 +1201,10 @@ TEST(GreedyNetwork, MatchesTheShippedModelOnRecordedObservations) {
   // Observations of real hard and generalization episodes driven by the shipped leader.
   LoadedModel m = loadModel("data/models/leader.pt");
   GreedyNetwork fast(m.net);
-  FormationEnv env;
-  FrameStack fs(m.info.stack);
+  EnvSettings es;  // the world the model was trained to observe
+  es.guidance = m.info.guidance, es.sensing = m.info.sensing;
+  FormationEnv env(es);
+  FrameStack fs(m.info.stack, m.info.observation_size);
   std::vector<float> x;
   const Map hard = buildRoom(fixedRoom("hard"));
   for (int ep = 0; static_cast<int64_t>(x.size()) < 50000 * fast.inputs(); ++ep) {
