@@ -24,13 +24,15 @@ ControllerRegistry builtinControllers() {
           {"shield", {"0", "1: follower shield: drive the best-Q actions first in a copy of the world (the same delayed PD follower) and take the first after which neither robot collides within the horizon"}},
           {"horizon", {"15", "with shield=1: decisions predicted per candidate"}},
           {"candidates", {"40", "with shield=1: actions tried, best Q first (all of them when it exceeds the action table)"}},
-          {"hold", {"5", "with shield=1: decisions a candidate is held before the network's greedy actions"}}},
+          {"hold", {"5", "with shield=1: decisions a candidate is held before the network's greedy actions"}},
+          {"wait", {"0", "with shield=1, > 0: while the pair is more than d_des + wait apart [m], try actions no faster than the follower first"}}},
          [](const Params& p, const ControllerContext& ctx) -> std::unique_ptr<Controller> {
            ShieldSettings s;
            s.on = paramBool(p, "dqn", "shield");
            s.horizon = static_cast<int>(paramInt(p, "dqn", "horizon", 1, 400));
            s.candidates = static_cast<int>(paramInt(p, "dqn", "candidates", 1, 1024));
            s.hold = static_cast<int>(paramInt(p, "dqn", "hold", 1, 400));
+           s.wait_m = paramDouble(p, "dqn", "wait", 0, 10);
            return std::make_unique<DqnController>(dqnModelPath(p, ctx), s);
          }});
   r.add({"apf", "Artificial Potential Field: pull to the goal, push from LiDAR returns and clearance",

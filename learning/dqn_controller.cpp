@@ -54,6 +54,10 @@ int DqnController::shielded() {
   std::vector<int> order(q_.size());
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return q_[a] > q_[b]; });  // greedy's first maximum first
+  const FollowerSettings& f = mirror_->settings().follower;
+  if (shield_.wait_m > 0 && mirror_->pairDistance() > f.d_des_m + shield_.wait_m)  // wait for the follower
+    std::stable_partition(order.begin(), order.end(),
+                          [&](int a) { return info_.actions.actions[a].v <= f.v_max_mps; });
   const std::vector<double> from = mirror_->saveState();
   const int tried = std::min<int>(shield_.candidates, static_cast<int>(order.size()));
   int best = order[0], best_len = -1;

@@ -23,6 +23,9 @@ struct ShieldSettings {
   int horizon = 15;     ///< decisions predicted per candidate (3 s)
   int candidates = 40;  ///< actions tried, in order of Q (more than the table: all of them)
   int hold = 5;         ///< decisions each candidate is held (1 s) before the greedy continuation
+  double wait_m = 0.0;  ///< > 0: while the pair is more than d_des + wait_m apart, candidates
+                        ///< faster than the follower's speed limit come after the others (a
+                        ///< leader that waits for its follower)
 };
 
 class DqnController final : public Controller {

@@ -893,6 +893,31 @@ TEST(DqnController, ShieldOverridesOnlyActionsPredictedToEndInACollision) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(DqnController, ShieldThatWaitsDrivesNoFasterThanTheFollowerWhileThePairIsApart) {
+  // The shipped leader outruns its follower; with wait = 0.3 m, whenever the pair is more than
+  // d_des + 0.3 m apart and the slow actions are safe, it takes one no faster than the follower.
+  LoadedModel m = loadModel("data/models/leader.pt");
+  ShieldSettings s;
+  s.on = true, s.wait_m = 0.3;
+  DqnController c(m, s);
+  FormationEnv env;
+  const Map hard = buildRoom(fixedRoom("hard"));
+  const FollowerSettings& f = env.settings().follower;
+  int apart = 0, slow = 0;
+  env.reset(hard, 3);
+  c.resetInWorld(env, 3);
+  StepResult r;
+  do {
+    const bool far = env.pairDistance() > f.d_des_m + s.wait_m;
+    const Command cmd = c.command(env.view()).command;
+    apart += far, slow += far && cmd.v <= f.v_max_mps;
+    r = env.step(cmd);
+  } while (!r.terminated && !r.truncated);
+  EXPECT_EQ(r.outcome, Outcome::kSuccess);
+  EXPECT_GT(apart, 20);
+  EXPECT_GE(slow, apart - 2);  // a fast action only where no slow one lasts the horizon
+}
+
 TEST(DqnController, ShieldKeepsTheShippedLeadersFollowerSafeWhereTheNetworkAloneFails) {
   // Twenty suite episodes (compare's seed 1) that the shipped network alone failed in its
   // committed results and on the machine the test was written on; a machine whose CPU rounds the
