@@ -17,13 +17,15 @@ namespace fs = std::filesystem;
 namespace {
 
 /// The success-by-bin curves of the runs of `maps` in one summary (every run with bins when
-/// `maps` is empty), skipping labels already drawn.
-void addCurves(const fs::path& file, const std::string& maps, std::set<std::string>& seen,
-               std::vector<fb::SuccessCurve>& curves) {
+/// `maps` is empty; only the runs labelled in `only` when it is not empty), skipping labels
+/// already drawn.
+void addCurves(const fs::path& file, const std::string& maps, const std::set<std::string>& only,
+               std::set<std::string>& seen, std::vector<fb::SuccessCurve>& curves) {
   const YAML::Node s = YAML::LoadFile(file.string());
   if (!s["runs"] || !s["runs"].IsSequence()) throw fb::cli::UsageError(file.string() + ": not a compare summary.json (no runs)");
   for (const auto& r : s["runs"]) {
     if (!maps.empty() && r["maps"].as<std::string>() != maps) continue;
+    if (!only.empty() && !only.count(r["label"].as<std::string>())) continue;
     const std::string label = fb::figureLabel(fb::parseControllerSpec(r["label"].as<std::string>()));
     if (!r["by_difficulty"] || r["by_difficulty"].size() == 0 || !seen.insert(label).second) continue;
     fb::SuccessCurve c;
@@ -43,13 +45,15 @@ void addCurves(const fs::path& file, const std::string& maps, std::set<std::stri
 int main(int argc, char** argv) {
   return fb::cli::run("plot_runs", [&] {
     namespace po = fb::cli::po;
-    std::vector<std::string> inputs;
+    std::vector<std::string> inputs, only;
     std::string out, maps, title;
     po::options_description desc("options");
     desc.add_options()("help", "this help")("out", po::value<std::string>(&out)->required(),
                                             "figure stem: writes STEM.png and STEM.svg")(
         "maps", po::value<std::string>(&maps), "the map set whose runs to draw (default: every run with difficulty bins)")(
         "title", po::value<std::string>(&title)->default_value("success by map difficulty"), "figure title")(
+        "only", po::value<std::vector<std::string>>(&only)->composing(),
+        "draw only the run with this compare label (repeatable; a label may hold commas)")(
         "summary", po::value<std::vector<std::string>>(&inputs), "compare output folders or summary.json files");
     po::positional_options_description pos;
     pos.add("summary", -1);
@@ -57,15 +61,17 @@ int main(int argc, char** argv) {
     if (inputs.empty()) throw fb::cli::UsageError("give at least one compare output folder or summary.json");
     std::vector<fb::SuccessCurve> curves;
     std::set<std::string> seen;
+    const std::set<std::string> wanted(only.begin(), only.end());
     for (const auto& in : inputs) {
       const fs::path file = fs::is_directory(in) ? fs::path(in) / "summary.json" : fs::path(in);
       if (!fs::exists(file)) throw fb::cli::UsageError(file.string() + ": no such file");
       try {
-        addCurves(file, maps, seen, curves);
+        addCurves(file, maps, wanted, seen, curves);
       } catch (const YAML::Exception& e) {
         throw fb::cli::UsageError(file.string() + ": not a readable summary.json (" + e.what() + ")");
       }
     }
+    if (!wanted.empty() && curves.size() < wanted.size()) throw fb::cli::UsageError("some --only labels are in no run given");
     if (curves.empty()) throw fb::cli::UsageError("no run with difficulty bins" + (maps.empty() ? "" : " on " + maps));
     std::vector<std::pair<int, std::string>> ticks;
     for (int b = 0; b < fb::kDifficultyBins; ++b) ticks.push_back({b + 1, fb::difficultyBinLabel(b)});

@@ -401,6 +401,9 @@ PY
     "$bin/compare" --controllers apf --maps suite --episodes 10 --out "$work/b" --quiet >/dev/null || fail "compare b"
     "$bin/plot_runs" --maps suite --out "$work/fig" "$work/a" "$work/b/summary.json" 2>"$work/err" || { cat "$work/err"; fail "plot_runs"; }
     grep -q "2 leaders" "$work/err" || fail "both runs drawn"
+    "$bin/plot_runs" --maps suite --out "$work/one" --only apf:waypoints=1 "$work/a" "$work/b" 2>"$work/err" || fail "plot_runs --only"
+    grep -q "1 leaders" "$work/err" || fail "--only draws the one leader"
+    expect_error "some --only labels are in no run given" "$bin/plot_runs" --out "$work/x" --only ompl "$work/a"
     [ -s "$work/fig.png" ] && [ -s "$work/fig.svg" ] || fail "figure files"
     expect_error "no such file" "$bin/plot_runs" --out "$work/x" "$work/none"
     printf 'runs: [' >"$work/bad.json"
