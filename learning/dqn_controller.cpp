@@ -60,26 +60,33 @@ int DqnController::shielded() {
                           [&](int a) { return info_.actions.actions[a].v <= f.v_max_mps; });
   const std::vector<double> from = mirror_->saveState();
   const int tried = std::min<int>(shield_.candidates, static_cast<int>(order.size()));
-  int best = order[0], best_len = -1;
+  int longest = order[0], longest_len = -1, first_safe = -1;
   for (int k = 0; k < tried; ++k) {
-    const int len = lasts(order[k], from);
-    if (len > shield_.horizon) return order[k];
-    if (len > best_len) best = order[k], best_len = len;
+    const Lasting l = lasts(order[k], from);
+    if (l.clear > shield_.horizon) return order[k];  // safe and clear: the best-Q such action
+    if (l.safe > shield_.horizon) {
+      if (first_safe < 0) first_safe = order[k];
+      continue;
+    }
+    if (l.safe > longest_len) longest = order[k], longest_len = l.safe;
   }
-  return best;
+  return first_safe >= 0 ? first_safe : longest;
 }
 
-int DqnController::lasts(int action, const std::vector<double>& from) {
+DqnController::Lasting DqnController::lasts(int action, const std::vector<double>& from) {
   sim_->restoreState(mirror_->map(), from);
   sim_stack_ = stack_;
+  const int lasting = shield_.horizon + 1;
+  int clear = lasting;  // the first decision that ends below the margin
   for (int d = 0; d < shield_.horizon; ++d) {
     const int a = d < shield_.hold ? action : fast_.greedy(sim_stack_.values().data());
     const StepResult r = sim_->step(info_.actions.actions[a]);
-    if (r.outcome == Outcome::kSuccess || r.truncated) return shield_.horizon + 1;
-    if (r.terminated) return d;
+    if (r.outcome == Outcome::kSuccess || r.truncated) return {lasting, clear};
+    if (r.terminated) return {d, std::min(clear, d)};
+    if (clear == lasting && std::min(sim_->leaderClearance(), sim_->followerClearance()) < shield_.margin_m) clear = d;
     sim_stack_.push(r.observation);
   }
-  return shield_.horizon + 1;
+  return {lasting, clear};
 }
 
 }  // namespace fb

@@ -16,13 +16,16 @@ namespace fb {
 /// `ompl:predict=1` does with its plans): the candidate held for `hold` decisions, then the
 /// network's greedy actions, `horizon` decisions in all. It takes the first candidate after which
 /// neither robot collides within the horizon; when none of the `candidates` does, the one that
-/// lasts longest (the higher Q on a tie). Off, the leader is the network's greedy policy. The
-/// defaults were tuned on 150 generated suite-family rooms outside data/maps/suite.
+/// lasts longest (the higher Q on a tie). With a margin, a candidate that lasts while both robots
+/// keep that rim clearance comes first, then one that only avoids collisions. Off, the leader is
+/// the network's greedy policy. The defaults were tuned on 150 generated suite-family rooms
+/// outside data/maps/suite.
 struct ShieldSettings {
   bool on = false;
   int horizon = 15;     ///< decisions predicted per candidate (3 s)
   int candidates = 40;  ///< actions tried, in order of Q (more than the table: all of them)
   int hold = 5;         ///< decisions each candidate is held (1 s) before the greedy continuation
+  double margin_m = 0.0;  ///< rim clearance a prediction keeps to be preferred [m]
   double wait_m = 0.0;  ///< > 0: while the pair is more than d_des + wait_m apart, candidates
                         ///< faster than the follower's speed limit come after the others (a
                         ///< leader that waits for its follower)
@@ -48,8 +51,12 @@ class DqnController final : public Controller {
   /// The shield's choice from the Q-values of the current stack.
   int shielded();
   /// Decisions the pair lasts after `action` (held `hold` decisions, then greedy) from the
-  /// mirror's state `from`; horizon + 1 when it lasts the horizon or the episode ends in success.
-  int lasts(int action, const std::vector<double>& from);
+  /// mirror's state `from` without a collision (`safe`) and with both robots' rim clearance at
+  /// least the margin (`clear`); horizon + 1 when it lasts the horizon or ends in success.
+  struct Lasting {
+    int safe, clear;
+  };
+  Lasting lasts(int action, const std::vector<double>& from);
 
   ModelInfo info_;
   QNetwork net_{nullptr};

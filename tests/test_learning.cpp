@@ -817,65 +817,76 @@ TEST(DqnController, FrameStackBeyondTheFirstDecision) {
 }
 
 /// Decisions the pair lasts in a copy of `env` after `a` held for `hold` decisions, then the
-/// greedy actions of `m` (stack `fs`), over `horizon` decisions: horizon + 1 when it lasts.
-int lastsInCopy(const FormationEnv& env, LoadedModel& m, FrameStack fs, int a, const ShieldSettings& s) {
+/// greedy actions of `m` (stack `fs`), over `horizon` decisions, without a collision (first) and
+/// with both robots' rim clearance at least the margin (second): horizon + 1 when it lasts.
+std::pair<int, int> lastsInCopy(const FormationEnv& env, LoadedModel& m, FrameStack fs, int a, const ShieldSettings& s) {
   FormationEnv sim(env.settings());
   sim.restoreState(env.map(), env.saveState());
   GreedyNetwork g(m.net);
+  int clear = s.horizon + 1;
   for (int d = 0; d < s.horizon; ++d) {
     const int act = d < s.hold ? a : g.greedy(fs.values().data());
     const StepResult r = sim.step(m.info.actions.actions[act]);
-    if (r.outcome == Outcome::kSuccess || r.truncated) return s.horizon + 1;
-    if (r.terminated) return d;
+    if (r.outcome == Outcome::kSuccess || r.truncated) return {s.horizon + 1, clear};
+    if (r.terminated) return {d, std::min(clear, d)};
+    if (clear > s.horizon && std::min(sim.leaderClearance(), sim.followerClearance()) < s.margin_m) clear = d;
     fs.push(r.observation);
   }
-  return s.horizon + 1;
+  return {s.horizon + 1, clear};
 }
 
 TEST(DqnController, ShieldOverridesOnlyActionsPredictedToEndInACollision) {
   // An untrained network drives into walls: wherever the shielded leader does not take the
   // greedy action, that action, driven in a copy of the world, ends in a collision within the
-  // horizon while the one taken lasts at least as long; and the shield does override.
+  // horizon (with a margin: or comes closer than the margin) while the one taken lasts at least
+  // as long; and the shield does override.
   const auto dir = tempDir("model_shield");
   const auto path = savedModel(dir);
   LoadedModel m = loadModel(path);
-  ShieldSettings s;
-  s.on = true, s.horizon = 6, s.hold = 2;
-  DqnController shielded(m, s), plain(m);
   GreedyNetwork g(m.net);
   FormationEnv env;
   const Map hard = buildRoom(fixedRoom("hard"));
-  int overrides = 0, decisions = 0, collisions = 0;
-  for (uint64_t ep = 0; ep < 4; ++ep) {
-    FrameStack fs(3);
-    fs.reset(env.reset(hard, ep));
-    shielded.resetInWorld(env, ep);
-    for (;;) {
-      const Command c = shielded.command(env.view()).command;
-      const int greedy = g.greedy(fs.values().data());
-      int taken = -1;
-      for (int i = 0; i < m.info.actions.size(); ++i)
-        if (m.info.actions.actions[i].v == c.v && m.info.actions.actions[i].w == c.w) taken = i;
-      ASSERT_GE(taken, 0);
-      if (taken != greedy) {
-        ++overrides;
-        const int lg = lastsInCopy(env, m, fs, greedy, s);
-        EXPECT_LE(lg, s.horizon) << "overrode a greedy action that lasts the horizon";
-        EXPECT_GE(lastsInCopy(env, m, fs, taken, s), lg);
+  for (double margin : {0.0, 0.1}) {
+    SCOPED_TRACE(margin);
+    ShieldSettings s;
+    s.on = true, s.horizon = 6, s.hold = 2, s.margin_m = margin;
+    DqnController shielded(m, s);
+    int overrides = 0, decisions = 0;
+    for (uint64_t ep = 0; ep < 4; ++ep) {
+      FrameStack fs(3);
+      fs.reset(env.reset(hard, ep));
+      shielded.resetInWorld(env, ep);
+      for (;;) {
+        const Command c = shielded.command(env.view()).command;
+        const int greedy = g.greedy(fs.values().data());
+        int taken = -1;
+        for (int i = 0; i < m.info.actions.size(); ++i)
+          if (m.info.actions.actions[i].v == c.v && m.info.actions.actions[i].w == c.w) taken = i;
+        ASSERT_GE(taken, 0);
+        if (taken != greedy) {
+          ++overrides;
+          const auto [g_safe, g_clear] = lastsInCopy(env, m, fs, greedy, s);
+          const auto [t_safe, t_clear] = lastsInCopy(env, m, fs, taken, s);
+          EXPECT_LE(g_clear, s.horizon) << "overrode a greedy action that lasts the horizon, clear";
+          if (g_safe > s.horizon) {
+            EXPECT_GT(t_clear, s.horizon) << "left a safe greedy action for one not clear";
+          }
+          EXPECT_GE(t_safe, std::min(g_safe, s.horizon + 1));
+        }
+        ++decisions;
+        const StepResult r = env.step(c);
+        if (r.terminated || r.truncated) break;
+        fs.push(r.observation);
       }
-      ++decisions;
-      const StepResult r = env.step(c);
-      if (r.terminated || r.truncated) {
-        collisions += r.terminated && r.outcome != Outcome::kSuccess;
-        break;
-      }
-      fs.push(r.observation);
     }
+    EXPECT_GT(overrides, 0);
+    EXPECT_GT(decisions, 4 * s.horizon);
   }
-  EXPECT_GT(overrides, 0);
-  EXPECT_GT(decisions, 4 * s.horizon);
   // Without the world (reset instead of resetInWorld) the shield has nothing to predict in: the
   // greedy policy, as the plain controller.
+  ShieldSettings s;
+  s.on = true;
+  DqnController shielded(m, s), plain(m);
   FrameStack fs(3);
   fs.reset(env.reset(hard, 9));
   shielded.reset(hard, env.leader(), 9);
