@@ -31,8 +31,7 @@ void DqnController::resetInWorld(const FormationEnv& env, uint64_t seed) {
   if (!shield_.on) return;
   mirror_ = std::make_unique<FormationEnv>(env.settings());
   mirror_->restoreState(env.map(), env.saveState());
-  if (!sim_ || !(sim_->settings().follower.delay_decisions == env.settings().follower.delay_decisions))
-    sim_ = std::make_unique<FormationEnv>(env.settings());
+  sim_ = std::make_unique<FormationEnv>(env.settings());  // the world's settings, delay included
 }
 
 ControlOutput DqnController::command(const LeaderView& view) {
