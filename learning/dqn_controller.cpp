@@ -1,6 +1,7 @@
 #include "learning/dqn_controller.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <stdexcept>
 
@@ -14,6 +15,8 @@ DqnController::DqnController(const LoadedModel& m, ShieldSettings shield)
       sim_stack_(stack_) {
   if (shield_.on && (shield_.horizon < 1 || shield_.candidates < 1 || shield_.hold < 1))
     throw std::invalid_argument("dqn: the shield's horizon, candidates and hold must be at least 1");
+  if (!(std::isfinite(shield_.wait_m) && shield_.wait_m >= 0 && std::isfinite(shield_.margin_m) && shield_.margin_m >= 0))
+    throw std::invalid_argument("dqn: the shield's wait and margin must be finite and non-negative");
   QNetwork src = m.net;
   copyWeights(src, net_);
   net_->eval();

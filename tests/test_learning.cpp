@@ -901,6 +901,9 @@ TEST(DqnController, ShieldOverridesOnlyActionsPredictedToEndInACollision) {
   ShieldSettings bad;
   bad.on = true, bad.horizon = 0;
   EXPECT_THROW(DqnController(m, bad), std::invalid_argument);
+  ShieldSettings nan_wait;
+  nan_wait.on = true, nan_wait.wait_m = std::nan("");
+  EXPECT_THROW(DqnController(m, nan_wait), std::invalid_argument);
   std::filesystem::remove_all(dir);
 }
 
