@@ -33,6 +33,7 @@ S=data/models/sensing
 $bin/compare --controllers dqn,dqn:shield=1,dqn:model=$S/seed-1/leader.pt,dqn:model=$S/seed-1/leader_last.pt,dqn:model=$S/seed-2/leader.pt,dqn:model=$S/seed-2/leader_last.pt,dqn:model=$S/seed-1/leader.pt,shield=1,dqn:model=$S/seed-1/leader_last.pt,shield=1,dqn:model=$S/seed-2/leader.pt,shield=1,dqn:model=$S/seed-2/leader_last.pt,shield=1 --maps suite --episodes 600 --out "$out/suite-shield"
 $bin/compare --controllers dqn:shield=1,wait=0.8,dqn:model=data/models/seeds/seed-2/leader.pt,shield=1,dqn:model=data/models/leader_per.pt,shield=1,dqn:model=data/models/leader_varied.pt,shield=1 --maps suite --episodes 600 --out "$out/suite-shield/more"
 $bin/compare --controllers dqn:shield=1,wait=0.6 --maps suite --episodes 600 --out "$out/suite-shield/wait"
+$bin/compare --controllers dqn,dqn:shield=1 --maps data/maps/extra --episodes 100 --out "$out/suite-shield/extra"
 $bin/compare --controllers dqn,dqn:shield=1,dqn:shield=1,wait=0.6,dqn:model=$S/seed-1/leader_last.pt,shield=1,dqn:model=$S/seed-2/leader_last.pt,shield=1 --maps hard,generalization --episodes 500 --out "$out/suite-shield/maps"
 $bin/plot_runs --maps suite --out "$out/suite-all/success_vs_difficulty" --only dqn:shield=1 --only dqn --only ompl:predict=1 \
   --only apf:path=1,lookahead=0.8,path_margin=0.25 --only apf:waypoints=1 --only ompl --only ompl:follower_aware=1 --only apf \
