@@ -32,9 +32,8 @@ void DqnController::reset(const Map&, const Pose2&, uint64_t) {
 void DqnController::resetInWorld(const FormationEnv& env, uint64_t seed) {
   reset(env.map(), env.leader(), seed);
   if (!shield_.on) return;
-  mirror_ = std::make_unique<FormationEnv>(env.settings());
-  mirror_->restoreState(env.map(), env.saveState());
-  sim_ = std::make_unique<FormationEnv>(env.settings());  // the world's settings, delay included
+  mirror_ = env.copy();
+  sim_ = env.copy();  // the world's settings, delay included; each prediction restores its state
 }
 
 ControlOutput DqnController::command(const LeaderView& view) {

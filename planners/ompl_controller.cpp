@@ -17,14 +17,13 @@ PlanResult OmplController::planOnce(const Pose2& pose) {
 }
 
 Prediction OmplController::predict(const PlanResult& plan) const {
-  FormationEnv sim(mirror_->settings());
-  sim.restoreState(mirror_->map(), mirror_->saveState());
+  const auto sim = mirror_->copy();
   PathTracker tracker(s_.tracker);
   tracker.setPath(withDirections(plan.path));
   Prediction p;
   StepResult r;
   do {
-    r = sim.step(tracker.command(sim.leader()));
+    r = sim->step(tracker.command(sim->leader()));
     ++p.decisions;
   } while (!r.terminated && !r.truncated);
   p.outcome = r.outcome;
@@ -71,10 +70,7 @@ void OmplController::reset(const Map& map, const Pose2& leader_start, uint64_t s
 
 void OmplController::resetInWorld(const FormationEnv& env, uint64_t seed) {
   mirror_.reset();
-  if (s_.predict_follower) {
-    mirror_ = std::make_unique<FormationEnv>(env.settings());
-    mirror_->restoreState(env.map(), env.saveState());
-  }
+  if (s_.predict_follower) mirror_ = env.copy();
   start(env.map(), env.leader(), seed);
 }
 

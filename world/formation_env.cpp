@@ -262,6 +262,12 @@ void FormationEnv::restoreState(const Map& map, const std::vector<double>& v) {
   delay_line_.restore(std::move(poses));
 }
 
+std::unique_ptr<FormationEnv> FormationEnv::copy() const {
+  auto c = std::make_unique<FormationEnv>(s_);
+  c->restoreState(map_, saveState());
+  return c;
+}
+
 void FormationEnv::buildGuide(const Vec2& start) {
   if (s_.guidance.mode != Guidance::kPath) return;
   // The route from where the leader starts, not from the start region's centre: in a wide start

@@ -208,6 +208,9 @@ class FormationEnv {
   std::vector<double> saveState() const;
   /// Throws std::invalid_argument when `state` is not a saved state of these settings.
   void restoreState(const Map& map, const std::vector<double>& state);
+  /// A world of the same settings in the same state (restoreState of saveState), for controllers
+  /// that predict the follower by driving a copy.
+  std::unique_ptr<FormationEnv> copy() const;
 
   /// Draws a fair start (leader in the map's start region, follower behind it, both clear of the
   /// map, and fairStart() holds). Throws StartError when the start region admits none.
