@@ -290,7 +290,8 @@ Observation FormationEnv::observe() {
   follower_obs_m_ = std::min(world_->clearance({follower_.position(), 0.0}, s_.clearance_cap_m),
                              boundsDistance(follower_.position()));
 
-  Observation o(observationSize(s_.sensing), 0.0f);
+  Observation& o = obs_;  // built in place: one copy per observation, the one returned
+  std::fill(o.begin(), o.end(), 0.0f);
   const double c = std::cos(leader_.theta), sn = std::sin(leader_.theta);
   auto toLeader = [&](const Vec2& p) {
     const Vec2 d = p - leader_.position();
@@ -320,7 +321,6 @@ Observation FormationEnv::observe() {
   for (int i = 0; i < 21 && i < s_.lidar_rays; ++i)
     o[15 + i] = static_cast<float>(lidar_m_[i] / s_.lidar_range_m);
   if (s_.sensing == Sensing::kFollower) observeSurroundings(o);
-  obs_ = o;
   return o;
 }
 
