@@ -230,12 +230,17 @@ void runAll(const Args& a, const Plan& p, const fb::ControllerRegistry& registry
 void printResults(const std::vector<fb::RunSummary>& runs, const std::vector<fb::PairedRecord>& paired, bool sweep) {
   std::cout << fb::formatTable(runs);
   if (!paired.empty()) {
-    std::cout << "\npaired success (same episodes): A-only / B-only, McNemar exact p\n";
+    std::cout << "\npaired success (same episodes): A-only / B-only, McNemar exact p; on the episodes both succeed in,\n"
+                 "A / B follower minimum clearance and formation error\n";
     for (const auto& r : paired) {
       const fb::PairedComparison& q = r.result;
       std::cout << "  " << runs[r.a].label << " vs " << runs[r.b].label << " on " << runs[r.a].maps;
       if (sweep) std::cout << " (delay " << runs[r.a].delay << ")";
-      std::cout << ": " << q.a_only << " / " << q.b_only << ", p = " << q.p_value << "\n";
+      std::cout << ": " << q.a_only << " / " << q.b_only << ", p = " << q.p_value;
+      if (q.both > 0)
+        std::cout << "; both " << q.both << ": clearance " << q.both_follower_clear_a_m << " / " << q.both_follower_clear_b_m
+                  << " m, formation error " << q.both_formation_err_a_m << " / " << q.both_formation_err_b_m << " m";
+      std::cout << "\n";
     }
   }
   for (const auto& r : runs)

@@ -135,7 +135,10 @@ std::string summaryJson(const std::vector<RunSummary>& runs, const std::vector<P
        << ", \"maps\": " << jsonString(a.maps) << ", \"delay\": " << a.delay << ", \"episodes\": "
        << (p.result.a_only + p.result.b_only + p.result.both + p.result.neither) << ", \"a_only\": " << p.result.a_only
        << ", \"b_only\": " << p.result.b_only << ", \"both\": " << p.result.both << ", \"neither\": " << p.result.neither
-       << ", \"mcnemar_p\": " << num(p.result.p_value) << "}";
+       << ", \"mcnemar_p\": " << num(p.result.p_value) << ", \"both_follower_min_clearance_m\": ["
+       << num(p.result.both_follower_clear_a_m) << ", " << num(p.result.both_follower_clear_b_m)
+       << "], \"both_formation_error_m\": [" << num(p.result.both_formation_err_a_m) << ", "
+       << num(p.result.both_formation_err_b_m) << "]}";
   }
   os << (paired.empty() ? "]}\n" : "\n ]}\n");
   return os.str();
@@ -180,12 +183,18 @@ PairedComparison pairedComparison(const std::vector<EpisodeResult>& a, const std
   const size_t n = std::min(a.size(), b.size());
   for (size_t i = 0; i < n; ++i) {
     const bool sa = a[i].outcome == Outcome::kSuccess, sb = b[i].outcome == Outcome::kSuccess;
-    if (sa && sb) ++p.both;
-    else if (sa) ++p.a_only;
+    if (sa && sb) {
+      ++p.both;
+      p.both_follower_clear_a_m += a[i].follower_min_clear_m, p.both_follower_clear_b_m += b[i].follower_min_clear_m;
+      p.both_formation_err_a_m += a[i].formation_err_mean_m, p.both_formation_err_b_m += b[i].formation_err_mean_m;
+    } else if (sa) ++p.a_only;
     else if (sb) ++p.b_only;
     else ++p.neither;
   }
   p.p_value = mcnemarExactP(p.a_only, p.b_only);
+  if (p.both > 0)
+    for (double* m : {&p.both_follower_clear_a_m, &p.both_follower_clear_b_m, &p.both_formation_err_a_m, &p.both_formation_err_b_m})
+      *m /= p.both;
   return p;
 }
 

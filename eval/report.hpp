@@ -13,10 +13,16 @@ inline constexpr const char* kSummaryFormat = "formation-bench-summary/1";
 /// The text table, one row per run, in the paper's columns plus intervals and outcome split.
 std::string formatTable(const std::vector<RunSummary>& runs);
 /// Paired comparison of two runs over the same episodes: counts of episodes only one succeeded,
-/// and McNemar's exact p-value.
+/// McNemar's exact p-value, and the two runs' follower clearance and formation error on the
+/// episodes both succeed in (a run's own means mix episodes that end at different times: a leader
+/// that fails early is never measured on the hard part of a room).
 struct PairedComparison {
   int a_only = 0, b_only = 0, both = 0, neither = 0;
   double p_value = 1.0;
+  /// Means over the `both` episodes (0 when there are none): the follower's minimum clearance
+  /// and the mean |d_pair - d_des| of run a and of run b.
+  double both_follower_clear_a_m = 0.0, both_follower_clear_b_m = 0.0;
+  double both_formation_err_a_m = 0.0, both_formation_err_b_m = 0.0;
 };
 PairedComparison pairedComparison(const std::vector<EpisodeResult>& a, const std::vector<EpisodeResult>& b);
 

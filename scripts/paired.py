@@ -5,7 +5,9 @@ compare pairs the controllers of one run episode by episode (the same start pose
 Runs made separately with the same --maps, --episodes, --seed and --delays hold the same
 episodes too; this joins their episodes.csv files on (maps, delay, episode), refuses episodes
 whose seed or map differ, and prints each leader's success with its Wilson interval and, against
-the reference leader, the discordant episodes and McNemar's exact p.
+the reference leader, the discordant episodes and McNemar's exact p, and on the episodes both
+succeed in the two leaders' mean follower minimum clearance and formation error (reference first),
+as compare's paired output gives them.
 
 Usage: scripts/paired.py --ref LABEL RUN_DIR_OR_CSV [...] [--labels A,B,...]
 """
@@ -29,7 +31,8 @@ def wilson(k, n, z=1.959964):
 
 
 def load(paths, labels):
-    """{label: {(maps, delay, episode): (seed, map, success)}} from the runs' episodes.csv."""
+    """{label: {(maps, delay, episode): (seed, map, success, follower clearance, formation error)}}
+    from the runs' episodes.csv."""
     out = {}
     for p in paths:
         f = os.path.join(p, "episodes.csv") if os.path.isdir(p) else p
@@ -40,7 +43,8 @@ def load(paths, labels):
                 if labels and r["label"] not in labels:
                     continue
                 key = (r["maps"], r["delay"], int(r["episode"]))
-                row = (r["seed"], r["map"], r["outcome"] == "success")
+                row = (r["seed"], r["map"], r["outcome"] == "success", float(r["follower_min_clear_m"]),
+                       float(r["formation_err_mean_m"]))
                 seen = out.setdefault(r["label"], {})
                 if key in seen and seen[key] != row:  # the same leader in two runs must agree
                     raise SystemExit("paired: %s gives episode %s two outcomes (%s)" % (r["label"], key, f))
@@ -76,6 +80,11 @@ def main():
             ref_only = sum(1 for k in shared if ref[k][2] and not eps[k][2])
             own_only = sum(1 for k in shared if eps[k][2] and not ref[k][2])
             cell = "%d / %d, p = %.2g (%d shared episodes)" % (ref_only, own_only, mcnemar_p(ref_only, own_only), len(shared))
+            both = [k for k in shared if ref[k][2] and eps[k][2]]
+            if both:
+                mean = lambda run, col: sum(run[k][col] for k in both) / len(both)
+                cell += "; both %d: clearance %.3f / %.3f m, formation error %.3f / %.3f m" % (
+                    len(both), mean(ref, 3), mean(eps, 3), mean(ref, 4), mean(eps, 4))
         print("%-50s %7.1f%%  [%5.1f, %5.1f]   %s" % (label[:50], 100.0 * wins / max(1, len(eps)), 100 * lo, 100 * hi, cell))
     return 0
 

@@ -395,6 +395,12 @@ PY
     want=$(python3 -c "import json,sys; p=json.load(open(sys.argv[1]))['paired'][0]; print('%d / %d' % (p['a_only'], p['b_only']))" "$work/both/summary.json")
     python3 scripts/paired.py "$work/a" "$work/b" --ref apf >"$work/out" || fail "paired.py"
     grep -q "apf:waypoints=1 .* $want, p = " "$work/out" || { cat "$work/out"; fail "paired.py does not give compare's $want"; }
+    # and the clearance and formation error on the episodes both succeed in, as compare's
+    "$bin/compare" --controllers apf:waypoints=1,apf:waypoints=1,v_max=0.3 --maps hard --episodes 12 --out "$work/slow" --quiet >/dev/null || fail "compare slow"
+    both=$(python3 -c "import json,sys; p=json.load(open(sys.argv[1]))['paired'][0]; c=p['both_follower_min_clearance_m']; f=p['both_formation_error_m']; print('both %d: clearance %.3f / %.3f m, formation error %.3f / %.3f m' % (p['both'], c[0], c[1], f[0], f[1]))" "$work/slow/summary.json")
+    case "$both" in "both 0:"*) fail "no episode both succeed in: the check would be empty" ;; esac
+    python3 scripts/paired.py "$work/slow" --ref apf:waypoints=1 >"$work/out" || fail "paired.py slow"
+    grep -qF "$both" "$work/out" || { cat "$work/out"; fail "paired.py does not give compare's '$both'"; }
     "$bin/compare" --controllers apf:waypoints=1 --maps hard --episodes 12 --seed 2 --out "$work/c" --quiet >/dev/null || fail "compare c"
     python3 scripts/paired.py "$work/a" "$work/c" --ref apf 2>"$work/err" && fail "paired runs of other episodes"
     grep -q "not the same episodes" "$work/err" || fail "no reason given" ;;

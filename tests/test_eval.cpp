@@ -258,9 +258,26 @@ TEST(Report, PairedComparisonCountsDiscordantEpisodes) {
   std::vector<EpisodeResult> a(4), b(4);
   const Outcome S = Outcome::kSuccess, T = Outcome::kTimeout;
   const Outcome oa[4] = {S, S, T, T}, ob[4] = {S, T, S, T};
-  for (int i = 0; i < 4; ++i) a[i].outcome = oa[i], b[i].outcome = ob[i];
+  for (int i = 0; i < 4; ++i) {
+    a[i].outcome = oa[i], b[i].outcome = ob[i];
+    a[i].follower_min_clear_m = 0.1 * (i + 1), b[i].follower_min_clear_m = 0.05 * (i + 1);
+    a[i].formation_err_mean_m = 1.0 + i, b[i].formation_err_mean_m = 0.5 + i;
+  }
   const PairedComparison p = pairedComparison(a, b);
   EXPECT_EQ(p.both, 1);
+  // clearance and formation error only over the episode both succeed in (episode 0)
+  EXPECT_DOUBLE_EQ(p.both_follower_clear_a_m, 0.1);
+  EXPECT_DOUBLE_EQ(p.both_follower_clear_b_m, 0.05);
+  EXPECT_DOUBLE_EQ(p.both_formation_err_a_m, 1.0);
+  EXPECT_DOUBLE_EQ(p.both_formation_err_b_m, 0.5);
+  a.push_back(a[0]), b.push_back(b[0]);
+  a.back().follower_min_clear_m = 0.3, a.back().formation_err_mean_m = 2.0;
+  const PairedComparison two = pairedComparison(a, b);
+  EXPECT_EQ(two.both, 2);
+  EXPECT_DOUBLE_EQ(two.both_follower_clear_a_m, 0.2);
+  EXPECT_DOUBLE_EQ(two.both_formation_err_a_m, 1.5);
+  EXPECT_DOUBLE_EQ(two.both_formation_err_b_m, 0.5);
+  a.pop_back(), b.pop_back();
   EXPECT_EQ(p.a_only, 1);
   EXPECT_EQ(p.b_only, 1);
   EXPECT_EQ(p.neither, 1);
@@ -277,7 +294,8 @@ TEST(Report, PairedComparisonCountsDiscordantEpisodes) {
   EXPECT_EQ(recs[0].b, 1u);
   const std::string json = summaryJson({ra, rb, rc}, recs);
   EXPECT_NE(json.find("\"paired\": [\n  {\"a\": \"x\", \"b\": \"y\", \"maps\": \"hard\", \"delay\": 4, \"episodes\": 4, "
-                      "\"a_only\": 1, \"b_only\": 1, \"both\": 1, \"neither\": 1, \"mcnemar_p\": 1}"),
+                      "\"a_only\": 1, \"b_only\": 1, \"both\": 1, \"neither\": 1, \"mcnemar_p\": 1, "
+                      "\"both_follower_min_clearance_m\": [0.1, 0.05], \"both_formation_error_m\": [1, 0.5]}"),
             std::string::npos)
       << json;
   EXPECT_NE(summaryJson({ra}).find("\"paired\": []}"), std::string::npos);
