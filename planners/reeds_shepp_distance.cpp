@@ -269,10 +269,13 @@ double reedsSheppLength(double x, double y, double phi, double below) {
 
 double reedsSheppDistance(double x1, double y1, double yaw1, double x2, double y2, double yaw2,
                           double rho, double below) {
-  const double dx = x2 - x1, dy = y2 - y1;
-  const double c = std::cos(yaw1), s = std::sin(yaw1);
-  const double x = c * dx + s * dy, y = -s * dx + c * dy;
-  return rho * reedsSheppLength(x / rho, y / rho, yaw2 - yaw1, below / rho);
+  return reedsSheppDistance({x1, y1, yaw1, std::cos(yaw1), std::sin(yaw1)}, x2, y2, yaw2, rho, below);
+}
+
+double reedsSheppDistance(const HeadedPose& from, double x2, double y2, double yaw2, double rho, double below) {
+  const double dx = x2 - from.x, dy = y2 - from.y;
+  const double x = from.c * dx + from.s * dy, y = -from.s * dx + from.c * dy;
+  return rho * reedsSheppLength(x / rho, y / rho, yaw2 - from.yaw, below / rho);
 }
 
 }  // namespace fb

@@ -25,4 +25,13 @@ double reedsSheppLength(double x, double y, double phi,
 double reedsSheppDistance(double x1, double y1, double yaw1, double x2, double y2, double yaw2,
                           double rho, double below = std::numeric_limits<double>::infinity());
 
+/// A start pose with its heading's cosine and sine, for a caller that measures from one pose
+/// many times (a tree node): they must be std::cos(yaw) and std::sin(yaw).
+struct HeadedPose {
+  double x, y, yaw, c, s;
+};
+/// The same distance from a start whose heading's cosine and sine are given.
+double reedsSheppDistance(const HeadedPose& from, double x2, double y2, double yaw2, double rho,
+                          double below = std::numeric_limits<double>::infinity());
+
 }  // namespace fb

@@ -91,10 +91,11 @@ class FastReedsShepp final : public ob::ReedsSheppStateSpace {
  public:
   FastReedsShepp(double rho, bool own) : ob::ReedsSheppStateSpace(rho), own_(own) {}
   double distance(const ob::State* a, const ob::State* b) const override {
-    return distanceBelow(a, b, std::numeric_limits<double>::infinity());
+    const double yaw = a->as<ob::SE2StateSpace::StateType>()->getYaw();
+    return distanceBelow(a, b, std::numeric_limits<double>::infinity(), std::cos(yaw), std::sin(yaw));
   }
-  /// The distance when it is below `below`, else infinity.
-  double distanceBelow(const ob::State* a, const ob::State* b, double below) const {
+  /// The distance when it is below `below`, else infinity; cos_a and sin_a are of a's heading.
+  double distanceBelow(const ob::State* a, const ob::State* b, double below, double cos_a, double sin_a) const {
     const Key ka = key(a), kb = key(b);
     if (kb != to_) {
       to_ = kb;
@@ -105,7 +106,7 @@ class FastReedsShepp final : public ob::ReedsSheppStateSpace {
     if (it != from_.end() && it->second.first == ka) {
       d = it->second.second;
     } else {
-      d = own_ ? reedsSheppDistance(ka[0], ka[1], ka[2], kb[0], kb[1], kb[2], rho_, below)
+      d = own_ ? reedsSheppDistance({ka[0], ka[1], ka[2], cos_a, sin_a}, kb[0], kb[1], kb[2], rho_, below)
                : ob::ReedsSheppStateSpace::distance(a, b);
       if (d < below) from_[a] = {ka, d};  // only exact distances are remembered
     }
@@ -141,7 +142,9 @@ template <class Motion>
 std::shared_ptr<ompl::NearestNeighbors<Motion*>> boundedSearch(const FastReedsShepp& space) {
   return std::make_shared<Se2BoundedNearestNeighbors<Motion*>>(
       space.turningRadius(),
-      [&space](Motion* const& a, Motion* const& b, double below) { return space.distanceBelow(a->state, b->state, below); });
+      [&space](Motion* const& a, Motion* const& b, double below, double cos_a, double sin_a) {
+        return space.distanceBelow(a->state, b->state, below, cos_a, sin_a);
+      });
 }
 
 /// A seeded tree planner whose neighbour search bounds the Reeds-Shepp distance from below.

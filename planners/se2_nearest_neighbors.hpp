@@ -14,6 +14,8 @@
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/datastructures/NearestNeighbors.h>
 
+#include "planners/reeds_shepp_distance.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -26,19 +28,28 @@ namespace fb {
 template <typename T>
 class Se2BoundedNearestNeighbors : public ompl::NearestNeighbors<T> {
  public:
-  /// The distance of two elements when it is below a bound (else infinity): a caller that can
-  /// stop early on a long path gives one; without it the structure's distance function is used.
-  using BoundedDistance = std::function<double(const T&, const T&, double below)>;
+  /// The distance of two elements when it is below a bound (else infinity), given the cosine and
+  /// sine of the first one's heading (which the structure keeps): a caller that can stop early on
+  /// a long path gives one; without it the structure's distance function is used.
+  using BoundedDistance = std::function<double(const T&, const T&, double below, double cos_a, double sin_a)>;
 
   explicit Se2BoundedNearestNeighbors(double turning_radius_m, BoundedDistance bounded = {})
       : rho_(turning_radius_m), bounded_(std::move(bounded)) {}
 
   bool reportsSortedResults() const override { return true; }
-  void clear() override { data_.clear(); }
-  void add(const T& d) override { data_.push_back(d); }
+  void clear() override {
+    data_.clear();
+    poses_.clear();
+  }
+  /// An element's state must not change while it is in the structure (tree planners' motions).
+  void add(const T& d) override {
+    data_.push_back(d);
+    poses_.push_back(pose(d));
+  }
   bool remove(const T& d) override {
     const auto it = std::find(data_.begin(), data_.end(), d);
     if (it == data_.end()) return false;
+    poses_.erase(poses_.begin() + (it - data_.begin()));
     data_.erase(it);
     return true;
   }
@@ -50,12 +61,13 @@ class Se2BoundedNearestNeighbors : public ompl::NearestNeighbors<T> {
   void nearestK(const T& d, std::size_t k, std::vector<T>& nbh) const override {
     nbh.clear();
     if (k == 0) return;
-    orderByBound(d);
+    Ascending order(*this, d, 4 * k < data_.size());
     std::vector<std::pair<double, std::size_t>>& best = best_;  // max-heap of the k best so far
     best.clear();
-    for (const auto& [bound, i] : order_) {
+    for (std::pair<double, std::size_t> next; order.next(next);) {
+      const auto [bound, i] = next;
       if (best.size() == k && bound > best.front().first) break;
-      const double dist = distance(data_[i], d, best.size() == k ? best.front().first : kInf);
+      const double dist = distance(i, d, best.size() == k ? best.front().first : kInf);
       if (best.size() < k) {
         best.emplace_back(dist, i);
         std::push_heap(best.begin(), best.end());
@@ -70,12 +82,13 @@ class Se2BoundedNearestNeighbors : public ompl::NearestNeighbors<T> {
   }
   void nearestR(const T& d, double radius, std::vector<T>& nbh) const override {
     nbh.clear();
-    orderByBound(d);
+    Ascending order(*this, d, false);
     std::vector<std::pair<double, std::size_t>>& hits = best_;
     hits.clear();
-    for (const auto& [bound, i] : order_) {
+    for (std::pair<double, std::size_t> next; order.next(next);) {
+      const auto [bound, i] = next;
       if (bound > radius) break;
-      const double dist = distance(data_[i], d, std::nextafter(radius, kInf));
+      const double dist = distance(i, d, std::nextafter(radius, kInf));
       if (dist <= radius) hits.emplace_back(dist, i);
     }
     std::sort(hits.begin(), hits.end());
@@ -86,27 +99,64 @@ class Se2BoundedNearestNeighbors : public ompl::NearestNeighbors<T> {
 
  private:
   static constexpr double kInf = std::numeric_limits<double>::infinity();
-  double distance(const T& a, const T& b, double below) const {
-    return bounded_ ? bounded_(a, b, below) : this->distFun_(a, b);
+  /// An element's pose and its heading's cosine and sine, kept from add().
+  using Pose = HeadedPose;
+  static Pose pose(const T& d) {
+    const auto* p = d->state->template as<ompl::base::SE2StateSpace::StateType>();
+    return {p->getX(), p->getY(), p->getYaw(), std::cos(p->getYaw()), std::sin(p->getYaw())};
+  }
+  double distance(std::size_t i, const T& b, double below) const {
+    return bounded_ ? bounded_(data_[i], b, below, poses_[i].c, poses_[i].s) : this->distFun_(data_[i], b);
+  }
+  /// |a| wrapped to [0, pi] as |std::remainder(a, 2 pi)| gives it, without the division: for
+  /// |a| <= 3 pi one subtraction of 2 pi is exact (Sterbenz), so the two agree bit for bit.
+  static double absWrapped(double a) {
+    if (a > M_PI) a -= 2.0 * M_PI;
+    else if (a < -M_PI) a += 2.0 * M_PI;
+    return std::abs(a) <= M_PI ? std::abs(a) : std::abs(std::remainder(a, 2.0 * M_PI));
   }
   /// A lower bound of the Reeds-Shepp distance, shrunk by a relative 1e-9 so that rounding in
   /// the Reeds-Shepp solution can never make the bound exceed the distance it bounds.
-  double bound(const T& a, const T& b) const {
-    const auto* p = a->state->template as<ompl::base::SE2StateSpace::StateType>();
-    const auto* q = b->state->template as<ompl::base::SE2StateSpace::StateType>();
-    const double euclid = std::hypot(p->getX() - q->getX(), p->getY() - q->getY());
-    const double turn = std::abs(std::remainder(p->getYaw() - q->getYaw(), 2.0 * M_PI));
-    return std::max(euclid, rho_ * turn) * (1.0 - 1e-9);
+  double bound(const Pose& p, double qx, double qy, double qyaw) const {
+    const double euclid = std::hypot(p.x - qx, p.y - qy);
+    return std::max(euclid, rho_ * absWrapped(p.yaw - qyaw)) * (1.0 - 1e-9);
   }
-  void orderByBound(const T& d) const {
-    order_.resize(data_.size());
-    for (std::size_t i = 0; i < data_.size(); ++i) order_[i] = {bound(data_[i], d), i};
-    std::sort(order_.begin(), order_.end());
-  }
+  /// The elements by ascending (bound to the query, index): sorted at once, or drawn from a heap
+  /// when only a few are likely to be needed (a nearest query). Both give the same order.
+  class Ascending {
+   public:
+    Ascending(const Se2BoundedNearestNeighbors& nn, const T& d, bool lazy) : order_(nn.order_), lazy_(lazy) {
+      const auto* q = d->state->template as<ompl::base::SE2StateSpace::StateType>();
+      const double qx = q->getX(), qy = q->getY(), qyaw = q->getYaw();
+      order_.resize(nn.data_.size());
+      for (std::size_t i = 0; i < nn.data_.size(); ++i) order_[i] = {nn.bound(nn.poses_[i], qx, qy, qyaw), i};
+      if (lazy_)
+        std::make_heap(order_.begin(), order_.end(), std::greater<>{});
+      else
+        std::sort(order_.begin(), order_.end());
+      end_ = order_.size();
+    }
+    bool next(std::pair<double, std::size_t>& out) {
+      if (taken_ == end_) return false;
+      if (!lazy_) {
+        out = order_[taken_++];
+        return true;
+      }
+      std::pop_heap(order_.begin(), order_.begin() + (end_ - taken_), std::greater<>{});
+      out = order_[end_ - ++taken_];
+      return true;
+    }
+
+   private:
+    std::vector<std::pair<double, std::size_t>>& order_;
+    bool lazy_;
+    std::size_t taken_ = 0, end_ = 0;
+  };
 
   double rho_;
   BoundedDistance bounded_;
   std::vector<T> data_;
+  std::vector<Pose> poses_;
   mutable std::vector<std::pair<double, std::size_t>> order_, best_;
 };
 
