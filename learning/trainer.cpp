@@ -47,6 +47,7 @@ std::vector<SettingField> settingFields(TrainSettings& s) {
       {"n-step", "n-step returns: rewards summed per replayed transition, bootstrapping with gamma^n (the paper's: 1)", &s.n_step},
       {"huber-delta", "where the Huber loss turns from squared to linear in |TD| (the paper's Smooth L1: 1)", &s.huber_delta},
       {"tau", "Polyak rate of the target network", &s.tau},
+      {"average-tau", "> 0: validate and save an exponential average of the online network's weights, at this rate per update, instead of the online network (weight averaging; 0: the paper's, none)", &s.average_tau},
       {"double-dqn", "double-DQN target (online argmax, target value); 0: the plain max of eq. 6", &s.double_dqn},
       {"buffer", "replay capacity (transitions)", &s.buffer},
       {"batch", "minibatch size", &s.batch},
@@ -106,6 +107,7 @@ void validate(const TrainSettings& s) {
   need(s.huber_delta > 0, "--huber-delta must be positive");
   need(s.n_step >= 1 && s.n_step <= 20, "--n-step must be in [1, 20]");
   need(s.tau > 0 && s.tau <= 1, "--tau must be in (0, 1]");
+  need(s.average_tau >= 0 && s.average_tau <= 1, "--average-tau must be in [0, 1]");
   need(s.buffer >= s.batch && s.buffer <= 10000000, "--buffer must be in [batch, 1e7]");
   need(s.batch >= 1, "--batch must be at least 1");
   need(s.per_alpha >= 0, "--per-alpha must be non-negative");

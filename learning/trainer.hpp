@@ -53,6 +53,10 @@ struct TrainSettings {
   double huber_delta = 1.0;        ///< the Huber loss's threshold (the paper's Smooth L1: 1)
   int64_t n_step = 1;              ///< rewards summed per replayed transition (the paper's: 1)
   double tau = 0.005;              ///< Polyak rate of the target network
+  /// > 0: the run also keeps an exponential average of the online network's weights at this rate
+  /// per update (weight averaging, Nikishin et al. 2018), and validates and saves that network
+  /// (model_best.pt, model_last.pt; the online one as model_last_online.pt); 0: the paper's
+  double average_tau = 0.0;
   bool double_dqn = AgentSettings{}.double_dqn;  ///< double-DQN target (van Hasselt 2016), as the dueling paper used; 0: eq. 6's max
   int64_t buffer = 100000;         ///< replay capacity
   int64_t batch = 128;             ///< minibatch size

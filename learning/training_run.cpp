@@ -173,6 +173,7 @@ class TrainingRun {
   const EnvSettings es_;
   DqnAgent agent_;
   QNetwork actor_, helper_;   ///< the online network as of the last learning step, and a copy
+  QNetwork average_;          ///< with --average-tau: the average of the online network's weights
   GreedyNetwork actor_fast_;  ///< the actor's forward pass, packed from actor_ while the learner works
   bool actor_stale_ = false;
   std::unique_ptr<ReplayBuffer> replay_;
@@ -245,13 +246,14 @@ AgentDesign seededDesign(const TrainSettings& s) {
 TrainingRun::TrainingRun(const TrainSettings& s, const std::filesystem::path& out, bool resume)
     : s_(s), out_(out), resume_(resume), ckpt_(out / "checkpoint.pt"), csv_path_(out / "training.csv"),
       val_path_(out / "validation.csv"), diag_path_(out / "diagnostics.csv"), d_(seededDesign(s)), es_(envSettings()),
-      agent_(d_.net, agentSettings(s)), actor_(d_.net), helper_(d_.net),
+      agent_(d_.net, agentSettings(s)), actor_(d_.net), helper_(d_.net), average_(d_.net),
       replay_(makeReplay(s, d_)), base_(static_cast<uint64_t>(s.seed)), sample_rng_(splitmix64(base_ * 4 + 1)),
       action_rng_(splitmix64(base_ * 4 + 2)), curriculum_rng_(splitmix64(base_ * 4 + 3)), cs_(curriculumOf(s)),
       fixed_map_(s.curriculum ? Map{} : resolveTrainingMap(s.maps)),
       info_{d_.net, d_.features, d_.stack, d_.actions, parseAblations(s.ablation), modelSettings(s), "", es_.guidance,
             es_.sensing} {
   copyWeights(agent_.online(), actor_);
+  copyWeights(agent_.online(), average_);
   actor_fast_.load(actor_);
   any_action_ = std::uniform_int_distribution<int>(0, d_.actions.size() - 1);
   const size_t n = static_cast<size_t>(s.envs), in = static_cast<size_t>(d_.net.inputs);
@@ -283,6 +285,9 @@ void TrainingRun::restore(torch::serialize::InputArchive& saved) {
   readRng(saved, "rng_curriculum", curriculum_rng_);
   copyWeights(agent_.online(), actor_);
   actor_fast_.load(actor_);
+  torch::serialize::InputArchive a_average;
+  if (s_.average_tau > 0 && saved.try_read("average", a_average)) average_->load(a_average);
+  else copyWeights(agent_.online(), average_);  // a checkpoint without it: the average starts here
   torch::Tensor shape, st;
   resumed_slots_ = saved.try_read("shape", shape) && shape[0].item<int64_t>() == s_.envs &&
                    shape[1].item<int64_t>() == s_.episodes;
@@ -375,14 +380,15 @@ void TrainingRun::startSlots(torch::serialize::InputArchive& saved) {
 void TrainingRun::validateNow() {
   const int ve = static_cast<int>(s_.validation_episodes);
   const Map hard = buildRoom(fixedRoom("hard"));
-  copyWeights(actor_, helper_);
+  QNetwork& validated = s_.average_tau > 0 ? average_ : actor_;  // the network the run saves
+  copyWeights(validated, helper_);
   GreedyRecord hard_out, gen_out;
   Worker side;
   side.post([&] {
     hard_out = greedyEpisodes(helper_, d_.stack, d_.actions, es_, s_.gamma, [&](int) { return hard; },
                               [](int i) { return validationSeed(i); }, ve);
   });
-  gen_out = greedyEpisodes(actor_, d_.stack, d_.actions, es_, s_.gamma,
+  gen_out = greedyEpisodes(validated, d_.stack, d_.actions, es_, s_.gamma,
                            [&](int i) { return validationMap(cs_.family, validationSeed(100000 + i)); },
                            [](int i) { return validationSeed(200000 + i); }, ve);
   side.wait();
@@ -395,7 +401,7 @@ void TrainingRun::validateNow() {
   if (best) {
     sum_.best_score = score;
     sum_.best_episode = completed_;
-    saveModel(out_ / "model_best.pt", actor_, info_);
+    saveModel(out_ / "model_best.pt", validated, info_);
     last_ckpt_ = -1e18;  // checkpoint now, so a resumed run knows this best score
   }
   val_ << completed_ << "," << hr << "," << gr << "," << score << "," << (best ? 1 : 0) << "\n";
@@ -422,6 +428,11 @@ void TrainingRun::checkpoint() {
   ar.write("online", a_online);
   ar.write("target", a_target);
   ar.write("optimizer", a_opt);
+  if (s_.average_tau > 0) {
+    torch::serialize::OutputArchive a_average;
+    average_->save(a_average);
+    ar.write("average", a_average);
+  }
   replay_->save(ar);
   ar.write("counters", torch::tensor({completed_, vector_steps_, updates_, transitions_,
                                       static_cast<int64_t>(fs::file_size(csv_path_)),
@@ -493,6 +504,8 @@ std::vector<std::pair<int, Outcome>> TrainingRun::vectorStep() {
   ++vector_steps_;
   if (learn) {
     updates_ += s_.updates_per_step;
+    if (s_.average_tau > 0)  // the same as one Polyak step per update of this vector step
+      polyakUpdate(agent_.online(), average_, 1.0 - std::pow(1.0 - s_.average_tau, double(s_.updates_per_step)));
     copyWeights(agent_.online(), actor_);
     actor_stale_ = true;
   }
@@ -538,8 +551,10 @@ TrainSummary TrainingRun::finish() {
   // run changes nothing and validates nothing again.
   const bool ended_now = start_completed_ < s_.episodes;
   if (sum_.finished && ended_now && last_validation_ != completed_) validateNow();
-  saveModel(out_ / "model_last.pt", agent_.online(), info_);
-  if (sum_.best_score < 0) saveModel(out_ / "model_best.pt", agent_.online(), info_);
+  QNetwork& last = s_.average_tau > 0 ? average_ : agent_.online();
+  saveModel(out_ / "model_last.pt", last, info_);
+  if (s_.average_tau > 0) saveModel(out_ / "model_last_online.pt", agent_.online(), info_);
+  if (sum_.best_score < 0) saveModel(out_ / "model_best.pt", last, info_);
   checkpoint();
   sum_.wall_s = prior_wall_ + seconds();
   std::cerr << "\ntrain_leader: " << (sum_.finished ? "finished" : "stopped") << " at episode " << completed_ << " after "

@@ -198,6 +198,30 @@ PY
     for f in training.csv validation.csv model_last.pt; do
       cmp -s "$work/ref/$f" "$work/a/$f" || fail "$f differs from the uninterrupted run"
     done ;;
+  train_leader_average)
+    # --average-tau: the run trains exactly as without it (training.csv), validates and saves the
+    # average (at rate 1 the average is the online network: validation.csv and the final network
+    # are the plain run's), keeps the online network as model_last_online.pt, and an interrupted
+    # and resumed run ends with the same average (it is in the checkpoint).
+    args=(--maps easy --episodes 120 --envs 4 --hidden 32 --head 16 --buffer 4000 --batch 32
+          --learning-starts 64 --validate-every 60 --validation-episodes 4 --update-threads 1)
+    "$bin/train_leader" "${args[@]}" --out "$work/plain" >/dev/null 2>&1 || fail "plain run"
+    "$bin/train_leader" "${args[@]}" --average-tau 1 --out "$work/one" >/dev/null 2>&1 || fail "rate-1 run"
+    for f in training.csv validation.csv; do
+      cmp -s "$work/plain/$f" "$work/one/$f" || fail "--average-tau 1: $f differs from the plain run"
+    done
+    cmp -s "$work/one/model_last.pt" "$work/one/model_last_online.pt" || fail "--average-tau 1: the average is not the online network"
+    "$bin/train_leader" "${args[@]}" --average-tau 0.05 --out "$work/avg" >/dev/null 2>&1 || fail "averaged run"
+    cmp -s "$work/plain/training.csv" "$work/avg/training.csv" || fail "averaging changed the training"
+    cmp -s "$work/avg/model_last.pt" "$work/avg/model_last_online.pt" && fail "the average is the online network"
+    grep -aq '^  average-tau: 0.050000000000000003$' "$work/avg/model_last.pt" || fail "the model does not record its averaging"
+    "$bin/train_leader" "${args[@]}" --average-tau 0.05 --out "$work/cut" --max-minutes 0.005 >/dev/null 2>&1 || fail "max-minutes run"
+    [ "$(wc -l <"$work/cut/training.csv")" -lt "$(wc -l <"$work/avg/training.csv")" ] || fail "the run was not interrupted"
+    "$bin/train_leader" "${args[@]}" --average-tau 0.05 --out "$work/cut" --resume >/dev/null 2>&1 || fail "resume"
+    for f in training.csv validation.csv model_last.pt model_best.pt model_last_online.pt; do
+      cmp -s "$work/avg/$f" "$work/cut/$f" || fail "resumed: $f differs from the uninterrupted run"
+    done
+    expect_error "average-tau must be in" "$bin/train_leader" --average-tau 2 --out "$work/bad" ;;
   compare_unknown_maps)
     # maps in other layouts: two inner walls, a door in the top wall, a door in the left wall
     "$bin/compare" --controllers apf:waypoints=1,ompl:checks=300 --maps data/maps/extra --episodes 2 --out "$work/o" --quiet >"$work/table" || fail "compare on extra maps"
