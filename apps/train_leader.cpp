@@ -26,8 +26,10 @@ int main(int argc, char** argv) {
         else desc.add_options()(f.name.c_str(), po::value<T>(p)->default_value(*p), f.doc.c_str());
       }, f.value);
     }
-    fb::cli::parse(argc, argv, desc,
-                   "usage: train_leader --curriculum [--episodes 40000] [--envs 12] [--seed 1] [--ablation NAME] [--out DIR] [--resume] [--max-minutes M]");
+    const po::variables_map vm = fb::cli::parse(
+        argc, argv, desc,
+        "usage: train_leader --curriculum [--preset stable] [--episodes 40000] [--envs 12] [--seed 1] [--ablation NAME] [--out DIR] [--resume] [--max-minutes M]");
+    fb::applyPreset(s, [&](const std::string& k) { return vm.count(k) && !vm[k].defaulted(); });
     std::signal(SIGINT, [](int) { fb::Trainer::requestStop(); });
     std::signal(SIGTERM, [](int) { fb::Trainer::requestStop(); });
     fb::Trainer trainer(s, out, resume);

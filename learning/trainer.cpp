@@ -27,6 +27,7 @@ std::vector<std::string> parseAblations(const std::string& csv) {
 
 std::vector<SettingField> settingFields(TrainSettings& s) {
   return {
+      {"preset", "learner settings beyond the paper's, under flags left unset: paper (none) or stable (--lr 1e-4 --lr-end 0 --average-tau 2e-4)", &s.preset},
       {"episodes", "training episodes (paper: 40,000)", &s.episodes},
       {"envs", "parallel environments (paper: 12)", &s.envs},
       {"seed", "seed of network init, exploration, replay and starts", &s.seed},
@@ -90,6 +91,26 @@ std::map<std::string, std::string> settingsAsText(const TrainSettings& s) {
   return out;
 }
 
+const std::vector<TrainingPreset>& trainingPresets() {
+  static const std::vector<TrainingPreset> presets{
+      {"paper", "the paper's learner", {}},
+      {"stable", "a lower learning rate annealed to 0 and weight averaging (README, the stability study)",
+       {{"lr", "1e-4"}, {"lr-end", "0"}, {"average-tau", "2e-4"}}},
+  };
+  return presets;
+}
+
+void applyPreset(TrainSettings& s, const std::function<bool(const std::string&)>& given) {
+  const auto& ps = trainingPresets();
+  const auto p = std::find_if(ps.begin(), ps.end(), [&](const TrainingPreset& x) { return x.name == s.preset; });
+  if (p == ps.end()) throw std::invalid_argument("--preset must be paper or stable, not '" + s.preset + "'");
+  for (const auto& [name, value] : p->settings) {
+    if (given(name)) continue;
+    for (auto& f : settingFields(s))
+      if (f.name == name) *std::get<double*>(f.value) = std::stod(value);
+  }
+}
+
 void validate(const TrainSettings& s) {
   auto need = [](bool ok, const std::string& what) {
     if (!ok) throw std::invalid_argument(what);
@@ -97,6 +118,7 @@ void validate(const TrainSettings& s) {
   TrainSettings copy = s;
   for (auto& f : settingFields(copy))
     if (auto* d = std::get_if<double*>(&f.value)) need(std::isfinite(**d), "--" + f.name + " must be a finite number");
+  need(s.preset == "paper" || s.preset == "stable", "--preset must be paper or stable");
   need(s.episodes >= 1, "--episodes must be at least 1");
   need(s.envs >= 1 && s.envs <= 256, "--envs must be in [1, 256]");
   need(s.seed >= 0, "--seed must be non-negative");

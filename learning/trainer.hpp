@@ -31,6 +31,8 @@ inline const std::vector<std::string> kAblations{"no-dueling", "no-per", "no-sta
 std::vector<std::string> parseAblations(const std::string& csv);
 
 struct TrainSettings {
+  /// A named set of learner settings beyond the paper's (trainingPresets()); "paper": none.
+  std::string preset = "paper";
   int64_t episodes = 40000;        ///< training episodes (paper: 40,000)
   int64_t envs = 12;               ///< parallel environments (paper: 12)
   int64_t seed = 1;                ///< seeds network init, exploration, replay and starts
@@ -93,6 +95,17 @@ std::vector<SettingField> settingFields(TrainSettings& s);
 std::map<std::string, std::string> settingsAsText(const TrainSettings& s);
 /// Throws std::invalid_argument naming the first bad setting.
 void validate(const TrainSettings& s);
+
+/// A preset: the settings it changes from the paper's, as flag name and value.
+struct TrainingPreset {
+  std::string name, doc;
+  std::vector<std::pair<std::string, std::string>> settings;
+};
+/// The presets of --preset ("paper" changes nothing).
+const std::vector<TrainingPreset>& trainingPresets();
+/// Applies s.preset's settings to those that `given` (a flag name: set on the command line)
+/// says the user did not set; throws std::invalid_argument for an unknown preset.
+void applyPreset(TrainSettings& s, const std::function<bool(const std::string&)>& given);
 
 /// What the ablations turn into.
 struct AgentDesign {

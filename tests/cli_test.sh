@@ -222,6 +222,23 @@ PY
       cmp -s "$work/avg/$f" "$work/cut/$f" || fail "resumed: $f differs from the uninterrupted run"
     done
     expect_error "average-tau must be in" "$bin/train_leader" --average-tau 2 --out "$work/bad" ;;
+  train_leader_preset)
+    # --preset stable is its flags (the same run as with them spelled out, recorded in
+    # settings.yaml), a flag given on the command line wins over the preset, and an unknown
+    # preset is refused
+    args=(--maps easy --episodes 60 --envs 4 --hidden 32 --head 16 --buffer 4000 --batch 32
+          --learning-starts 64 --validate-every 30 --validation-episodes 4 --update-threads 1)
+    "$bin/train_leader" "${args[@]}" --preset stable --out "$work/p" >/dev/null 2>&1 || fail "preset run"
+    "$bin/train_leader" "${args[@]}" --lr 1e-4 --lr-end 0 --average-tau 2e-4 --out "$work/f" >/dev/null 2>&1 || fail "flags run"
+    for f in training.csv validation.csv; do
+      cmp -s "$work/p/$f" "$work/f/$f" || fail "--preset stable: $f differs from the run with its flags"
+    done
+    for kv in 'preset: "stable"' 'lr: "0.0001' 'lr-end: "0"' 'average-tau: "0.0002'; do
+      grep -q "^$kv" "$work/p/settings.yaml" || fail "settings.yaml lacks $kv"
+    done
+    "$bin/train_leader" "${args[@]}" --preset stable --lr 3e-4 --out "$work/o" >/dev/null 2>&1 || fail "preset with --lr"
+    grep -q '^lr: "0.0002999' "$work/o/settings.yaml" && grep -q '^lr-end: "0"' "$work/o/settings.yaml" || fail "--lr does not win over the preset"
+    expect_error "preset must be paper or stable" "$bin/train_leader" --preset fast --out "$work/bad" ;;
   compare_unknown_maps)
     # maps in other layouts: two inner walls, a door in the top wall, a door in the left wall
     "$bin/compare" --controllers apf:waypoints=1,ompl:checks=300 --maps data/maps/extra --episodes 2 --out "$work/o" --quiet >"$work/table" || fail "compare on extra maps"
