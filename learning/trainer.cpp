@@ -100,14 +100,36 @@ const std::vector<TrainingPreset>& trainingPresets() {
   return presets;
 }
 
+namespace {
+
+const TrainingPreset* findPreset(const std::string& name) {
+  for (const auto& p : trainingPresets())
+    if (p.name == name) return &p;
+  return nullptr;
+}
+
+std::string unknownPreset(const std::string& name) {
+  std::string known;
+  for (const auto& p : trainingPresets()) known += (known.empty() ? "" : " or ") + p.name;
+  return "--preset must be " + known + ", not '" + name + "'";
+}
+
+}  // namespace
+
 void applyPreset(TrainSettings& s, const std::function<bool(const std::string&)>& given) {
-  const auto& ps = trainingPresets();
-  const auto p = std::find_if(ps.begin(), ps.end(), [&](const TrainingPreset& x) { return x.name == s.preset; });
-  if (p == ps.end()) throw std::invalid_argument("--preset must be paper or stable, not '" + s.preset + "'");
+  const TrainingPreset* p = findPreset(s.preset);
+  if (!p) throw std::invalid_argument(unknownPreset(s.preset));
   for (const auto& [name, value] : p->settings) {
     if (given(name)) continue;
     for (auto& f : settingFields(s))
-      if (f.name == name) *std::get<double*>(f.value) = std::stod(value);
+      if (f.name == name)
+        std::visit([&](auto* field) {
+          using T = std::decay_t<decltype(*field)>;
+          if constexpr (std::is_same_v<T, double>) *field = std::stod(value);
+          else if constexpr (std::is_same_v<T, int64_t>) *field = std::stoll(value);
+          else if constexpr (std::is_same_v<T, bool>) *field = value == "1" || value == "true";
+          else *field = value;
+        }, f.value);
   }
 }
 
@@ -118,7 +140,7 @@ void validate(const TrainSettings& s) {
   TrainSettings copy = s;
   for (auto& f : settingFields(copy))
     if (auto* d = std::get_if<double*>(&f.value)) need(std::isfinite(**d), "--" + f.name + " must be a finite number");
-  need(s.preset == "paper" || s.preset == "stable", "--preset must be paper or stable");
+  need(findPreset(s.preset) != nullptr, unknownPreset(s.preset));
   need(s.episodes >= 1, "--episodes must be at least 1");
   need(s.envs >= 1 && s.envs <= 256, "--envs must be in [1, 256]");
   need(s.seed >= 0, "--seed must be non-negative");
