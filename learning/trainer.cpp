@@ -119,7 +119,8 @@ std::string unknownPreset(const std::string& name) {
 void applyPreset(TrainSettings& s, const std::function<bool(const std::string&)>& given) {
   const TrainingPreset* p = findPreset(s.preset);
   if (!p) throw std::invalid_argument(unknownPreset(s.preset));
-  for (const auto& [name, value] : p->settings) {
+  for (const auto& setting : p->settings) {
+    const std::string &name = setting.first, &value = setting.second;  // named: lambdas capture them (C++17)
     if (given(name)) continue;
     for (auto& f : settingFields(s))
       if (f.name == name)
