@@ -25,9 +25,27 @@ std::vector<std::string> parseAblations(const std::string& csv) {
   return out;
 }
 
+namespace {
+
+/// The presets' names joined by "or", each with the flags it sets when `with_settings`.
+std::string presetList(bool with_settings) {
+  std::string out;
+  for (const auto& p : trainingPresets()) {
+    out += (out.empty() ? "" : " or ") + p.name;
+    if (!with_settings) continue;
+    std::string flags;
+    for (const auto& [name, value] : p.settings) flags.append(flags.empty() ? "--" : " --").append(name).append(" ").append(value);
+    out.append(" (").append(flags.empty() ? "none" : flags).append(")");
+  }
+  return out;
+}
+
+}  // namespace
+
 std::vector<SettingField> settingFields(TrainSettings& s) {
+  static const std::string preset_doc = "learner settings beyond the paper's, under flags left unset: " + presetList(true);
   return {
-      {"preset", "learner settings beyond the paper's, under flags left unset: paper (none) or stable (--lr 1e-4 --lr-end 0 --average-tau 2e-4)", &s.preset},
+      {"preset", preset_doc, &s.preset},
       {"episodes", "training episodes (paper: 40,000)", &s.episodes},
       {"envs", "parallel environments (paper: 12)", &s.envs},
       {"seed", "seed of network init, exploration, replay and starts", &s.seed},
@@ -93,9 +111,9 @@ std::map<std::string, std::string> settingsAsText(const TrainSettings& s) {
 
 const std::vector<TrainingPreset>& trainingPresets() {
   static const std::vector<TrainingPreset> presets{
-      {"paper", "the paper's learner", {}},
-      {"stable", "a lower learning rate annealed to 0 and weight averaging (README, the stability study)",
-       {{"lr", "1e-4"}, {"lr-end", "0"}, {"average-tau", "2e-4"}}},
+      {"paper", {}},
+      // a lower learning rate annealed to 0 and weight averaging (README, the stability study)
+      {"stable", {{"lr", "1e-4"}, {"lr-end", "0"}, {"average-tau", "2e-4"}}},
   };
   return presets;
 }
@@ -109,9 +127,7 @@ const TrainingPreset* findPreset(const std::string& name) {
 }
 
 std::string unknownPreset(const std::string& name) {
-  std::string known;
-  for (const auto& p : trainingPresets()) known += (known.empty() ? "" : " or ") + p.name;
-  return "--preset must be " + known + ", not '" + name + "'";
+  return "--preset must be " + presetList(false) + ", not '" + name + "'";
 }
 
 }  // namespace

@@ -98,7 +98,7 @@ void validate(const TrainSettings& s);
 
 /// A preset: the settings it changes from the paper's, as flag name and value.
 struct TrainingPreset {
-  std::string name, doc;
+  std::string name;
   std::vector<std::pair<std::string, std::string>> settings;
 };
 /// The presets of --preset ("paper" changes nothing).
