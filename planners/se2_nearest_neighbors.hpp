@@ -100,8 +100,7 @@ class Se2BoundedNearestNeighbors : public ompl::NearestNeighbors<T> {
  private:
   static constexpr double kInf = std::numeric_limits<double>::infinity();
   /// An element's pose and its heading's cosine and sine, kept from add().
-  using Pose = HeadedPose;
-  static Pose pose(const T& d) {
+  static HeadedPose pose(const T& d) {
     const auto* p = d->state->template as<ompl::base::SE2StateSpace::StateType>();
     return {p->getX(), p->getY(), p->getYaw(), std::cos(p->getYaw()), std::sin(p->getYaw())};
   }
@@ -117,7 +116,7 @@ class Se2BoundedNearestNeighbors : public ompl::NearestNeighbors<T> {
   }
   /// A lower bound of the Reeds-Shepp distance, shrunk by a relative 1e-9 so that rounding in
   /// the Reeds-Shepp solution can never make the bound exceed the distance it bounds.
-  double bound(const Pose& p, double qx, double qy, double qyaw) const {
+  double bound(const HeadedPose& p, double qx, double qy, double qyaw) const {
     const double euclid = std::hypot(p.x - qx, p.y - qy);
     return std::max(euclid, rho_ * absWrapped(p.yaw - qyaw)) * (1.0 - 1e-9);
   }
@@ -134,29 +133,29 @@ class Se2BoundedNearestNeighbors : public ompl::NearestNeighbors<T> {
         std::make_heap(order_.begin(), order_.end(), std::greater<>{});
       else
         std::sort(order_.begin(), order_.end());
-      end_ = order_.size();
     }
     bool next(std::pair<double, std::size_t>& out) {
-      if (taken_ == end_) return false;
+      const std::size_t n = order_.size();
+      if (taken_ == n) return false;
       if (!lazy_) {
         out = order_[taken_++];
         return true;
       }
-      std::pop_heap(order_.begin(), order_.begin() + (end_ - taken_), std::greater<>{});
-      out = order_[end_ - ++taken_];
+      std::pop_heap(order_.begin(), order_.begin() + (n - taken_), std::greater<>{});
+      out = order_[n - ++taken_];
       return true;
     }
 
    private:
     std::vector<std::pair<double, std::size_t>>& order_;
     bool lazy_;
-    std::size_t taken_ = 0, end_ = 0;
+    std::size_t taken_ = 0;
   };
 
   double rho_;
   BoundedDistance bounded_;
   std::vector<T> data_;
-  std::vector<Pose> poses_;
+  std::vector<HeadedPose> poses_;
   mutable std::vector<std::pair<double, std::size_t>> order_, best_;
 };
 
