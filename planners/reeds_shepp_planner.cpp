@@ -156,6 +156,21 @@ class SeededBounded : public Seeded<P> {
   }
 };
 
+/// RRT* with k nearest neighbours connects a new state to a neighbour, as parent or by rewiring,
+/// only when their distance is below the planner's range, or when the neighbour is the state it
+/// was steered from (at most the range away, to rounding): its neighbour search leaves out what
+/// is farther (Se2BoundedNearestNeighbors::setNearestKRadius, with a margin for that rounding).
+/// The neighbours it drops would each have been skipped, so the plan is the same.
+class SeededBoundedRRTstar : public SeededBounded<og::RRTstar> {
+ public:
+  using SeededBounded<og::RRTstar>::SeededBounded;
+  void setup() override {
+    SeededBounded<og::RRTstar>::setup();
+    auto* nn = dynamic_cast<Se2BoundedNearestNeighbors<Motion*>*>(nn_.get());
+    if (nn) nn->setNearestKRadius(getKNearest() ? getRange() * (1.0 + 1e-6) : std::numeric_limits<double>::infinity());
+  }
+};
+
 class SeededRRTConnect : public Seeded<og::RRTConnect> {
  public:
   SeededRRTConnect(const ob::SpaceInformationPtr& si, uint32_t seed, const FastReedsShepp& space)
@@ -184,7 +199,7 @@ const std::map<std::string, Alloc>& planners() {
      return std::make_shared<Seeded<CLASS>>(si, s);                                              \
    }}
   static const std::map<std::string, Alloc> m{
-      BOUNDED("RRTstar", og::RRTstar, SeededBounded<og::RRTstar>), BOUNDED("RRT", og::RRT, SeededBounded<og::RRT>),
+      BOUNDED("RRTstar", og::RRTstar, SeededBoundedRRTstar), BOUNDED("RRT", og::RRT, SeededBounded<og::RRT>),
       BOUNDED("RRTConnect", og::RRTConnect, SeededRRTConnect),
       SEEDED("LBKPIECE1", og::LBKPIECE1), SEEDED("EST", og::EST), SEEDED("BiEST", og::BiEST),
       SEEDED("SBL", og::SBL), SEEDED("SST", og::SST), SEEDED("TRRT", og::TRRT),

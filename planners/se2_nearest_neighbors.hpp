@@ -55,34 +55,20 @@ class Se2BoundedNearestNeighbors : public ompl::NearestNeighbors<T> {
   }
   T nearest(const T& d) const override {
     std::vector<T> one;
-    nearestK(d, 1, one);
+    nearestWithin(d, 1, kInf, one);
     return one.empty() ? T{} : one.front();
   }
-  void nearestK(const T& d, std::size_t k, std::vector<T>& nbh) const override {
-    nbh.clear();
-    if (k == 0) return;
-    Ascending order(*this, d, 4 * k < data_.size());
-    std::vector<std::pair<double, std::size_t>>& best = best_;  // max-heap of the k best so far
-    best.clear();
-    for (std::pair<double, std::size_t> next; order.next(next);) {
-      const auto [bound, i] = next;
-      if (best.size() == k && bound > best.front().first) break;
-      const double dist = distance(i, d, best.size() == k ? best.front().first : kInf);
-      if (best.size() < k) {
-        best.emplace_back(dist, i);
-        std::push_heap(best.begin(), best.end());
-      } else if (dist < best.front().first) {
-        std::pop_heap(best.begin(), best.end());
-        best.back() = {dist, i};
-        std::push_heap(best.begin(), best.end());
-      }
-    }
-    std::sort_heap(best.begin(), best.end());
-    for (const auto& b : best) nbh.push_back(data_[b.second]);
-  }
+  /// From now on nearestK() leaves out elements at `radius` or farther: it returns the k nearest
+  /// of those closer, in the same order. For a caller that never uses a neighbour that far (RRT*
+  /// with k nearest neighbours connects a new state only within its range), the result is the
+  /// same with fewer Reeds-Shepp solutions. nearest() and nearestR() ignore it. Infinity, the
+  /// default, restores the plain search.
+  void setNearestKRadius(double radius) { k_radius_ = radius; }
+
+  void nearestK(const T& d, std::size_t k, std::vector<T>& nbh) const override { nearestWithin(d, k, k_radius_, nbh); }
   void nearestR(const T& d, double radius, std::vector<T>& nbh) const override {
     nbh.clear();
-    Ascending order(*this, d, false);
+    Ascending order(*this, d, false, std::nextafter(radius, kInf));
     std::vector<std::pair<double, std::size_t>>& hits = best_;
     hits.clear();
     for (std::pair<double, std::size_t> next; order.next(next);) {
@@ -99,6 +85,30 @@ class Se2BoundedNearestNeighbors : public ompl::NearestNeighbors<T> {
 
  private:
   static constexpr double kInf = std::numeric_limits<double>::infinity();
+  /// The k nearest elements closer than `radius`, nearest first.
+  void nearestWithin(const T& d, std::size_t k, double radius, std::vector<T>& nbh) const {
+    nbh.clear();
+    if (k == 0) return;
+    Ascending order(*this, d, 4 * k < data_.size(), radius);
+    std::vector<std::pair<double, std::size_t>>& best = best_;  // max-heap of the k best so far
+    best.clear();
+    for (std::pair<double, std::size_t> next; order.next(next);) {
+      const auto [bound, i] = next;
+      if (best.size() == k && bound > best.front().first) break;
+      const double dist = distance(i, d, best.size() == k ? best.front().first : radius);
+      if (dist >= radius) continue;
+      if (best.size() < k) {
+        best.emplace_back(dist, i);
+        std::push_heap(best.begin(), best.end());
+      } else if (dist < best.front().first) {
+        std::pop_heap(best.begin(), best.end());
+        best.back() = {dist, i};
+        std::push_heap(best.begin(), best.end());
+      }
+    }
+    std::sort_heap(best.begin(), best.end());
+    for (const auto& b : best) nbh.push_back(data_[b.second]);
+  }
   /// An element's pose and its heading's cosine and sine, kept from add().
   static HeadedPose pose(const T& d) {
     const auto* p = d->state->template as<ompl::base::SE2StateSpace::StateType>();
@@ -124,11 +134,15 @@ class Se2BoundedNearestNeighbors : public ompl::NearestNeighbors<T> {
   /// when only a few are likely to be needed (a nearest query). Both give the same order.
   class Ascending {
    public:
-    Ascending(const Se2BoundedNearestNeighbors& nn, const T& d, bool lazy) : order_(nn.order_), lazy_(lazy) {
+    /// Only the elements whose bound is below `cut` are ordered (the rest cannot be wanted).
+    Ascending(const Se2BoundedNearestNeighbors& nn, const T& d, bool lazy, double cut) : order_(nn.order_), lazy_(lazy) {
       const auto* q = d->state->template as<ompl::base::SE2StateSpace::StateType>();
       const double qx = q->getX(), qy = q->getY(), qyaw = q->getYaw();
-      order_.resize(nn.data_.size());
-      for (std::size_t i = 0; i < nn.data_.size(); ++i) order_[i] = {nn.bound(nn.poses_[i], qx, qy, qyaw), i};
+      order_.clear();
+      for (std::size_t i = 0; i < nn.data_.size(); ++i) {
+        const double b = nn.bound(nn.poses_[i], qx, qy, qyaw);
+        if (b < cut) order_.emplace_back(b, i);
+      }
       if (lazy_)
         std::make_heap(order_.begin(), order_.end(), std::greater<>{});
       else
@@ -153,6 +167,7 @@ class Se2BoundedNearestNeighbors : public ompl::NearestNeighbors<T> {
   };
 
   double rho_;
+  double k_radius_ = kInf;
   BoundedDistance bounded_;
   std::vector<T> data_;
   std::vector<HeadedPose> poses_;

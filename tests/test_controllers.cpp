@@ -248,6 +248,19 @@ TEST(ReedsShepp, BoundedNeighbourSearchEqualsBruteForce) {
     ASSERT_EQ(got.size(), want) << r;
     for (size_t j = 0; j < got.size(); ++j) ASSERT_EQ(got[j], all[j]) << "r " << r << " rank " << j;
   }
+  for (double r : {0.8, 2.5}) {  // a radius for nearestK: the k nearest of those closer than it
+    nn.setNearestKRadius(r);
+    const size_t closer = static_cast<size_t>(std::count_if(all.begin(), all.end(), [&](TestMotion* m) { return dist(m, query) < r; }));
+    ASSERT_GT(closer, 7u) << r;
+    ASSERT_LT(closer, 400u) << r;
+    for (size_t k : {1u, 7u, 400u}) {
+      std::vector<TestMotion*> got;
+      nn.nearestK(query, k, got);
+      ASSERT_EQ(got.size(), std::min(k, closer)) << "k " << k << " r " << r;
+      for (size_t j = 0; j < got.size(); ++j) ASSERT_EQ(got[j], all[j]) << "k " << k << " r " << r << " rank " << j;
+    }
+  }
+  nn.setNearestKRadius(std::numeric_limits<double>::infinity());
   EXPECT_TRUE(nn.remove(all.front()));
   EXPECT_FALSE(nn.remove(all.front()));
   EXPECT_EQ(nn.nearest(query), all[1]);
@@ -255,9 +268,29 @@ TEST(ReedsShepp, BoundedNeighbourSearchEqualsBruteForce) {
 }
 
 /// rs_solver=exact (bounded neighbour search, remembered distances, one Reeds-Shepp solution per
-/// motion check) plans exactly what OMPL's defaults plan: same poses, bit for bit, for RRT*,
-/// RRT and RRTConnect, plain and follower-aware, on three rooms of different kinds.
+/// motion check, RRT*'s search cut at its range) plans exactly what OMPL's defaults plan: same
+/// poses, bit for bit, for RRT*, RRT and RRTConnect, plain and follower-aware, on three rooms of
+/// different kinds; and RRT* once more at the 1,000 iterations compare runs, where the tree
+/// outgrows k and the k nearest are a part of it.
 TEST(ReedsShepp, ExactSolverPlansExactlyWhatOmplDefaultsPlan) {
+  // Plans with s (rs_solver=exact) and with OMPL's defaults; true when both solved.
+  auto samePlan = [](const Map& map, PlannerSettings s, const Pose2& start, const std::string& what) {
+    s.rs_solver = "exact";
+    PlannerSettings old = s;
+    old.rs_solver = "ompl";
+    const PlanResult a = ReedsSheppPlanner(map, s).plan(start, 9);
+    const PlanResult b = ReedsSheppPlanner(map, old).plan(start, 9);
+    EXPECT_EQ(a.solved, b.solved) << what;
+    EXPECT_EQ(a.path.size(), b.path.size()) << what;
+    for (size_t i = 0; i < std::min(a.path.size(), b.path.size()); ++i) {
+      EXPECT_EQ(a.path[i].x, b.path[i].x) << what << " pose " << i;
+      EXPECT_EQ(a.path[i].y, b.path[i].y) << what << " pose " << i;
+      EXPECT_EQ(a.path[i].theta, b.path[i].theta) << what << " pose " << i;
+      if (a.path[i].x != b.path[i].x || a.path[i].y != b.path[i].y || a.path[i].theta != b.path[i].theta) break;
+    }
+    EXPECT_EQ(a.length_m, b.length_m) << what;
+    return a.solved;
+  };
   FormationEnv env;
   const std::vector<Map> maps = {buildRoom(fixedRoom("hard")), buildRoom(fixedRoom("medium")),
                                  suiteMap(5)};
@@ -270,25 +303,15 @@ TEST(ReedsShepp, ExactSolverPlansExactlyWhatOmplDefaultsPlan) {
         s.planner = planner;
         s.ptc_checks = planner == "RRTstar" ? 250 : 2000;
         s.follower_aware = aware;
-        s.rs_solver = "exact";
-        PlannerSettings old = s;
-        old.rs_solver = "ompl";
-        const PlanResult a = ReedsSheppPlanner(maps[m], s).plan(env.leader(), 9);
-        const PlanResult b = ReedsSheppPlanner(maps[m], old).plan(env.leader(), 9);
-        ASSERT_EQ(a.solved, b.solved) << planner << " map " << m << " aware " << aware;
-        ASSERT_EQ(a.path.size(), b.path.size()) << planner << " map " << m << " aware " << aware;
-        for (size_t i = 0; i < a.path.size(); ++i) {
-          ASSERT_EQ(a.path[i].x, b.path[i].x) << planner << " map " << m << " pose " << i;
-          ASSERT_EQ(a.path[i].y, b.path[i].y) << planner << " map " << m << " pose " << i;
-          ASSERT_EQ(a.path[i].theta, b.path[i].theta) << planner << " map " << m << " pose " << i;
-        }
-        EXPECT_EQ(a.length_m, b.length_m);
-        solved += a.solved;
+        solved += samePlan(maps[m], s, env.leader(),
+                           planner + " map " + std::to_string(m) + (aware ? " follower-aware" : ""));
         ++compared;
       }
     }
   }
   EXPECT_GE(solved, compared / 2) << "too few plans solved to compare paths";
+  env.reset(maps[0], 100);
+  EXPECT_TRUE(samePlan(maps[0], PlannerSettings{}, env.leader(), "RRTstar, 1,000 iterations, hard"));
 }
 
 TEST(ReedsShepp, UnknownPlannerIsAnErrorListingTheKnownOnes) {
