@@ -1,6 +1,8 @@
 #include "learning/action_table.hpp"
 
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 #include <stdexcept>
 
 namespace fb {
@@ -27,10 +29,40 @@ ActionTable evenlySpacedActions() {
   return combine("even", vs, ws);
 }
 
+ActionTable cappedSpeed(ActionTable table, double max_v) {
+  if (!(std::isfinite(max_v) && max_v > 0)) throw std::invalid_argument("an action table's speed cap must be positive");
+  bool capped = false;
+  for (Command& c : table.actions)
+    if (c.v > max_v) c.v = max_v, capped = true;
+  if (capped) {
+    std::ostringstream os;
+    os << table.name << '@' << std::setprecision(6) << max_v;
+    table.name = os.str();
+  }
+  return table;
+}
+
 ActionTable actionTable(const std::string& name) {
-  if (name == "golden") return goldenRatioActions();
-  if (name == "even") return evenlySpacedActions();
-  throw std::invalid_argument("unknown action table '" + name + "' (known: golden, even)");
+  const auto unknown = [&] {
+    return std::invalid_argument("unknown action table '" + name + "' (known: golden, even, or either capped as golden@0.4)");
+  };
+  const size_t at = name.find('@');
+  const std::string base = name.substr(0, at);
+  if (base != "golden" && base != "even") throw unknown();
+  ActionTable t = base == "golden" ? goldenRatioActions() : evenlySpacedActions();
+  if (at == std::string::npos) return t;
+  const std::string cap = name.substr(at + 1);
+  size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(cap, &used);
+  } catch (const std::exception&) {
+    throw unknown();
+  }
+  if (used != cap.size() || !std::isfinite(v) || v <= 0) throw unknown();
+  t = cappedSpeed(std::move(t), v);
+  if (t.name == base) throw unknown();  // a cap that lowers nothing is the plain table's name
+  return t;
 }
 
 }  // namespace fb

@@ -18,7 +18,11 @@ struct ActionTable {
 ActionTable goldenRatioActions();
 /// The ablation: 5 v evenly spaced over [0, 0.5], 8 w evenly spaced over [-1, 1].
 ActionTable evenlySpacedActions();
-/// By name ("golden", "even"); throws std::invalid_argument otherwise.
+/// The table with every linear speed above `max_v` [m/s] lowered to it (a leader no faster than
+/// its follower), named "<name>@<max_v>"; unchanged, name and all, when no speed exceeds it.
+ActionTable cappedSpeed(ActionTable table, double max_v);
+/// By name: "golden", "even", or either capped as "golden@0.4" (cappedSpeed); throws
+/// std::invalid_argument otherwise.
 ActionTable actionTable(const std::string& name);
 
 }  // namespace fb

@@ -186,7 +186,7 @@ void readActions(const YAML::Node& h, ModelInfo& info, const Fail& bad) {
   try {
     named = actionTable(info.actions.name);
   } catch (const std::invalid_argument&) {
-    throw bad("model names an unknown action table '" + info.actions.name + "' (known: golden, even)");
+    throw bad("model names an unknown action table '" + info.actions.name + "' (known: golden, even, or either capped as golden@0.4)");
   }
   const YAML::Node list = h["actions"];
   if (!list || !list.IsSequence()) throw bad("model header lacks 'actions'");

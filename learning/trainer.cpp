@@ -58,6 +58,7 @@ std::vector<SettingField> settingFields(TrainSettings& s) {
       {"guidance-lookahead", "path guidance: how far ahead of the leader's progress the waypoint lies [m]", &s.guidance_lookahead},
       {"sensing", "what the leader observes: paper (its 36 features) or follower (adds the follower's clearance, 12 rays around the follower and 8 leader rays behind the LiDAR's fan); recorded in the model", &s.sensing},
       {"formation-cap", "the formation term's cap on |d_pair - d_des| [m]; the paper's 1 m stops charging a leader that outruns its follower", &s.formation_cap},
+      {"max-speed", "the leader's top linear speed [m/s]: faster actions of the table are lowered to it, recorded in the model (the paper's table: 0.5; the follower is capped at 0.45)", &s.max_speed},
       {"guidance-margin", "path guidance: clearance the path keeps beyond the leader's radius where it can (else 0.1) [m]", &s.guidance_margin},
       {"gamma", "discount factor", &s.gamma},
       {"lr", "Adam learning rate", &s.lr},
@@ -196,6 +197,7 @@ void validate(const TrainSettings& s) {
   need(validGuidanceMargin(s.guidance_margin), "--guidance-margin must be in [0, 1]");
   need(s.sensing == "paper" || s.sensing == "follower", "--sensing must be paper or follower");
   need(s.formation_cap > 0 && s.formation_cap <= 20, "--formation-cap must be in (0, 20]");
+  need(s.max_speed > 0 && s.max_speed <= 0.5, "--max-speed must be in (0, 0.5]");
   const auto names = collisionBackends();
   need(std::find(names.begin(), names.end(), s.backend) != names.end(), "--backend must be bullet or fcl");
 }
@@ -206,7 +208,7 @@ AgentDesign designFor(const TrainSettings& s) {
   AgentDesign d;
   d.stack = has("no-stacking") ? 1 : 3;
   d.prioritized = !has("no-per");
-  d.actions = has("no-golden-ratio") ? evenlySpacedActions() : goldenRatioActions();
+  d.actions = cappedSpeed(has("no-golden-ratio") ? evenlySpacedActions() : goldenRatioActions(), s.max_speed);
   d.follower_safety = !has("no-follower-safety");
   d.features = observationSize(parseSensing(s.sensing));
   d.net.inputs = int64_t{d.features} * d.stack;

@@ -47,6 +47,8 @@ struct TrainSettings {
   std::string sensing = "paper";   ///< what the leader senses: paper (36 features) or follower (57)
   double formation_cap = 1.0;      ///< r_form's cap on |d_pair - d_des| [m] (paper: 1 m, where a
                                    ///< leader that outruns its follower stops paying for it)
+  double max_speed = 0.5;          ///< the leader's actions are no faster than this [m/s] (the
+                                   ///< paper's table: 0.5; the follower's cap is 0.45)
   double gamma = 0.99;             ///< discount factor
   double lr = 5e-4;                ///< Adam learning rate
   double lr_end = -1.0;            ///< learning rate at the end of the run, linear from lr over

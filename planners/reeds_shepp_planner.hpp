@@ -39,7 +39,8 @@ struct PlannerSettings {
   /// - "ompl": OMPL's defaults: GNAT neighbour search, OMPL's distance, and a Reeds-Shepp
   ///   solution for every state a motion check visits (the path before this setting existed).
   /// - "exact": RRT, RRT* and RRTConnect find neighbours with a lower-bounded exact search
-  ///   (planners/se2_nearest_neighbors.hpp), the distance from each neighbour to a new state is
+  ///   (planners/se2_nearest_neighbors.hpp; RRT*'s stops at the planner's range, beyond which
+  ///   RRT* connects nothing), the distance from each neighbour to a new state is
   ///   solved once for the search and the motion's cost, and a motion's path once for all of its
   ///   checked states (OMPL's ReedsSheppMotionValidator).
   /// - "fast": "exact" with the distance of planners/reeds_shepp_distance.hpp (equal to OMPL's

@@ -175,6 +175,8 @@ PY
     expect_error "--guidance must be gate or path" "$bin/train_leader" --guidance teleport --out "$work/t"
     expect_error "--guidance-margin" "$bin/train_leader" --guidance path --guidance-margin 2 --out "$work/t"
     expect_error "--formation-cap" "$bin/train_leader" --formation-cap 0 --out "$work/t"
+    expect_error "--max-speed must be in (0, 0.5]" "$bin/train_leader" --max-speed 0.6 --out "$work/t"
+    expect_error "--max-speed must be a finite number" "$bin/train_leader" --max-speed nan --out "$work/t"
     expect_error "--sensing must be paper or follower" "$bin/train_leader" --sensing sonar --out "$work/t" ;;
   train_leader_resume_path)
     # A path-guided run with follower sensing in suite rooms stopped by --max-minutes and resumed

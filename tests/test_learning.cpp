@@ -457,6 +457,29 @@ TEST(Actions, GoldenRatioAndEvenTables) {
   EXPECT_THROW(actionTable("odd"), std::invalid_argument);
 }
 
+TEST(Actions, CappedSpeedLowersOnlyTheFasterActions) {
+  const ActionTable g = goldenRatioActions();
+  const ActionTable c = actionTable("golden@0.4");
+  EXPECT_EQ(c.name, "golden@0.4");
+  ASSERT_EQ(c.size(), g.size());
+  int lowered = 0;
+  for (int i = 0; i < g.size(); ++i) {
+    EXPECT_EQ(c.actions[i].w, g.actions[i].w) << i;
+    EXPECT_EQ(c.actions[i].v, std::min(g.actions[i].v, 0.4)) << i;
+    lowered += c.actions[i].v != g.actions[i].v;
+  }
+  EXPECT_EQ(lowered, 8);  // the 0.5 m/s row; 0.309 m/s is below the cap
+  EXPECT_EQ(cappedSpeed(g, 0.5).name, "golden");  // lowers nothing: the paper's table
+  EXPECT_EQ(actionTable("even@0.3").actions[39].v, 0.3);
+  for (const char* bad : {"golden@0.5", "golden@0", "golden@-1", "golden@nan", "golden@0.4x", "golden@", "odd@0.4"})
+    EXPECT_THROW(actionTable(bad), std::invalid_argument) << bad;
+  TrainSettings s;
+  s.max_speed = 0.4;
+  EXPECT_EQ(designFor(s).actions.name, "golden@0.4");
+  s.ablation = "no-golden-ratio";
+  EXPECT_EQ(designFor(s).actions.name, "even@0.4");
+}
+
 TEST(FrameStack, PadsWithTheFirstFrameAndKeepsOrder) {
   FrameStack fs(3);
   Observation a(36, 0.0f), b(36, 0.0f), c(36, 0.0f);
@@ -699,6 +722,27 @@ TEST(ModelFile, EveryHeaderFieldIsValidatedBeforeAnythingIsBuilt) {
       {"example_input: [", "example_input: [0.5, ", "example has the wrong size"},
       {"expected_output: [", "expected_output: [", ""},
       {"parameters: ", "parameters: 1", "parameter count"},
+  };
+  expectEditsRefused(bytes, p, edits);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(ModelFile, CappedActionTableRoundTrips) {
+  const auto dir = tempDir("model_capped");
+  torch::manual_seed(3);
+  QNetwork net(QNetworkOptions{});
+  ModelInfo info{QNetworkOptions{}, 36, 3, actionTable("golden@0.4"), {}, {{"episodes", "1"}}, "", {}};
+  const auto path = dir / "capped.pt";
+  saveModel(path, net, info);
+  const LoadedModel m = loadModel(path);
+  EXPECT_EQ(m.info.actions.name, "golden@0.4");
+  EXPECT_EQ(m.info.actions.actions[39].v, 0.4);
+  EXPECT_EQ(DqnController(m).info().actions.actions[39].v, 0.4);  // the controller drives the capped table
+  const std::string bytes = slurp(path);
+  const auto p = dir / "bad.pt";
+  const std::vector<std::array<std::string, 3>> edits{
+      {"action_table: golden@0.4", "action_table: golden@0.3", "differs from the 'golden@0.3' table"},
+      {"action_table: golden@0.4", "action_table: golden@fast", "unknown action table 'golden@fast'"},
   };
   expectEditsRefused(bytes, p, edits);
   std::filesystem::remove_all(dir);
