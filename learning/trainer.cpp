@@ -114,7 +114,7 @@ const std::vector<TrainingPreset>& trainingPresets() {
   static const std::vector<TrainingPreset> presets{
       {"paper", {}},
       // a lower learning rate annealed to 0 and weight averaging (README, the stability study)
-      {"stable", {{"lr", "1e-4"}, {"lr-end", "0"}, {"average-tau", "2e-4"}}},
+      {"stable", {{"lr", "1e-4"}, {"lr-end", "0"}, {"average-tau", "1e-4"}}},
   };
   return presets;
 }

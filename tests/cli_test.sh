@@ -231,11 +231,11 @@ PY
     args=(--maps easy --episodes 60 --envs 4 --hidden 32 --head 16 --buffer 4000 --batch 32
           --learning-starts 64 --validate-every 30 --validation-episodes 4 --update-threads 1)
     "$bin/train_leader" "${args[@]}" --preset stable --out "$work/p" >/dev/null 2>&1 || fail "preset run"
-    "$bin/train_leader" "${args[@]}" --lr 1e-4 --lr-end 0 --average-tau 2e-4 --out "$work/f" >/dev/null 2>&1 || fail "flags run"
+    "$bin/train_leader" "${args[@]}" --lr 1e-4 --lr-end 0 --average-tau 1e-4 --out "$work/f" >/dev/null 2>&1 || fail "flags run"
     for f in training.csv validation.csv; do
       cmp -s "$work/p/$f" "$work/f/$f" || fail "--preset stable: $f differs from the run with its flags"
     done
-    for kv in 'preset: "stable"' 'lr: "0.0001' 'lr-end: "0"' 'average-tau: "0.0002'; do
+    for kv in 'preset: "stable"' 'lr: "0.0001' 'lr-end: "0"' 'average-tau: "0.0001'; do
       grep -q "^$kv" "$work/p/settings.yaml" || fail "settings.yaml lacks $kv"
     done
     "$bin/train_leader" "${args[@]}" --preset stable --lr 3e-4 --out "$work/o" >/dev/null 2>&1 || fail "preset with --lr"
