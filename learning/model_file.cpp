@@ -185,8 +185,8 @@ void readActions(const YAML::Node& h, ModelInfo& info, const Fail& bad) {
   ActionTable named;
   try {
     named = actionTable(info.actions.name);
-  } catch (const std::invalid_argument&) {
-    throw bad("model names an unknown action table '" + info.actions.name + "' (known: golden, even, or either capped as golden@0.4)");
+  } catch (const std::invalid_argument& e) {
+    throw bad(std::string("model names an ") + e.what());  // actionTable's "unknown action table ..." and the known ones
   }
   const YAML::Node list = h["actions"];
   if (!list || !list.IsSequence()) throw bad("model header lacks 'actions'");

@@ -68,14 +68,13 @@ class Se2BoundedNearestNeighbors : public ompl::NearestNeighbors<T> {
   void nearestK(const T& d, std::size_t k, std::vector<T>& nbh) const override { nearestWithin(d, k, k_radius_, nbh); }
   void nearestR(const T& d, double radius, std::vector<T>& nbh) const override {
     nbh.clear();
-    Ascending order(*this, d, false, std::nextafter(radius, kInf));
+    const double above = std::nextafter(radius, kInf);  // below `above` is at most `radius`
+    Ascending order(*this, d, false, above);            // so no ordered element is beyond the radius
     std::vector<std::pair<double, std::size_t>>& hits = best_;
     hits.clear();
     for (std::pair<double, std::size_t> next; order.next(next);) {
-      const auto [bound, i] = next;
-      if (bound > radius) break;
-      const double dist = distance(i, d, std::nextafter(radius, kInf));
-      if (dist <= radius) hits.emplace_back(dist, i);
+      const double dist = distance(next.second, d, above);
+      if (dist <= radius) hits.emplace_back(dist, next.second);
     }
     std::sort(hits.begin(), hits.end());
     for (const auto& h : hits) nbh.push_back(data_[h.second]);
