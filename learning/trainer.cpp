@@ -59,6 +59,8 @@ std::vector<SettingField> settingFields(TrainSettings& s) {
       {"sensing", "what the leader observes: paper (its 36 features) or follower (adds the follower's clearance, 12 rays around the follower and 8 leader rays behind the LiDAR's fan); recorded in the model", &s.sensing},
       {"formation-cap", "the formation term's cap on |d_pair - d_des| [m]; the paper's 1 m stops charging a leader that outruns its follower", &s.formation_cap},
       {"max-speed", "the leader's top linear speed [m/s]: faster actions of the table are lowered to it, recorded in the model (the paper's table: 0.5; the follower is capped at 0.45)", &s.max_speed},
+      {"follower-buffer", "the follower-safety term fires while the follower's centre is closer than this to the map [m] (the paper's: 0.40, 0.25 m of clearance)", &s.follower_buffer},
+      {"follower-penalty", "what the follower-safety term charges per decision inside the buffer (the paper's: 0.5)", &s.follower_penalty},
       {"guidance-margin", "path guidance: clearance the path keeps beyond the leader's radius where it can (else 0.1) [m]", &s.guidance_margin},
       {"gamma", "discount factor", &s.gamma},
       {"lr", "Adam learning rate", &s.lr},
@@ -198,6 +200,8 @@ void validate(const TrainSettings& s) {
   need(s.sensing == "paper" || s.sensing == "follower", "--sensing must be paper or follower");
   need(s.formation_cap > 0 && s.formation_cap <= 20, "--formation-cap must be in (0, 20]");
   need(s.max_speed > 0 && s.max_speed <= 0.5, "--max-speed must be in (0, 0.5]");
+  need(s.follower_buffer > 0 && s.follower_buffer <= 1, "--follower-buffer must be in (0, 1]");
+  need(s.follower_penalty >= 0 && s.follower_penalty <= 10, "--follower-penalty must be in [0, 10]");
   const auto names = collisionBackends();
   need(std::find(names.begin(), names.end(), s.backend) != names.end(), "--backend must be bullet or fcl");
 }
@@ -217,6 +221,19 @@ AgentDesign designFor(const TrainSettings& s) {
   d.net.actions = d.actions.size();
   d.net.dueling = !has("no-dueling");
   return d;
+}
+
+EnvSettings envSettingsFor(const TrainSettings& s, const AgentDesign& d) {
+  EnvSettings es;
+  es.collision_backend = s.backend;
+  es.max_decisions = static_cast<int>(s.max_decisions);
+  es.reward.follower_safety = d.follower_safety;
+  es.reward.follower_buffer_m = s.follower_buffer;
+  es.reward.follower_safety_penalty = s.follower_penalty;
+  es.reward.formation_cap_m = s.formation_cap;
+  es.guidance = {parseGuidance(s.guidance), s.guidance_lookahead, s.guidance_margin};
+  es.sensing = parseSensing(s.sensing);
+  return es;
 }
 
 double epsilonForEpisode(const TrainSettings& s, int64_t episode) {

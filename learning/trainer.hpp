@@ -49,6 +49,9 @@ struct TrainSettings {
                                    ///< leader that outruns its follower stops paying for it)
   double max_speed = 0.5;          ///< the leader's actions are no faster than this [m/s] (the
                                    ///< paper's table: 0.5; the follower's cap is 0.45)
+  double follower_buffer = 0.40;   ///< the follower-safety term fires while the follower's centre
+                                   ///< is closer than this to the map [m] (SPEC section 4: 0.40)
+  double follower_penalty = 0.5;   ///< ... and charges this per decision (SPEC section 4: 0.5)
   double gamma = 0.99;             ///< discount factor
   double lr = 5e-4;                ///< Adam learning rate
   double lr_end = -1.0;            ///< learning rate at the end of the run, linear from lr over
@@ -119,6 +122,8 @@ struct AgentDesign {
   bool follower_safety = true;
 };
 AgentDesign designFor(const TrainSettings& s);
+/// The training world's settings: the run's reward, guidance and sensing switches on the defaults.
+EnvSettings envSettingsFor(const TrainSettings& s, const AgentDesign& d);
 
 /// Greedy episodes of a network: how they ended and its Q forecasts against the returns
 /// (discount `gamma`). `map_for(i)` and `seed_for(i)` define episode i. Safe to call from several

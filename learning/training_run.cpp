@@ -149,7 +149,6 @@ class TrainingRun {
  private:
   using Clock = std::chrono::steady_clock;
   double seconds() const { return std::chrono::duration<double>(Clock::now() - t0_).count(); }
-  EnvSettings envSettings() const;
   void restore(torch::serialize::InputArchive& saved);
   void openLogs();
   void startSlots(torch::serialize::InputArchive& saved);
@@ -204,17 +203,6 @@ class TrainingRun {
   std::uniform_int_distribution<int> any_action_;
 };
 
-EnvSettings TrainingRun::envSettings() const {
-  EnvSettings es;
-  es.collision_backend = s_.backend;
-  es.max_decisions = static_cast<int>(s_.max_decisions);
-  es.reward.follower_safety = d_.follower_safety;
-  es.reward.formation_cap_m = s_.formation_cap;
-  es.guidance = {parseGuidance(s_.guidance), s_.guidance_lookahead, s_.guidance_margin};
-  es.sensing = parseSensing(s_.sensing);
-  return es;
-}
-
 std::unique_ptr<ReplayBuffer> makeReplay(const TrainSettings& s, const AgentDesign& d) {
   if (d.prioritized) return std::make_unique<PrioritizedReplay>(s.buffer, d.net.inputs, s.per_alpha, s.per_eps, s.per_td_clip);
   return std::make_unique<UniformReplay>(s.buffer, d.net.inputs);
@@ -245,7 +233,7 @@ AgentDesign seededDesign(const TrainSettings& s) {
 
 TrainingRun::TrainingRun(const TrainSettings& s, const std::filesystem::path& out, bool resume)
     : s_(s), out_(out), resume_(resume), ckpt_(out / "checkpoint.pt"), csv_path_(out / "training.csv"),
-      val_path_(out / "validation.csv"), diag_path_(out / "diagnostics.csv"), d_(seededDesign(s)), es_(envSettings()),
+      val_path_(out / "validation.csv"), diag_path_(out / "diagnostics.csv"), d_(seededDesign(s)), es_(envSettingsFor(s, d_)),
       agent_(d_.net, agentSettings(s)), actor_(d_.net), helper_(d_.net), average_(d_.net),
       replay_(makeReplay(s, d_)), base_(static_cast<uint64_t>(s.seed)), sample_rng_(splitmix64(base_ * 4 + 1)),
       action_rng_(splitmix64(base_ * 4 + 2)), curriculum_rng_(splitmix64(base_ * 4 + 3)), cs_(curriculumOf(s)),

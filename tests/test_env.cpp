@@ -111,6 +111,14 @@ TEST(Env, FollowerSafetyAndPairPenalties) {
   FormationEnv ablated(s);
   ablated.reset(m, {2.0, 1.6, 0}, {1.4, 1.6, 0});
   EXPECT_DOUBLE_EQ(ablated.step({0.0, 0.0}).terms.follower_safety, 0.0);
+  s.reward.follower_safety = true, s.reward.follower_buffer_m = 0.29, s.reward.follower_safety_penalty = 2.0;
+  FormationEnv narrow(s);  // a buffer inside the follower's 0.3 m: no charge
+  narrow.reset(m, {2.0, 1.6, 0}, {1.4, 1.6, 0});
+  EXPECT_DOUBLE_EQ(narrow.step({0.0, 0.0}).terms.follower_safety, 0.0);
+  s.reward.follower_buffer_m = 0.31;
+  FormationEnv wide(s);
+  wide.reset(m, {2.0, 1.6, 0}, {1.4, 1.6, 0});
+  EXPECT_DOUBLE_EQ(wide.step({0.0, 0.0}).terms.follower_safety, -2.0);
 }
 
 TEST(Env, LeaderCollisionTerminates) {
