@@ -21,6 +21,25 @@ fcl::Transform3d planarTransform(const Vec2& p, double yaw) {
   return t;
 }
 
+/// The query disc as a collision object, one per thread and reused: building a sphere and an
+/// object per query (an allocation, a rotation and an AABB each time) cost the planner's
+/// validity checks about half their time. The object's transform is the disc's translation, as
+/// planarTransform(center, 0) gives it (the identity rotation), so every distance is the same.
+fcl::CollisionObjectd& queryDisc(const Disc& disc) {
+  struct Query {
+    std::shared_ptr<fcl::Sphered> sphere = std::make_shared<fcl::Sphered>(1.0);
+    fcl::CollisionObjectd object{sphere};
+  };
+  thread_local Query q;
+  if (q.sphere->radius != disc.radius_m) {
+    q.sphere->radius = disc.radius_m;
+    q.sphere->computeLocalAABB();
+  }
+  q.object.setTranslation(fcl::Vector3d(disc.center.x(), disc.center.y(), 0.0));
+  q.object.computeAABB();
+  return q.object;
+}
+
 class FclWorld final : public CollisionWorld {
  public:
   explicit FclWorld(std::vector<Box> boxes) : CollisionWorld(std::move(boxes)) {
@@ -46,8 +65,7 @@ class FclWorld final : public CollisionWorld {
   }
 
   double clearance(const Disc& disc, double cap) const override {
-    auto sphere = std::make_shared<fcl::Sphered>(disc.radius_m);
-    fcl::CollisionObjectd query(sphere, planarTransform(disc.center, 0.0));
+    fcl::CollisionObjectd& query = queryDisc(disc);
     double best = cap;
     for (size_t i = 0; i < objects_.size(); ++i) {
       const double bound = pointAabbDistance(disc.center, aabbs_[i].first, aabbs_[i].second);
@@ -68,8 +86,7 @@ class FclWorld final : public CollisionWorld {
   }
 
   bool overlaps(const Disc& disc) const override {
-    auto sphere = std::make_shared<fcl::Sphered>(disc.radius_m);
-    fcl::CollisionObjectd query(sphere, planarTransform(disc.center, 0.0));
+    fcl::CollisionObjectd& query = queryDisc(disc);
     for (size_t i = 0; i < objects_.size(); ++i) {
       if (pointAabbDistance(disc.center, aabbs_[i].first, aabbs_[i].second) > disc.radius_m)
         continue;

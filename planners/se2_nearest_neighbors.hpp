@@ -139,7 +139,11 @@ class Se2BoundedNearestNeighbors : public ompl::NearestNeighbors<T> {
       const double qx = q->getX(), qy = q->getY(), qyaw = q->getYaw();
       order_.clear();
       for (std::size_t i = 0; i < nn.data_.size(); ++i) {
-        const double b = nn.bound(nn.poses_[i], qx, qy, qyaw);
+        // hypot(dx, dy) >= max(|dx|, |dy|) in floating point too, so an element whose larger
+        // offset already reaches the cut has a bound at the cut or beyond: skipped unsolved.
+        const HeadedPose& p = nn.poses_[i];
+        if (std::max(std::abs(p.x - qx), std::abs(p.y - qy)) * (1.0 - 1e-9) >= cut) continue;
+        const double b = nn.bound(p, qx, qy, qyaw);
         if (b < cut) order_.emplace_back(b, i);
       }
       if (lazy_)
