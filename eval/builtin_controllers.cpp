@@ -26,7 +26,8 @@ ControllerRegistry builtinControllers() {
           {"candidates", {"40", "with shield=1: actions tried, best Q first (all of them when it exceeds the action table)"}},
           {"hold", {"5", "with shield=1: decisions a candidate is held before the network's greedy actions"}},
           {"margin", {"0", "with shield=1: prefer candidates whose prediction keeps both robots this far from the map [m] (rim clearance), then any that avoids collisions"}},
-          {"wait", {"0", "with shield=1, > 0: while the pair is more than d_des + wait apart [m], try actions no faster than the follower first"}}},
+          {"wait", {"0", "with shield=1, > 0: while the pair is more than d_des + wait apart [m], try actions no faster than the follower first"}},
+          {"wait_speed", {"0", "with wait > 0: try actions no faster than this first [m/s] (0: the follower's speed limit)"}}},
          [](const Params& p, const ControllerContext& ctx) -> std::unique_ptr<Controller> {
            ShieldSettings s;
            s.on = paramBool(p, "dqn", "shield");
@@ -34,6 +35,7 @@ ControllerRegistry builtinControllers() {
            s.candidates = static_cast<int>(paramInt(p, "dqn", "candidates", 1, 1024));
            s.hold = static_cast<int>(paramInt(p, "dqn", "hold", 1, 400));
            s.wait_m = paramDouble(p, "dqn", "wait", 0, 10);
+           s.wait_speed_mps = paramDouble(p, "dqn", "wait_speed", 0, 1);
            s.margin_m = paramDouble(p, "dqn", "margin", 0, 1);
            return std::make_unique<DqnController>(dqnModelPath(p, ctx), s);
          }});

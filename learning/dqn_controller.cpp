@@ -15,8 +15,9 @@ DqnController::DqnController(const LoadedModel& m, ShieldSettings shield)
       sim_stack_(stack_) {
   if (shield_.on && (shield_.horizon < 1 || shield_.candidates < 1 || shield_.hold < 1))
     throw std::invalid_argument("dqn: the shield's horizon, candidates and hold must be at least 1");
-  if (!(std::isfinite(shield_.wait_m) && shield_.wait_m >= 0 && std::isfinite(shield_.margin_m) && shield_.margin_m >= 0))
-    throw std::invalid_argument("dqn: the shield's wait and margin must be finite and non-negative");
+  if (!(std::isfinite(shield_.wait_m) && shield_.wait_m >= 0 && std::isfinite(shield_.margin_m) && shield_.margin_m >= 0 &&
+        std::isfinite(shield_.wait_speed_mps) && shield_.wait_speed_mps >= 0))
+    throw std::invalid_argument("dqn: the shield's wait, wait_speed and margin must be finite and non-negative");
   QNetwork src = m.net;
   copyWeights(src, net_);
   net_->eval();
@@ -56,9 +57,10 @@ int DqnController::shielded() {
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return q_[a] > q_[b]; });  // greedy's first maximum first
   const FollowerSettings& f = mirror_->settings().follower;
-  if (shield_.wait_m > 0 && mirror_->pairDistance() > f.d_des_m + shield_.wait_m)  // wait for the follower
-    std::stable_partition(order.begin(), order.end(),
-                          [&](int a) { return info_.actions.actions[a].v <= f.v_max_mps; });
+  if (shield_.wait_m > 0 && mirror_->pairDistance() > f.d_des_m + shield_.wait_m) {  // wait for the follower
+    const double slow = shield_.wait_speed_mps > 0 ? shield_.wait_speed_mps : f.v_max_mps;
+    std::stable_partition(order.begin(), order.end(), [&](int a) { return info_.actions.actions[a].v <= slow; });
+  }
   const std::vector<double> from = mirror_->saveState();
   const int tried = std::min<int>(shield_.candidates, static_cast<int>(order.size()));
   int longest = order[0], longest_len = -1, first_safe = -1;

@@ -29,6 +29,8 @@ struct ShieldSettings {
   double wait_m = 0.0;  ///< > 0: while the pair is more than d_des + wait_m apart, candidates
                         ///< faster than the follower's speed limit come after the others (a
                         ///< leader that waits for its follower)
+  double wait_speed_mps = 0.0;  ///< with a wait, "slow" is no faster than this; 0: the
+                                ///< follower's speed limit (a leader capped below it needs less)
 };
 
 class DqnController final : public Controller {

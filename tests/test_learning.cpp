@@ -992,6 +992,42 @@ TEST(DqnController, ShieldThatWaitsDrivesNoFasterThanTheFollowerWhileThePairIsAp
   EXPECT_GE(slow, apart - 2);  // a fast action only where no slow one lasts the horizon
 }
 
+TEST(DqnController, ShieldThatWaitsAtASpeedOfItsOwnDrivesNoFasterThanIt) {
+  // A leader capped at 0.4 m/s is never faster than its follower's 0.45; with wait_speed = 0.31
+  // it takes one of the table's 0.309 m/s actions or slower while the pair is apart, where
+  // without the wait it mostly drives faster.
+  LoadedModel m = loadModel("data/models/speed/v04-seed-1/leader_last.pt");
+  const Map hard = buildRoom(fixedRoom("hard"));
+  auto drive = [&](const ShieldSettings& s, int& apart, int& slow) {
+    DqnController c(m, s);
+    FormationEnv env;
+    const double far_m = env.settings().follower.d_des_m + 0.2;
+    apart = 0, slow = 0;
+    env.reset(hard, 5);
+    c.resetInWorld(env, 5);
+    StepResult r;
+    do {
+      const bool far = env.pairDistance() > far_m;
+      const Command cmd = c.command(env.view()).command;
+      apart += far, slow += far && cmd.v <= 0.31;
+      r = env.step(cmd);
+    } while (!r.terminated && !r.truncated);
+    return r.outcome;
+  };
+  ShieldSettings s;
+  s.on = true;
+  int apart = 0, slow = 0;
+  EXPECT_EQ(drive(s, apart, slow), Outcome::kSuccess);
+  EXPECT_GT(apart - slow, 10);  // without the wait: faster than 0.31 m/s while apart
+  s.wait_m = 0.2, s.wait_speed_mps = 0.31;
+  EXPECT_EQ(drive(s, apart, slow), Outcome::kSuccess);
+  EXPECT_GT(apart, 10);
+  EXPECT_GE(slow, apart - 2);  // a faster action only where no slow one lasts the horizon
+  ShieldSettings bad = s;
+  bad.wait_speed_mps = -0.1;
+  EXPECT_THROW(DqnController(m, bad), std::invalid_argument);
+}
+
 TEST(DqnController, ShieldKeepsTheShippedLeadersFollowerSafeWhereTheNetworkAloneFails) {
   // Twenty suite episodes (compare's seed 1) that the shipped network alone failed in its
   // committed results and on the machine the test was written on; a machine whose CPU rounds the
