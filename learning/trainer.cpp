@@ -61,6 +61,8 @@ std::vector<SettingField> settingFields(TrainSettings& s) {
       {"max-speed", "the leader's top linear speed [m/s]: faster actions of the table are lowered to it, recorded in the model (the paper's table: 0.5; the follower is capped at 0.45)", &s.max_speed},
       {"follower-buffer", "the follower-safety term fires while the follower's centre is closer than this to the map [m] (the paper's: 0.40, 0.25 m of clearance)", &s.follower_buffer},
       {"follower-penalty", "what the follower-safety term charges per decision inside the buffer (the paper's: 0.5)", &s.follower_penalty},
+      {"leader-buffer", "a leader-safety term, not the paper's, fires while the leader's rim clearance is below this [m]", &s.leader_buffer},
+      {"leader-penalty", "what the leader-safety term charges per decision inside its buffer (0: off, the paper's reward)", &s.leader_penalty},
       {"guidance-margin", "path guidance: clearance the path keeps beyond the leader's radius where it can (else 0.1) [m]", &s.guidance_margin},
       {"gamma", "discount factor", &s.gamma},
       {"lr", "Adam learning rate", &s.lr},
@@ -202,6 +204,8 @@ void validate(const TrainSettings& s) {
   need(s.max_speed > 0 && s.max_speed <= 0.5, "--max-speed must be in (0, 0.5]");
   need(s.follower_buffer > 0 && s.follower_buffer <= 1, "--follower-buffer must be in (0, 1]");
   need(s.follower_penalty >= 0 && s.follower_penalty <= 10, "--follower-penalty must be in [0, 10]");
+  need(s.leader_buffer > 0 && s.leader_buffer <= 1, "--leader-buffer must be in (0, 1]");
+  need(s.leader_penalty >= 0 && s.leader_penalty <= 10, "--leader-penalty must be in [0, 10]");
   const auto names = collisionBackends();
   need(std::find(names.begin(), names.end(), s.backend) != names.end(), "--backend must be bullet or fcl");
 }
@@ -230,6 +234,8 @@ EnvSettings envSettingsFor(const TrainSettings& s, const AgentDesign& d) {
   es.reward.follower_safety = d.follower_safety;
   es.reward.follower_buffer_m = s.follower_buffer;
   es.reward.follower_safety_penalty = s.follower_penalty;
+  es.reward.leader_buffer_m = s.leader_buffer;
+  es.reward.leader_safety_penalty = s.leader_penalty;
   es.reward.formation_cap_m = s.formation_cap;
   es.guidance = {parseGuidance(s.guidance), s.guidance_lookahead, s.guidance_margin};
   es.sensing = parseSensing(s.sensing);

@@ -52,6 +52,9 @@ struct TrainSettings {
   double follower_buffer = 0.40;   ///< the follower-safety term fires while the follower's centre
                                    ///< is closer than this to the map [m] (SPEC section 4: 0.40)
   double follower_penalty = 0.5;   ///< ... and charges this per decision (SPEC section 4: 0.5)
+  double leader_buffer = 0.25;     ///< a leader-safety term (not the paper's) fires while the
+                                   ///< leader's rim clearance is below this [m] ...
+  double leader_penalty = 0.0;     ///< ... and charges this per decision (0: off, the paper's)
   double gamma = 0.99;             ///< discount factor
   double lr = 5e-4;                ///< Adam learning rate
   double lr_end = -1.0;            ///< learning rate at the end of the run, linear from lr over

@@ -113,6 +113,42 @@ class FastReedsShepp final : public ob::ReedsSheppStateSpace {
     return d < below ? d : std::numeric_limits<double>::infinity();
   }
   double turningRadius() const { return rho_; }
+  /// OMPL's interpolation along a path, step for step the same arithmetic, without the scratch
+  /// state it allocates and frees per call (a motion check interpolates every 0.05 m).
+  using ob::ReedsSheppStateSpace::interpolate;
+  void interpolate(const ob::State* from, const ReedsSheppPath& path, double t, ob::State* state) const override {
+    const auto* f = from->as<StateType>();
+    double x = 0.0, y = 0.0, yaw = f->getYaw();
+    double seg = t * path.length(), phi, v;
+    for (unsigned i = 0; i < 5 && seg > 0; ++i) {
+      if (path.length_[i] < 0) {
+        v = std::max(-seg, path.length_[i]);
+        seg += v;
+      } else {
+        v = std::min(seg, path.length_[i]);
+        seg -= v;
+      }
+      phi = yaw;
+      switch (path.type_[i]) {
+        case RS_LEFT:
+          x = x + std::sin(phi + v) - std::sin(phi), y = y - std::cos(phi + v) + std::cos(phi), yaw = phi + v;
+          break;
+        case RS_RIGHT:
+          x = x - std::sin(phi - v) + std::sin(phi), y = y + std::cos(phi - v) - std::cos(phi), yaw = phi - v;
+          break;
+        case RS_STRAIGHT:
+          x = x + v * std::cos(phi), y = y + v * std::sin(phi);
+          break;
+        case RS_NOP:
+          break;
+      }
+    }
+    auto* out = state->as<StateType>();
+    out->setX(x * rho_ + f->getX());
+    out->setY(y * rho_ + f->getY());
+    out->setYaw(yaw);
+    getSubspace(1)->enforceBounds(out->as<ob::SO2StateSpace::StateType>(1));
+  }
 
  private:
   using Key = std::array<double, 3>;

@@ -121,6 +121,27 @@ TEST(Env, FollowerSafetyAndPairPenalties) {
   EXPECT_DOUBLE_EQ(wide.step({0.0, 0.0}).terms.follower_safety, -2.0);
 }
 
+TEST(Env, LeaderSafetyIsOffByDefaultAndChargesInsideItsBuffer) {
+  Map m = openMap();
+  m.obstacles.push_back({{2.0, 1.15}, {1.0, 0.3}, 0.0});  // top face at y = 1.3: the leader's rim 0.15 m above
+  EnvSettings s;
+  FormationEnv paper(s);
+  paper.reset(m, {2.0, 1.6, 0}, {1.0, 1.6, 0});
+  const StepResult r = paper.step({0.0, 0.0});
+  EXPECT_NEAR(paper.leaderClearance(), 0.15, 1e-9);
+  EXPECT_DOUBLE_EQ(r.terms.leader_safety, 0.0);
+  s.reward.leader_safety_penalty = 0.7, s.reward.leader_buffer_m = 0.2;
+  FormationEnv inside(s);
+  inside.reset(m, {2.0, 1.6, 0}, {1.0, 1.6, 0});
+  const StepResult ri = inside.step({0.0, 0.0});
+  EXPECT_DOUBLE_EQ(ri.terms.leader_safety, -0.7);
+  EXPECT_NEAR(ri.reward - r.reward, -0.7, 1e-12);
+  s.reward.leader_buffer_m = 0.1;
+  FormationEnv outside(s);
+  outside.reset(m, {2.0, 1.6, 0}, {1.0, 1.6, 0});
+  EXPECT_DOUBLE_EQ(outside.step({0.0, 0.0}).terms.leader_safety, 0.0);
+}
+
 TEST(Env, LeaderCollisionTerminates) {
   Map m = openMap();
   m.obstacles.push_back({{2.5, 2.0}, {0.2, 2.0}, 0.0});  // face at x = 2.4

@@ -94,7 +94,7 @@ void validate(const EnvSettings& s) {
   for (double w : {r.progress_gain, r.progress_clip, r.orient_weight, r.velocity_weight,
                    r.smooth_weight, r.formation_weight, r.formation_cap_m, r.align_weight,
                    r.lidar_weight, r.lidar_power, r.follower_safety_penalty, r.follower_buffer_m,
-                   r.pair_penalty, r.goal_reward, r.collision_penalty, r.timeout_penalty})
+                   r.leader_safety_penalty, r.leader_buffer_m, r.pair_penalty, r.goal_reward, r.collision_penalty, r.timeout_penalty})
     need(std::isfinite(w) && w >= 0, "reward.*", "weights must be finite and non-negative");
   const auto names = collisionBackends();
   need(std::find(names.begin(), names.end(), s.collision_backend) != names.end(),
@@ -396,6 +396,7 @@ StepResult FormationEnv::step(Command cmd) {
   const double lmin = *std::min_element(lidar_m_.begin(), lidar_m_.end()) / s_.lidar_range_m;
   t.lidar = -rw.lidar_weight * std::pow(1.0 - lmin, rw.lidar_power);
   if (rw.follower_safety && follower_obs_m_ < rw.follower_buffer_m) t.follower_safety = -rw.follower_safety_penalty;
+  if (leader_clear_m_ < rw.leader_buffer_m) t.leader_safety = -rw.leader_safety_penalty;  // the step's closest
   if (pairDistance() < s_.d_safe_m) t.pair = -rw.pair_penalty;
 
   if (outcome_ == Outcome::kSuccess) {

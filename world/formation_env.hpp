@@ -39,6 +39,8 @@ struct RewardSettings {
   double lidar_power = 4.0;
   double follower_safety_penalty = 0.5;  ///< applied while d_F,obs < follower_buffer_m
   double follower_buffer_m = 0.40;   ///< follower centre distance to the map
+  double leader_safety_penalty = 0.0;  ///< applied while the leader's rim clearance is below
+  double leader_buffer_m = 0.25;        ///< this [m]; not in the paper (0: off, the paper's reward)
   bool follower_safety = true;       ///< false for the no-follower-safety ablation
   double pair_penalty = 0.3;         ///< applied while d_pair < d_safe
   double goal_reward = 50.0;
@@ -124,10 +126,10 @@ using Observation = std::vector<float>;
 /// Eq. 8 term by term, each with the sign it enters the reward with.
 struct RewardTerms {
   double progress = 0, orient = 0, velocity = 0, smooth = 0, formation = 0, align = 0, lidar = 0,
-         follower_safety = 0, pair = 0, gate_bonus = 0, terminal = 0;
+         follower_safety = 0, leader_safety = 0, pair = 0, gate_bonus = 0, terminal = 0;
   double total() const {
     return progress + orient + velocity + smooth + formation + align + lidar + follower_safety +
-           pair + gate_bonus + terminal;
+           leader_safety + pair + gate_bonus + terminal;
   }
 };
 
