@@ -971,29 +971,40 @@ TEST(DqnController, ShieldOverridesOnlyActionsPredictedToEndInACollision) {
   std::filesystem::remove_all(dir);
 }
 
+/// One shielded episode on hard: how it ended, the decisions with the pair more than `apart_m`
+/// apart, and how many of those drove no faster than `slow_mps`.
+struct WaitCount {
+  Outcome outcome;
+  int apart = 0, slow = 0;
+};
+WaitCount countWaiting(const LoadedModel& m, const ShieldSettings& s, uint64_t seed, double apart_m, double slow_mps) {
+  DqnController c(m, s);
+  FormationEnv env;
+  env.reset(buildRoom(fixedRoom("hard")), seed);
+  c.resetInWorld(env, seed);
+  WaitCount w;
+  StepResult r;
+  do {
+    const bool far = env.pairDistance() > apart_m;
+    const Command cmd = c.command(env.view()).command;
+    w.apart += far, w.slow += far && cmd.v <= slow_mps;
+    r = env.step(cmd);
+  } while (!r.terminated && !r.truncated);
+  w.outcome = r.outcome;
+  return w;
+}
+
 TEST(DqnController, ShieldThatWaitsDrivesNoFasterThanTheFollowerWhileThePairIsApart) {
   // The shipped leader outruns its follower; with wait = 0.3 m, whenever the pair is more than
   // d_des + 0.3 m apart and the slow actions are safe, it takes one no faster than the follower.
   LoadedModel m = loadModel("data/models/leader.pt");
   ShieldSettings s;
   s.on = true, s.wait_m = 0.3;
-  DqnController c(m, s);
-  FormationEnv env;
-  const Map hard = buildRoom(fixedRoom("hard"));
-  const FollowerSettings& f = env.settings().follower;
-  int apart = 0, slow = 0;
-  env.reset(hard, 3);
-  c.resetInWorld(env, 3);
-  StepResult r;
-  do {
-    const bool far = env.pairDistance() > f.d_des_m + s.wait_m;
-    const Command cmd = c.command(env.view()).command;
-    apart += far, slow += far && cmd.v <= f.v_max_mps;
-    r = env.step(cmd);
-  } while (!r.terminated && !r.truncated);
-  EXPECT_EQ(r.outcome, Outcome::kSuccess);
-  EXPECT_GT(apart, 20);
-  EXPECT_GE(slow, apart - 2);  // a fast action only where no slow one lasts the horizon
+  const FollowerSettings f;
+  const WaitCount w = countWaiting(m, s, 3, f.d_des_m + s.wait_m, f.v_max_mps);
+  EXPECT_EQ(w.outcome, Outcome::kSuccess);
+  EXPECT_GT(w.apart, 20);
+  EXPECT_GE(w.slow, w.apart - 2);  // a fast action only where no slow one lasts the horizon
 }
 
 TEST(DqnController, ShieldThatWaitsAtASpeedOfItsOwnDrivesNoFasterThanIt) {
@@ -1001,32 +1012,17 @@ TEST(DqnController, ShieldThatWaitsAtASpeedOfItsOwnDrivesNoFasterThanIt) {
   // it takes one of the table's 0.309 m/s actions or slower while the pair is apart, where
   // without the wait it mostly drives faster.
   LoadedModel m = loadModel("data/models/speed/v04-seed-1/leader_last.pt");
-  const Map hard = buildRoom(fixedRoom("hard"));
-  auto drive = [&](const ShieldSettings& s, int& apart, int& slow) {
-    DqnController c(m, s);
-    FormationEnv env;
-    const double far_m = env.settings().follower.d_des_m + 0.2;
-    apart = 0, slow = 0;
-    env.reset(hard, 5);
-    c.resetInWorld(env, 5);
-    StepResult r;
-    do {
-      const bool far = env.pairDistance() > far_m;
-      const Command cmd = c.command(env.view()).command;
-      apart += far, slow += far && cmd.v <= 0.31;
-      r = env.step(cmd);
-    } while (!r.terminated && !r.truncated);
-    return r.outcome;
-  };
+  const double apart_m = FollowerSettings{}.d_des_m + 0.2;
   ShieldSettings s;
   s.on = true;
-  int apart = 0, slow = 0;
-  EXPECT_EQ(drive(s, apart, slow), Outcome::kSuccess);
-  EXPECT_GT(apart - slow, 10);  // without the wait: faster than 0.31 m/s while apart
+  const WaitCount plain = countWaiting(m, s, 5, apart_m, 0.31);
+  EXPECT_EQ(plain.outcome, Outcome::kSuccess);
+  EXPECT_GT(plain.apart - plain.slow, 10);  // without the wait: faster than 0.31 m/s while apart
   s.wait_m = 0.2, s.wait_speed_mps = 0.31;
-  EXPECT_EQ(drive(s, apart, slow), Outcome::kSuccess);
-  EXPECT_GT(apart, 10);
-  EXPECT_GE(slow, apart - 2);  // a faster action only where no slow one lasts the horizon
+  const WaitCount w = countWaiting(m, s, 5, apart_m, 0.31);
+  EXPECT_EQ(w.outcome, Outcome::kSuccess);
+  EXPECT_GT(w.apart, 10);
+  EXPECT_GE(w.slow, w.apart - 2);  // a faster action only where no slow one lasts the horizon
   ShieldSettings bad = s;
   bad.wait_speed_mps = -0.1;
   EXPECT_THROW(DqnController(m, bad), std::invalid_argument);
