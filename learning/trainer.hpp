@@ -45,6 +45,7 @@ struct TrainSettings {
   double guidance_lookahead = 1.5; ///< path guidance: look-ahead along the reference path [m]
   double guidance_margin = 0.1;    ///< path guidance: clearance of the path beyond the leader's radius [m]
   std::string sensing = "paper";   ///< what the leader senses: paper (36 features) or follower (57)
+  double formation_weight = 0.3;   ///< r_form's weight per metre of |d_pair - d_des| (paper: 0.3)
   double formation_cap = 1.0;      ///< r_form's cap on |d_pair - d_des| [m] (paper: 1 m, where a
                                    ///< leader that outruns its follower stops paying for it)
   double max_speed = 0.5;          ///< the leader's actions are no faster than this [m/s] (the

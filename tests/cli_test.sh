@@ -180,6 +180,7 @@ PY
     expect_error "--follower-penalty must be a finite number" "$bin/train_leader" --follower-penalty inf --out "$work/t"
     expect_error "--leader-buffer must be in (0, 1]" "$bin/train_leader" --leader-buffer 0 --out "$work/t"
     expect_error "--leader-penalty must be in" "$bin/train_leader" --leader-penalty 11 --out "$work/t"
+    expect_error "--formation-weight must be in" "$bin/train_leader" --formation-weight -0.1 --out "$work/t"
     expect_error "--max-speed must be in (0, 0.5]" "$bin/train_leader" --max-speed 0.6 --out "$work/t"
     expect_error "--max-speed must be a finite number" "$bin/train_leader" --max-speed nan --out "$work/t"
     expect_error "--sensing must be paper or follower" "$bin/train_leader" --sensing sonar --out "$work/t" ;;

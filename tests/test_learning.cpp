@@ -589,9 +589,10 @@ TEST(Ablations, TrainingWorldTakesTheRewardSwitches) {
   EXPECT_DOUBLE_EQ(paper.reward.follower_buffer_m, 0.40);
   EXPECT_DOUBLE_EQ(paper.reward.follower_safety_penalty, 0.5);
   EXPECT_DOUBLE_EQ(paper.reward.formation_cap_m, 1.0);
+  EXPECT_DOUBLE_EQ(paper.reward.formation_weight, 0.3);
   EXPECT_DOUBLE_EQ(paper.reward.leader_safety_penalty, 0.0);
   s.follower_buffer = 0.55, s.follower_penalty = 1.5, s.formation_cap = 3.0, s.max_decisions = 250;
-  s.leader_buffer = 0.3, s.leader_penalty = 0.8;
+  s.leader_buffer = 0.3, s.leader_penalty = 0.8, s.formation_weight = 0.75;
   s.ablation = "no-follower-safety";
   const EnvSettings es = envSettingsFor(s, designFor(s));
   EXPECT_DOUBLE_EQ(es.reward.follower_buffer_m, 0.55);
@@ -600,6 +601,7 @@ TEST(Ablations, TrainingWorldTakesTheRewardSwitches) {
   EXPECT_EQ(es.max_decisions, 250);
   EXPECT_DOUBLE_EQ(es.reward.leader_buffer_m, 0.3);
   EXPECT_DOUBLE_EQ(es.reward.leader_safety_penalty, 0.8);
+  EXPECT_DOUBLE_EQ(es.reward.formation_weight, 0.75);
   EXPECT_FALSE(es.reward.follower_safety);
 }
 
