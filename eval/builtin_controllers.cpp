@@ -6,8 +6,36 @@
 #include "planners/ompl_controller.hpp"
 #include "planners/reeds_shepp_planner.hpp"
 
+#include <stdexcept>
+#include <string>
+#include <utility>
+
 namespace fb {
 namespace {
+
+/// The `dqn` shield's parameters. One that would change nothing is refused, so that a
+/// misspelt study does not run silently as another: a shield setting without shield=1, a
+/// wait_speed without a wait.
+ShieldSettings shieldSettings(const Params& p) {
+  ShieldSettings s;
+  s.on = paramBool(p, "dqn", "shield");
+  s.horizon = static_cast<int>(paramInt(p, "dqn", "horizon", 1, 400));
+  s.candidates = static_cast<int>(paramInt(p, "dqn", "candidates", 1, 1024));
+  s.hold = static_cast<int>(paramInt(p, "dqn", "hold", 1, 400));
+  s.wait_m = paramDouble(p, "dqn", "wait", 0, 10);
+  s.wait_speed_mps = paramDouble(p, "dqn", "wait_speed", 0, 1);
+  s.margin_m = paramDouble(p, "dqn", "margin", 0, 1);
+  const ShieldSettings d;
+  if (!s.on) {
+    for (auto [key, set] : {std::pair{"horizon", s.horizon != d.horizon}, {"candidates", s.candidates != d.candidates},
+                            {"hold", s.hold != d.hold}, {"wait", s.wait_m != d.wait_m},
+                            {"wait_speed", s.wait_speed_mps != d.wait_speed_mps}, {"margin", s.margin_m != d.margin_m}})
+      if (set) throw std::invalid_argument(std::string("dqn: parameter ") + key + "= needs shield=1");
+  }
+  if (s.wait_speed_mps != d.wait_speed_mps && s.wait_m <= 0)
+    throw std::invalid_argument("dqn: parameter wait_speed= needs wait > 0");
+  return s;
+}
 
 std::string plannerList() {
   std::string out;
@@ -29,15 +57,7 @@ ControllerRegistry builtinControllers() {
           {"wait", {"0", "with shield=1, > 0: while the pair is more than d_des + wait apart [m], try actions no faster than the follower first"}},
           {"wait_speed", {"0", "with wait > 0: try actions no faster than this first [m/s] (0: the follower's speed limit)"}}},
          [](const Params& p, const ControllerContext& ctx) -> std::unique_ptr<Controller> {
-           ShieldSettings s;
-           s.on = paramBool(p, "dqn", "shield");
-           s.horizon = static_cast<int>(paramInt(p, "dqn", "horizon", 1, 400));
-           s.candidates = static_cast<int>(paramInt(p, "dqn", "candidates", 1, 1024));
-           s.hold = static_cast<int>(paramInt(p, "dqn", "hold", 1, 400));
-           s.wait_m = paramDouble(p, "dqn", "wait", 0, 10);
-           s.wait_speed_mps = paramDouble(p, "dqn", "wait_speed", 0, 1);
-           s.margin_m = paramDouble(p, "dqn", "margin", 0, 1);
-           return std::make_unique<DqnController>(dqnModelPath(p, ctx), s);
+           return std::make_unique<DqnController>(dqnModelPath(p, ctx), shieldSettings(p));
          }});
   r.add({"apf", "Artificial Potential Field: pull to the goal, push from LiDAR returns and clearance",
          {{"waypoints", {"0", "1: pull toward the next gate instead of the goal"}},
