@@ -1,5 +1,6 @@
 #include "learning/action_table.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -27,6 +28,12 @@ ActionTable evenlySpacedActions() {
   for (int i = 0; i < 5; ++i) vs.push_back(0.5 * i / 4.0);
   for (int i = 0; i < 8; ++i) ws.push_back(-1.0 + 2.0 * i / 7.0);
   return combine("even", vs, ws);
+}
+
+double topSpeed(const ActionTable& table) {
+  double top = 0;
+  for (const Command& c : table.actions) top = std::max(top, c.v);
+  return top;
 }
 
 ActionTable cappedSpeed(ActionTable table, double max_v) {

@@ -18,6 +18,8 @@ struct ActionTable {
 ActionTable goldenRatioActions();
 /// The ablation: 5 v evenly spaced over [0, 0.5], 8 w evenly spaced over [-1, 1].
 ActionTable evenlySpacedActions();
+/// The table's fastest linear speed [m/s].
+double topSpeed(const ActionTable& table);
 /// The table with every linear speed above `max_v` [m/s] lowered to it (a leader no faster than
 /// its follower), named "<name>@<max_v>"; unchanged, name and all, when no speed exceeds it.
 ActionTable cappedSpeed(ActionTable table, double max_v);

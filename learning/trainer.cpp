@@ -203,7 +203,10 @@ void validate(const TrainSettings& s) {
   need(s.sensing == "paper" || s.sensing == "follower", "--sensing must be paper or follower");
   need(s.formation_weight >= 0 && s.formation_weight <= 10, "--formation-weight must be in [0, 10]");
   need(s.formation_cap > 0 && s.formation_cap <= 20, "--formation-cap must be in (0, 20]");
-  need(s.max_speed > 0 && s.max_speed <= 0.5, "--max-speed must be in (0, 0.5]");
+  const double top = std::max(topSpeed(goldenRatioActions()), topSpeed(evenlySpacedActions()));
+  std::ostringstream top_text;
+  top_text << top;
+  need(s.max_speed > 0 && s.max_speed <= top, "--max-speed must be in (0, " + top_text.str() + "] (the tables' top speed)");
   need(s.follower_buffer > 0 && s.follower_buffer <= 1, "--follower-buffer must be in (0, 1]");
   need(s.follower_penalty >= 0 && s.follower_penalty <= 10, "--follower-penalty must be in [0, 10]");
   need(s.leader_buffer > 0 && s.leader_buffer <= 1, "--leader-buffer must be in (0, 1]");

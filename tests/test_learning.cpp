@@ -469,6 +469,8 @@ TEST(Actions, CappedSpeedLowersOnlyTheFasterActions) {
     lowered += c.actions[i].v != g.actions[i].v;
   }
   EXPECT_EQ(lowered, 8);  // the 0.5 m/s row; 0.309 m/s is below the cap
+  EXPECT_DOUBLE_EQ(topSpeed(g), 0.5);
+  EXPECT_DOUBLE_EQ(topSpeed(c), 0.4);
   EXPECT_EQ(cappedSpeed(g, 0.5).name, "golden");  // lowers nothing: the paper's table
   EXPECT_EQ(actionTable("even@0.3").actions[39].v, 0.3);
   for (const char* bad : {"golden@0.5", "golden@0", "golden@-1", "golden@nan", "golden@0.4x", "golden@", "odd@0.4"})
