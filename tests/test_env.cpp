@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "world/formation_env.hpp"
@@ -51,6 +52,19 @@ TEST(Env, HandComputedRewardOfOneStraightStep) {
   EXPECT_NEAR(r.observation[11], 1.0, 1e-6);
   EXPECT_NEAR(r.observation[14], -1.0, 1e-6);  // follower straight behind: cos(alpha) = -1
   for (int i = 15; i < 36; ++i) EXPECT_NEAR(r.observation[i], 1.0, 1e-6);
+}
+
+TEST(Env, FormationTermChargesItsWeightPerMetreUpToItsCap) {
+  for (auto [w, cap] : {std::pair{0.3, 1.0}, {0.8, 1.0}, {0.8, 0.3}}) {
+    EnvSettings s;
+    s.reward.formation_weight = w, s.reward.formation_cap_m = cap;
+    FormationEnv env(s);
+    env.reset(openMap(), {2, 2, 0}, {0.6, 2, 0});  // 0.5 m further back than d_des
+    const StepResult r = env.step({0.0, 0.0});
+    const double err = std::abs(env.pairDistance() - 0.9);
+    ASSERT_GT(err, 0.35);  // beyond the smaller cap, so that cap binds
+    EXPECT_NEAR(r.terms.formation, -w * std::min(err, cap), 1e-12) << w << " " << cap;
+  }
 }
 
 TEST(Env, SmoothAlignAndLidarTerms) {
