@@ -9,7 +9,7 @@ the reference leader, the discordant episodes and McNemar's exact p, and on the 
 succeed in the two leaders' mean follower minimum clearance and formation error (reference first),
 as compare's paired output gives them.
 
-Usage: scripts/paired.py --ref LABEL RUN_DIR_OR_CSV [...] [--labels A,B,...]
+Usage: scripts/paired.py --ref LABEL RUN_DIR_OR_CSV [...] [--label A --label B ...]
 """
 import argparse
 import csv
@@ -56,9 +56,10 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("runs", nargs="+", help="compare output folders or episodes.csv files")
     ap.add_argument("--ref", required=True, help="the leader every other is paired with (its label)")
-    ap.add_argument("--labels", default="", help="comma-separated labels to keep (default: all)")
+    ap.add_argument("--label", action="append", default=[],
+                    help="a label to keep, as given to compare (repeat for several; default: all)")
     a = ap.parse_args()
-    labels = [x for x in a.labels.split(",") if x]
+    labels = list(a.label)  # labels hold commas (dqn:model=M,shield=1), so one flag per label
     if labels and a.ref not in labels:
         labels.append(a.ref)
     runs = load(a.runs, labels)

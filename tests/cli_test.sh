@@ -452,6 +452,10 @@ PY
     case "$both" in "both 0:"*) fail "no episode both succeed in: the check would be empty" ;; esac
     python3 scripts/paired.py "$work/slow" --ref apf:waypoints=1 >"$work/out" || fail "paired.py slow"
     grep -qF "$both" "$work/out" || { cat "$work/out"; fail "paired.py does not give compare's '$both'"; }
+    # --label keeps a leader whose label holds commas, and only it beside the reference
+    python3 scripts/paired.py "$work/slow" "$work/both" --ref apf:waypoints=1 --label apf:waypoints=1,v_max=0.3 >"$work/out" || fail "paired.py --label"
+    grep -qF "$both" "$work/out" || { cat "$work/out"; fail "--label dropped the leader it names"; }
+    grep -q "^apf " "$work/out" && { cat "$work/out"; fail "--label kept a leader it does not name"; }
     "$bin/compare" --controllers apf:waypoints=1 --maps hard --episodes 12 --seed 2 --out "$work/c" --quiet >/dev/null || fail "compare c"
     python3 scripts/paired.py "$work/a" "$work/c" --ref apf 2>"$work/err" && fail "paired runs of other episodes"
     grep -q "not the same episodes" "$work/err" || fail "no reason given" ;;
