@@ -19,6 +19,7 @@ add_library(fb_learning
   trainer.cpp
   training_run.cpp
   dqn_controller.cpp
+  stall_recovery.cpp
   dense_kernel.cpp
   greedy_network.cpp
   runtime.cpp)

@@ -12,9 +12,11 @@ DqnController::DqnController(const std::filesystem::path& path, ShieldSettings s
 
 DqnController::DqnController(const LoadedModel& m, ShieldSettings shield)
     : info_(m.info), net_(m.info.arch), stack_(m.info.stack, m.info.observation_size), shield_(shield),
-      sim_stack_(stack_) {
+      sim_stack_(stack_), recovery_(shield.recovery) {
   if (shield_.on && (shield_.horizon < 1 || shield_.candidates < 1 || shield_.hold < 1))
     throw std::invalid_argument("dqn: the shield's horizon, candidates and hold must be at least 1");
+  if (shield_.recovery.on && (shield_.recovery.after < 1 || shield_.recovery.drive < 1))
+    throw std::invalid_argument("dqn: the recovery's recover_after and recover_for must be at least 1");
   if (!(std::isfinite(shield_.wait_m) && shield_.wait_m >= 0 && std::isfinite(shield_.margin_m) && shield_.margin_m >= 0 &&
         std::isfinite(shield_.wait_speed_mps) && shield_.wait_speed_mps >= 0))
     throw std::invalid_argument("dqn: the shield's wait, wait_speed and margin must be finite and non-negative");
@@ -35,6 +37,7 @@ void DqnController::resetInWorld(const FormationEnv& env, uint64_t seed) {
   if (!shield_.on) return;
   mirror_ = env.copy();
   sim_ = env.copy();  // the world's settings, delay included; each prediction restores its state
+  recovery_.reset(env.map(), env.leader());
 }
 
 ControlOutput DqnController::command(const LeaderView& view) {
@@ -45,10 +48,31 @@ ControlOutput DqnController::command(const LeaderView& view) {
     stack_.push(view.features);
   }
   const bool shielding = mirror_ && mirror_->outcome() == Outcome::kRunning;
-  const int a = shielding ? shielded() : fast_.greedy(stack_.values().data());
-  const Command c = info_.actions.actions[a];
-  if (shielding) mirror_->step(c);
+  if (!shielding) return {info_.actions.actions[fast_.greedy(stack_.values().data())], ControlStatus::kOk};
+  const Command c = shieldedCommand();
+  mirror_->step(c);
+  recovery_.observe(mirror_->leader());
   return {c, ControlStatus::kOk};
+}
+
+Command DqnController::shieldedCommand() {
+  if (recovery_.recovering() && trackerLasts(mirror_->saveState())) return recovery_.command(mirror_->leader());
+  return info_.actions.actions[shielded()];
+}
+
+bool DqnController::trackerLasts(const std::vector<double>& from) {
+  sim_->restoreState(mirror_->map(), from);
+  sim_stack_ = stack_;
+  StallRecovery r = recovery_;
+  for (int d = 0; d < shield_.horizon; ++d) {
+    const Command c = r.recovering() ? r.command(sim_->leader()) : info_.actions.actions[fast_.greedy(sim_stack_.values().data())];
+    const StepResult s = sim_->step(c);
+    if (s.outcome == Outcome::kSuccess || s.truncated) return true;
+    if (s.terminated) return false;
+    r.observe(sim_->leader());
+    sim_stack_.push(s.observation);
+  }
+  return true;
 }
 
 int DqnController::shielded() {

@@ -7,6 +7,7 @@
 #include "learning/frame_stack.hpp"
 #include "learning/greedy_network.hpp"
 #include "learning/model_file.hpp"
+#include "learning/stall_recovery.hpp"
 #include "world/controller.hpp"
 
 namespace fb {
@@ -31,6 +32,7 @@ struct ShieldSettings {
                         ///< leader that waits for its follower)
   double wait_speed_mps = 0.0;  ///< with a wait, "slow" is no faster than this; 0: the
                                 ///< follower's speed limit (a leader capped below it needs less)
+  RecoverySettings recovery;    ///< on a stall, the path tracker drives while its prediction lasts
 };
 
 class DqnController final : public Controller {
@@ -59,6 +61,11 @@ class DqnController final : public Controller {
     int safe, clear;
   };
   Lasting lasts(int action, const std::vector<double>& from);
+  /// The command of this decision behind the shield: the recovery's while one runs and its
+  /// prediction (the tracker, then the network once the recovery would end) lasts the horizon,
+  /// else the shield's action.
+  Command shieldedCommand();
+  bool trackerLasts(const std::vector<double>& from);
 
   ModelInfo info_;
   QNetwork net_{nullptr};
@@ -68,6 +75,7 @@ class DqnController final : public Controller {
   ShieldSettings shield_;
   std::unique_ptr<FormationEnv> mirror_, sim_;  ///< the world's copy, and the one predictions run in
   FrameStack sim_stack_;
+  StallRecovery recovery_;
   std::vector<float> q_;
 };
 

@@ -1062,6 +1062,80 @@ TEST(DqnController, ShieldKeepsTheShippedLeadersFollowerSafeWhereTheNetworkAlone
   EXPECT_GE(shielded_ok, 17);
 }
 
+TEST(StallRecovery, StartsAfterItsStallAndEndsOnceTheTrackerHasGainedGround) {
+  // A leader that stays put is stalled after `after` decisions; the tracker's commands, driven
+  // without obstacles in the way (unicycle kinematics), gain gain_m along the hard room's path
+  // well within `drive` decisions, which ends the recovery.
+  const Map hard = buildRoom(fixedRoom("hard"));
+  FormationEnv env;
+  env.reset(hard, 3);
+  RecoverySettings s;
+  s.on = true;
+  StallRecovery r(s);
+  ASSERT_TRUE(r.reset(hard, env.leader()));
+  Pose2 p = env.leader();
+  for (int k = 1; k < s.after; ++k) {
+    r.observe(p);
+    ASSERT_FALSE(r.recovering()) << "decision " << k;
+  }
+  r.observe(p);
+  ASSERT_TRUE(r.recovering());
+  const double from = r.progress();
+  int driven = 0;
+  while (r.recovering() && driven < s.drive) {
+    const Command c = r.command(p);
+    EXPECT_LE(std::abs(c.v), s.speed_mps + 1e-12);
+    EXPECT_LE(std::abs(c.w), 1.0);
+    p = integrateUnicycle(p, c.v, c.w, 0.2);
+    r.observe(p);
+    ++driven;
+  }
+  EXPECT_FALSE(r.recovering());
+  EXPECT_LT(driven, s.drive);  // ended by its gain, not by its time
+  EXPECT_GE(r.progress() - from, s.gain_m);
+}
+
+TEST(DqnController, StallRecoveryFreesLeadersTheShieldLeavesStalled) {
+  // Six suite episodes (compare's seed 1) in which a 0.45 m/s leader-safety network behind the
+  // shield timed out in its committed results, its leader stalled in the start room, and with
+  // the recovery succeeded (on the machine the test was written on; another CPU's rounding may
+  // move an episode or two). The recovery drives the tracker's commands, which the action
+  // table does not hold.
+  LoadedModel m = loadModel("data/models/speed/v045-leader-buffer-seed-1/leader.pt");
+  EnvSettings es;
+  es.guidance = m.info.guidance, es.sensing = m.info.sensing;
+  ShieldSettings on;
+  on.on = true;
+  ShieldSettings rec = on;
+  rec.recovery.on = true;
+  DqnController plain(m, on), recovering(m, rec);
+  FormationEnv env(es);
+  int plain_ok = 0, recovered_ok = 0, tracker_commands = 0;
+  for (int i : {74, 102, 292, 428, 441, 536}) {
+    char name[64];
+    std::snprintf(name, sizeof name, "data/maps/suite/suite-%05d.yaml", i % 300 + 1);
+    const Map map = loadMap(name);
+    const uint64_t seed = episodeSeed(1, i);
+    for (DqnController* c : {&plain, &recovering}) {
+      env.reset(map, seed);
+      c->resetInWorld(env, seed);
+      StepResult r;
+      do {
+        const Command cmd = c->command(env.view()).command;
+        const auto& table = m.info.actions.actions;
+        tracker_commands += c == &recovering && std::none_of(table.begin(), table.end(), [&](const Command& a) {
+                              return a.v == cmd.v && a.w == cmd.w;
+                            });
+        r = env.step(cmd);
+      } while (!r.terminated && !r.truncated);
+      (c == &plain ? plain_ok : recovered_ok) += r.outcome == Outcome::kSuccess;
+    }
+  }
+  EXPECT_LE(plain_ok, 2);
+  EXPECT_GE(recovered_ok, 4);
+  EXPECT_GT(tracker_commands, 6);
+}
+
 // --- the trainer --------------------------------------------------------------------------------
 
 /// An open 5 x 4 m room, goal 2.5 m ahead of the start region, no gates.
@@ -1080,6 +1154,37 @@ start:
   follower_max_distance: 0.8
 )");
   return p;
+}
+
+TEST(StallRecovery, TurnsTowardATargetBehindOrBacksTowardItWithReverse) {
+  // In the open room the path runs straight along +x from the start region's centre: facing +x
+  // the tracker drives ahead at its speed; facing -x it backs along the path, or without
+  // reverse turns on the spot.
+  const auto dir = tempDir("recovery_open");
+  const Map open = loadMap(openMapFile(dir));
+  const Pose2 ahead{1.5, 2.0, 0.0}, behind{1.5, 2.0, M_PI};
+  RecoverySettings s;
+  s.on = true, s.reverse = false;
+  StallRecovery fwd(s);
+  ASSERT_TRUE(fwd.reset(open, ahead));
+  const Command go = fwd.command(ahead), turn = fwd.command(behind);
+  EXPECT_NEAR(go.v, s.speed_mps, 1e-9);
+  EXPECT_NEAR(go.w, 0.0, 1e-9);
+  EXPECT_EQ(turn.v, 0.0);
+  EXPECT_EQ(std::abs(turn.w), 1.0);
+  s.reverse = true;
+  StallRecovery back(s);
+  ASSERT_TRUE(back.reset(open, behind));
+  const Command rev = back.command(behind);
+  EXPECT_NEAR(rev.v, -s.speed_mps, 1e-9);
+  EXPECT_NEAR(rev.w, 0.0, 1e-9);
+  // Switched off it never starts.
+  RecoverySettings off;
+  StallRecovery none(off);
+  EXPECT_FALSE(none.reset(open, ahead));
+  for (int k = 0; k < 3 * off.after; ++k) none.observe(ahead);
+  EXPECT_FALSE(none.recovering());
+  std::filesystem::remove_all(dir);
 }
 
 TrainSettings tinySettings(const std::filesystem::path& map) {
