@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstring>
@@ -1032,32 +1033,43 @@ TEST(DqnController, ShieldThatWaitsAtASpeedOfItsOwnDrivesNoFasterThanIt) {
   EXPECT_THROW(DqnController(m, bad), std::invalid_argument);
 }
 
+/// Successes of `c` in the suite episodes `episodes` (compare's seed 1, with the model's guidance
+/// and sensing); `off_table`, when given, counts the commands the model's action table lacks.
+int suiteSuccesses(DqnController& c, const LoadedModel& m, const std::vector<int>& episodes, int* off_table = nullptr) {
+  EnvSettings es;
+  es.guidance = m.info.guidance, es.sensing = m.info.sensing;
+  FormationEnv env(es);
+  const auto& table = m.info.actions.actions;
+  int ok = 0;
+  for (int i : episodes) {
+    char name[64];
+    std::snprintf(name, sizeof name, "data/maps/suite/suite-%05d.yaml", i % 300 + 1);
+    const Map map = loadMap(name);
+    const uint64_t seed = episodeSeed(1, i);
+    env.reset(map, seed);
+    c.resetInWorld(env, seed);
+    StepResult r;
+    do {
+      const Command cmd = c.command(env.view()).command;
+      if (off_table)
+        *off_table += std::none_of(table.begin(), table.end(), [&](const Command& a) { return a.v == cmd.v && a.w == cmd.w; });
+      r = env.step(cmd);
+    } while (!r.terminated && !r.truncated);
+    ok += r.outcome == Outcome::kSuccess;
+  }
+  return ok;
+}
+
 TEST(DqnController, ShieldKeepsTheShippedLeadersFollowerSafeWhereTheNetworkAloneFails) {
   // Twenty suite episodes (compare's seed 1) that the shipped network alone failed in its
   // committed results and on the machine the test was written on; a machine whose CPU rounds the
   // network's sums differently may rescue a few. With the shield, nearly all succeed.
   LoadedModel m = loadModel("data/models/leader.pt");
-  EnvSettings es;
-  es.guidance = m.info.guidance, es.sensing = m.info.sensing;
   ShieldSettings on;
   on.on = true;
   DqnController plain(m), shielded(m, on);
-  FormationEnv env(es);
-  int plain_ok = 0, shielded_ok = 0;
-  for (int i : {1, 4, 7, 9, 10, 12, 19, 21, 22, 24, 25, 26, 28, 29, 32, 36, 37, 38, 44, 47}) {
-    char name[64];
-    std::snprintf(name, sizeof name, "data/maps/suite/suite-%05d.yaml", i % 300 + 1);
-    const Map map = loadMap(name);
-    const uint64_t seed = episodeSeed(1, i);
-    for (DqnController* c : {&plain, &shielded}) {
-      env.reset(map, seed);
-      c->resetInWorld(env, seed);
-      StepResult r;
-      do r = env.step(c->command(env.view()).command);
-      while (!r.terminated && !r.truncated);
-      (c == &plain ? plain_ok : shielded_ok) += r.outcome == Outcome::kSuccess;
-    }
-  }
+  const std::vector<int> episodes{1, 4, 7, 9, 10, 12, 19, 21, 22, 24, 25, 26, 28, 29, 32, 36, 37, 38, 44, 47};
+  const int plain_ok = suiteSuccesses(plain, m, episodes), shielded_ok = suiteSuccesses(shielded, m, episodes);
   EXPECT_LE(plain_ok, 10);
   EXPECT_GE(shielded_ok, 17);
 }
@@ -1102,35 +1114,15 @@ TEST(DqnController, StallRecoveryFreesLeadersTheShieldLeavesStalled) {
   // move an episode or two). The recovery drives the tracker's commands, which the action
   // table does not hold.
   LoadedModel m = loadModel("data/models/speed/v045-leader-buffer-seed-1/leader.pt");
-  EnvSettings es;
-  es.guidance = m.info.guidance, es.sensing = m.info.sensing;
   ShieldSettings on;
   on.on = true;
   ShieldSettings rec = on;
   rec.recovery.on = true;
   DqnController plain(m, on), recovering(m, rec);
-  FormationEnv env(es);
-  int plain_ok = 0, recovered_ok = 0, tracker_commands = 0;
-  for (int i : {74, 102, 292, 428, 441, 536}) {
-    char name[64];
-    std::snprintf(name, sizeof name, "data/maps/suite/suite-%05d.yaml", i % 300 + 1);
-    const Map map = loadMap(name);
-    const uint64_t seed = episodeSeed(1, i);
-    for (DqnController* c : {&plain, &recovering}) {
-      env.reset(map, seed);
-      c->resetInWorld(env, seed);
-      StepResult r;
-      do {
-        const Command cmd = c->command(env.view()).command;
-        const auto& table = m.info.actions.actions;
-        tracker_commands += c == &recovering && std::none_of(table.begin(), table.end(), [&](const Command& a) {
-                              return a.v == cmd.v && a.w == cmd.w;
-                            });
-        r = env.step(cmd);
-      } while (!r.terminated && !r.truncated);
-      (c == &plain ? plain_ok : recovered_ok) += r.outcome == Outcome::kSuccess;
-    }
-  }
+  const std::vector<int> episodes{74, 102, 292, 428, 441, 536};
+  int tracker_commands = 0;
+  const int plain_ok = suiteSuccesses(plain, m, episodes);
+  const int recovered_ok = suiteSuccesses(recovering, m, episodes, &tracker_commands);
   EXPECT_LE(plain_ok, 2);
   EXPECT_GE(recovered_ok, 4);
   EXPECT_GT(tracker_commands, 6);
