@@ -13,9 +13,27 @@
 namespace fb {
 namespace {
 
-/// The `dqn` shield's parameters. One that would change nothing is refused, so that a
-/// misspelt study does not run silently as another: a shield setting without shield=1, a
-/// wait_speed without a wait, a recovery setting without recover=1.
+/// Refuses a `dqn` shield setting that would change nothing, so that a misspelt study does not
+/// run silently as another: a shield setting without shield=1, a wait_speed without a wait, a
+/// recovery setting without recover=1.
+void refuseIdleSettings(const ShieldSettings& s) {
+  const ShieldSettings d;
+  const bool recovery_tuned = s.recovery.after != d.recovery.after || s.recovery.drive != d.recovery.drive;
+  if (!s.on) {
+    for (auto [key, set] : {std::pair{"horizon", s.horizon != d.horizon}, {"candidates", s.candidates != d.candidates},
+                            {"hold", s.hold != d.hold}, {"wait", s.wait_m != d.wait_m},
+                            {"wait_speed", s.wait_speed_mps != d.wait_speed_mps}, {"margin", s.margin_m != d.margin_m},
+                            {"recover", s.recovery.on}, {"recover_after", s.recovery.after != d.recovery.after},
+                            {"recover_for", s.recovery.drive != d.recovery.drive}})
+      if (set) throw std::invalid_argument(std::string("dqn: parameter ") + key + "= needs shield=1");
+  }
+  if (s.wait_speed_mps != d.wait_speed_mps && s.wait_m <= 0)
+    throw std::invalid_argument("dqn: parameter wait_speed= needs wait > 0");
+  if (recovery_tuned && !s.recovery.on)
+    throw std::invalid_argument("dqn: parameters recover_after= and recover_for= need recover=1");
+}
+
+/// The `dqn` shield's parameters.
 ShieldSettings shieldSettings(const Params& p) {
   ShieldSettings s;
   s.on = paramBool(p, "dqn", "shield");
@@ -28,20 +46,7 @@ ShieldSettings shieldSettings(const Params& p) {
   s.recovery.on = paramBool(p, "dqn", "recover");
   s.recovery.after = static_cast<int>(paramInt(p, "dqn", "recover_after", 1, 10000));
   s.recovery.drive = static_cast<int>(paramInt(p, "dqn", "recover_for", 1, 10000));
-  const ShieldSettings d;
-  if (!s.on) {
-    for (auto [key, set] : {std::pair{"horizon", s.horizon != d.horizon}, {"candidates", s.candidates != d.candidates},
-                            {"hold", s.hold != d.hold}, {"wait", s.wait_m != d.wait_m},
-                            {"wait_speed", s.wait_speed_mps != d.wait_speed_mps}, {"margin", s.margin_m != d.margin_m},
-                            {"recover", s.recovery.on},
-                            {"recover_after", s.recovery.after != d.recovery.after},
-                            {"recover_for", s.recovery.drive != d.recovery.drive}})
-      if (set) throw std::invalid_argument(std::string("dqn: parameter ") + key + "= needs shield=1");
-  }
-  if (s.wait_speed_mps != d.wait_speed_mps && s.wait_m <= 0)
-    throw std::invalid_argument("dqn: parameter wait_speed= needs wait > 0");
-  if ((s.recovery.after != d.recovery.after || s.recovery.drive != d.recovery.drive) && !s.recovery.on)
-    throw std::invalid_argument("dqn: parameters recover_after= and recover_for= need recover=1");
+  refuseIdleSettings(s);
   return s;
 }
 
