@@ -55,27 +55,36 @@ ControlOutput DqnController::command(const LeaderView& view) {
   return {c, ControlStatus::kOk};
 }
 
-Command DqnController::shieldedCommand() {
-  if (recovery_.recovering() && trackerLasts(mirror_->saveState())) return recovery_.command(mirror_->leader());
-  return info_.actions.actions[shielded()];
-}
-
-bool DqnController::trackerLasts(const std::vector<double>& from) {
+template <class NextCommand>
+DqnController::Lasting DqnController::predict(const std::vector<double>& from, NextCommand next) {
   sim_->restoreState(mirror_->map(), from);
   sim_stack_ = stack_;
-  StallRecovery r = recovery_;
+  const int lasting = shield_.horizon + 1;
+  int clear = lasting;  // the first decision that ends below the margin
   for (int d = 0; d < shield_.horizon; ++d) {
-    const Command c = r.recovering() ? r.command(sim_->leader()) : info_.actions.actions[fast_.greedy(sim_stack_.values().data())];
-    const StepResult s = sim_->step(c);
-    if (s.outcome == Outcome::kSuccess || s.truncated) return true;
-    if (s.terminated) return false;
-    r.observe(sim_->leader());
-    sim_stack_.push(s.observation);
+    const StepResult r = sim_->step(next(d));
+    if (r.outcome == Outcome::kSuccess || r.truncated) return {lasting, clear};
+    if (r.terminated) return {d, std::min(clear, d)};
+    if (clear == lasting && std::min(sim_->leaderClearance(), sim_->followerClearance()) < shield_.margin_m) clear = d;
+    sim_stack_.push(r.observation);
   }
-  return true;
+  return {lasting, clear};
 }
 
-int DqnController::shielded() {
+Command DqnController::shieldedCommand() {
+  const std::vector<double> from = mirror_->saveState();
+  if (recovery_.recovering()) {
+    StallRecovery r = recovery_;  // the tracker, then the network once the recovery would end
+    const Lasting l = predict(from, [&](int d) {
+      if (d > 0) r.observe(sim_->leader());
+      return r.recovering() ? r.command(sim_->leader()) : info_.actions.actions[fast_.greedy(sim_stack_.values().data())];
+    });
+    if (l.safe > shield_.horizon) return recovery_.command(mirror_->leader());
+  }
+  return info_.actions.actions[shielded(from)];
+}
+
+int DqnController::shielded(const std::vector<double>& from) {
   fast_.qValues(stack_.values().data(), 1, q_.data());
   std::vector<int> order(q_.size());
   std::iota(order.begin(), order.end(), 0);
@@ -85,7 +94,6 @@ int DqnController::shielded() {
     const double slow = shield_.wait_speed_mps > 0 ? shield_.wait_speed_mps : f.v_max_mps;
     std::stable_partition(order.begin(), order.end(), [&](int a) { return info_.actions.actions[a].v <= slow; });
   }
-  const std::vector<double> from = mirror_->saveState();
   const int tried = std::min<int>(shield_.candidates, static_cast<int>(order.size()));
   int longest = order[0], longest_len = -1, first_safe = -1;
   for (int k = 0; k < tried; ++k) {
@@ -101,19 +109,9 @@ int DqnController::shielded() {
 }
 
 DqnController::Lasting DqnController::lasts(int action, const std::vector<double>& from) {
-  sim_->restoreState(mirror_->map(), from);
-  sim_stack_ = stack_;
-  const int lasting = shield_.horizon + 1;
-  int clear = lasting;  // the first decision that ends below the margin
-  for (int d = 0; d < shield_.horizon; ++d) {
-    const int a = d < shield_.hold ? action : fast_.greedy(sim_stack_.values().data());
-    const StepResult r = sim_->step(info_.actions.actions[a]);
-    if (r.outcome == Outcome::kSuccess || r.truncated) return {lasting, clear};
-    if (r.terminated) return {d, std::min(clear, d)};
-    if (clear == lasting && std::min(sim_->leaderClearance(), sim_->followerClearance()) < shield_.margin_m) clear = d;
-    sim_stack_.push(r.observation);
-  }
-  return {lasting, clear};
+  return predict(from, [&](int d) {
+    return info_.actions.actions[d < shield_.hold ? action : fast_.greedy(sim_stack_.values().data())];
+  });
 }
 
 }  // namespace fb

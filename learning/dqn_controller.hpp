@@ -52,8 +52,8 @@ class DqnController final : public Controller {
   const ModelInfo& info() const { return info_; }
 
  private:
-  /// The shield's choice from the Q-values of the current stack.
-  int shielded();
+  /// The shield's choice from the Q-values of the current stack; `from` is the mirror's state.
+  int shielded(const std::vector<double>& from);
   /// Decisions the pair lasts after `action` (held `hold` decisions, then greedy) from the
   /// mirror's state `from` without a collision (`safe`) and with both robots' rim clearance at
   /// least the margin (`clear`); horizon + 1 when it lasts the horizon or ends in success.
@@ -61,11 +61,14 @@ class DqnController final : public Controller {
     int safe, clear;
   };
   Lasting lasts(int action, const std::vector<double>& from);
+  /// The same for any policy: `next(d)` gives the command of predicted decision d (the
+  /// prediction's world is sim_, its frame stack sim_stack_).
+  template <class NextCommand>
+  Lasting predict(const std::vector<double>& from, NextCommand next);
   /// The command of this decision behind the shield: the recovery's while one runs and its
   /// prediction (the tracker, then the network once the recovery would end) lasts the horizon,
   /// else the shield's action.
   Command shieldedCommand();
-  bool trackerLasts(const std::vector<double>& from);
 
   ModelInfo info_;
   QNetwork net_{nullptr};
