@@ -22,13 +22,17 @@ void refuseIdleSettings(const ShieldSettings& s) {
   if (!s.on) {
     for (auto [key, set] : {std::pair{"horizon", s.horizon != d.horizon}, {"candidates", s.candidates != d.candidates},
                             {"hold", s.hold != d.hold}, {"wait", s.wait_m != d.wait_m},
-                            {"wait_speed", s.wait_speed_mps != d.wait_speed_mps}, {"margin", s.margin_m != d.margin_m},
+                            {"wait_speed", s.wait_speed_mps != d.wait_speed_mps}, {"pace", s.pace},
+                            {"margin", s.margin_m != d.margin_m}, {"margin_lag", s.margin_lag_m != d.margin_lag_m},
                             {"recover", s.recovery.on}, {"recover_after", s.recovery.after != d.recovery.after},
                             {"recover_for", s.recovery.drive != d.recovery.drive}})
       if (set) throw std::invalid_argument(std::string("dqn: parameter ") + key + "= needs shield=1");
   }
   if (s.wait_speed_mps != d.wait_speed_mps && s.wait_m <= 0)
     throw std::invalid_argument("dqn: parameter wait_speed= needs wait > 0");
+  if (s.pace && s.wait_m <= 0) throw std::invalid_argument("dqn: parameter pace= needs wait > 0");
+  if (s.margin_lag_m != d.margin_lag_m && s.margin_m <= 0)
+    throw std::invalid_argument("dqn: parameter margin_lag= needs margin > 0");
   if (recovery_tuned && !s.recovery.on)
     throw std::invalid_argument("dqn: parameters recover_after= and recover_for= need recover=1");
 }
@@ -42,7 +46,9 @@ ShieldSettings shieldSettings(const Params& p) {
   s.hold = static_cast<int>(paramInt(p, "dqn", "hold", 1, 400));
   s.wait_m = paramDouble(p, "dqn", "wait", 0, 10);
   s.wait_speed_mps = paramDouble(p, "dqn", "wait_speed", 0, 1);
+  s.pace = paramBool(p, "dqn", "pace");
   s.margin_m = paramDouble(p, "dqn", "margin", 0, 1);
+  s.margin_lag_m = paramDouble(p, "dqn", "margin_lag", 0, 10);
   s.recovery.on = paramBool(p, "dqn", "recover");
   s.recovery.after = static_cast<int>(paramInt(p, "dqn", "recover_after", 1, 10000));
   s.recovery.drive = static_cast<int>(paramInt(p, "dqn", "recover_for", 1, 10000));
@@ -67,11 +73,13 @@ ControllerRegistry builtinControllers() {
           {"candidates", {"40", "with shield=1: actions tried, best Q first (all of them when it exceeds the action table)"}},
           {"hold", {"5", "with shield=1: decisions a candidate is held before the network's greedy actions"}},
           {"margin", {"0", "with shield=1: prefer candidates whose prediction keeps both robots this far from the map [m] (rim clearance), then any that avoids collisions"}},
+          {"margin_lag", {"0", "with margin > 0, > 0: a candidate that keeps the margin is preferred only while its prediction ends no more than this behind the first collision-free candidate's along the map's reference path [m]"}},
           {"recover", {"0", "with shield=1, 1: stall recovery: when the leader gains under 0.3 m along the map's reference path in recover_after decisions, a pure-pursuit tracker drives that path at 0.3 m/s, backing toward a target behind it (each command vetted by the same prediction), for up to recover_for decisions or 1 m of progress"}},
           {"recover_after", {"25", "with recover=1: decisions without progress that make a stall"}},
           {"recover_for", {"25", "with recover=1: decisions the tracker drives at most per stall"}},
           {"wait", {"0", "with shield=1, > 0: while the pair is more than d_des + wait apart [m], try actions no faster than the follower first"}},
-          {"wait_speed", {"0", "with wait > 0: try actions no faster than this first [m/s] (0: the follower's speed limit)"}}},
+          {"wait_speed", {"0", "with wait > 0: try actions no faster than this first [m/s] (0: the follower's speed limit)"}},
+          {"pace", {"0", "with wait > 0, 1: instead of trying slower actions first, slow the chosen action along its own arc (v and w scaled) to no faster than wait_speed, in the predictions as well"}}},
          [](const Params& p, const ControllerContext& ctx) -> std::unique_ptr<Controller> {
            return std::make_unique<DqnController>(dqnModelPath(p, ctx), shieldSettings(p));
          }});

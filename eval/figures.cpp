@@ -124,7 +124,7 @@ void lines(cairo_t* cr, double x, double y, const std::vector<std::string>& ls, 
 
 const double kPalette[][3] = {{0.12, 0.47, 0.71}, {1.0, 0.5, 0.05}, {0.17, 0.63, 0.17}, {0.84, 0.15, 0.16},
                               {0.58, 0.4, 0.74}, {0.55, 0.34, 0.29}, {0.89, 0.47, 0.76}, {0.5, 0.5, 0.5},
-                              {0.74, 0.74, 0.13}, {0.09, 0.75, 0.81}};
+                              {0.74, 0.74, 0.13}, {0.09, 0.75, 0.81}, {0.0, 0.0, 0.0}, {0.4, 0.76, 0.65}};
 constexpr size_t kColors = sizeof(kPalette) / sizeof(kPalette[0]);
 
 }  // namespace

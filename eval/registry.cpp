@@ -25,9 +25,12 @@ ControllerSpec parseControllerSpec(const std::string& text) {
 }
 
 std::string figureLabel(const ControllerSpec& spec) {
-  if (spec.name == "dqn" && spec.params.count("model"))
-    return "dqn " + std::filesystem::path(spec.params.at("model")).stem().string();
-  return spec.text;
+  if (spec.name != "dqn" || !spec.params.count("model")) return spec.text;
+  std::string rest;  // the other parameters, in the order given, so that two settings of one model stay apart
+  std::stringstream ss(spec.text.substr(spec.text.find(':') + 1));
+  for (std::string kv; std::getline(ss, kv, ',');)
+    if (kv.rfind("model=", 0) != 0) rest += (rest.empty() ? ":" : ",") + kv;
+  return "dqn " + std::filesystem::path(spec.params.at("model")).stem().string() + rest;
 }
 
 std::vector<ControllerSpec> parseControllerList(const std::string& list) {

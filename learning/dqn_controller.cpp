@@ -18,8 +18,10 @@ DqnController::DqnController(const LoadedModel& m, ShieldSettings shield)
   if (shield_.recovery.on && (shield_.recovery.after < 1 || shield_.recovery.drive < 1))
     throw std::invalid_argument("dqn: the recovery's recover_after and recover_for must be at least 1");
   if (!(std::isfinite(shield_.wait_m) && shield_.wait_m >= 0 && std::isfinite(shield_.margin_m) && shield_.margin_m >= 0 &&
-        std::isfinite(shield_.wait_speed_mps) && shield_.wait_speed_mps >= 0))
-    throw std::invalid_argument("dqn: the shield's wait, wait_speed and margin must be finite and non-negative");
+        std::isfinite(shield_.wait_speed_mps) && shield_.wait_speed_mps >= 0 && std::isfinite(shield_.margin_lag_m) &&
+        shield_.margin_lag_m >= 0))
+    throw std::invalid_argument("dqn: the shield's wait, wait_speed, margin and margin_lag must be finite and non-negative");
+  if (shield_.pace && shield_.wait_m <= 0) throw std::invalid_argument("dqn: the shield's pace needs a wait");
   QNetwork src = m.net;
   copyWeights(src, net_);
   net_->eval();
@@ -38,6 +40,9 @@ void DqnController::resetInWorld(const FormationEnv& env, uint64_t seed) {
   mirror_ = env.copy();
   sim_ = env.copy();  // the world's settings, delay included; each prediction restores its state
   recovery_.reset(env.map(), env.leader());
+  guide_ = PathGuide();
+  if (shield_.margin_lag_m > 0 && guide_.build(env.map(), recovery_.settings().margin_m))
+    guide_s_ = guide_.project({env.leader().x, env.leader().y}, 0.0, 1.0);
 }
 
 ControlOutput DqnController::command(const LeaderView& view) {
@@ -49,9 +54,10 @@ ControlOutput DqnController::command(const LeaderView& view) {
   }
   const bool shielding = mirror_ && mirror_->outcome() == Outcome::kRunning;
   if (!shielding) return {info_.actions.actions[fast_.greedy(stack_.values().data())], ControlStatus::kOk};
-  const Command c = shieldedCommand();
+  const Command c = paced(shieldedCommand(), *mirror_);
   mirror_->step(c);
   recovery_.observe(mirror_->leader());
+  if (guide_.active()) guide_s_ = guide_.project({mirror_->leader().x, mirror_->leader().y}, guide_s_ - 0.5, guide_s_ + 1.0);
   return {c, ControlStatus::kOk};
 }
 
@@ -62,13 +68,16 @@ DqnController::Lasting DqnController::predict(const std::vector<double>& from, N
   const int lasting = shield_.horizon + 1;
   int clear = lasting;  // the first decision that ends below the margin
   for (int d = 0; d < shield_.horizon; ++d) {
-    const StepResult r = sim_->step(next(d));
-    if (r.outcome == Outcome::kSuccess || r.truncated) return {lasting, clear};
+    const StepResult r = sim_->step(paced(next(d), *sim_));
+    if (r.outcome == Outcome::kSuccess || r.truncated) return {lasting, clear, guide_.length()};
     if (r.terminated) return {d, std::min(clear, d)};
     if (clear == lasting && std::min(sim_->leaderClearance(), sim_->followerClearance()) < shield_.margin_m) clear = d;
     sim_stack_.push(r.observation);
   }
-  return {lasting, clear};
+  // The leader moves under 0.1 m a decision: the window reaches as far as the horizon can.
+  const double reach = 0.1 * shield_.horizon + 0.5;
+  const double progress = guide_.active() ? guide_.project({sim_->leader().x, sim_->leader().y}, guide_s_ - 0.5, guide_s_ + reach) : 0.0;
+  return {lasting, clear, progress};
 }
 
 Command DqnController::shieldedCommand() {
@@ -89,23 +98,40 @@ int DqnController::shielded(const std::vector<double>& from) {
   std::vector<int> order(q_.size());
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return q_[a] > q_[b]; });  // greedy's first maximum first
-  const FollowerSettings& f = mirror_->settings().follower;
-  if (shield_.wait_m > 0 && mirror_->pairDistance() > f.d_des_m + shield_.wait_m) {  // wait for the follower
-    const double slow = shield_.wait_speed_mps > 0 ? shield_.wait_speed_mps : f.v_max_mps;
+  if (const double slow = slowSpeed(*mirror_); slow > 0 && !shield_.pace)  // wait for the follower: slow actions first
     std::stable_partition(order.begin(), order.end(), [&](int a) { return info_.actions.actions[a].v <= slow; });
-  }
   const int tried = std::min<int>(shield_.candidates, static_cast<int>(order.size()));
   int longest = order[0], longest_len = -1, first_safe = -1;
+  Lasting first{0, 0};
   for (int k = 0; k < tried; ++k) {
     const Lasting l = lasts(order[k], from);
-    if (l.clear > shield_.horizon) return order[k];  // safe and clear: the best-Q such action
+    if (l.clear > shield_.horizon && preferred(l, first_safe >= 0 ? &first : nullptr))
+      return order[k];  // safe and clear: the best-Q such action
     if (l.safe > shield_.horizon) {
-      if (first_safe < 0) first_safe = order[k];
+      if (first_safe < 0) first_safe = order[k], first = l;
       continue;
     }
     if (l.safe > longest_len) longest = order[k], longest_len = l.safe;
   }
   return first_safe >= 0 ? first_safe : longest;
+}
+
+bool DqnController::preferred(const Lasting& l, const Lasting* first) const {
+  return shield_.margin_lag_m <= 0 || !guide_.active() || !first || l.progress >= first->progress - shield_.margin_lag_m;
+}
+
+double DqnController::slowSpeed(const FormationEnv& env) const {
+  const FollowerSettings& f = env.settings().follower;
+  if (shield_.wait_m <= 0 || env.pairDistance() <= f.d_des_m + shield_.wait_m) return 0.0;
+  return shield_.wait_speed_mps > 0 ? shield_.wait_speed_mps : f.v_max_mps;
+}
+
+Command DqnController::paced(const Command& c, const FormationEnv& env) const {
+  if (!shield_.pace) return c;
+  const double slow = slowSpeed(env);
+  if (slow <= 0 || std::abs(c.v) <= slow) return c;
+  const double k = slow / std::abs(c.v);  // the same curvature w / v, at the slower speed
+  return {c.v * k, c.w * k};
 }
 
 DqnController::Lasting DqnController::lasts(int action, const std::vector<double>& from) {

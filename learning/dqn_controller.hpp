@@ -27,11 +27,17 @@ struct ShieldSettings {
   int candidates = 40;  ///< actions tried, in order of Q (more than the table: all of them)
   int hold = 5;         ///< decisions each candidate is held (1 s) before the greedy continuation
   double margin_m = 0.0;  ///< rim clearance a prediction keeps to be preferred [m]
+  double margin_lag_m = 0.0;  ///< > 0: a candidate that keeps the margin is preferred only while
+                              ///< its prediction ends no more than this behind the first
+                              ///< collision-free candidate's along the map's reference path [m]
   double wait_m = 0.0;  ///< > 0: while the pair is more than d_des + wait_m apart, candidates
                         ///< faster than the follower's speed limit come after the others (a
                         ///< leader that waits for its follower)
   double wait_speed_mps = 0.0;  ///< with a wait, "slow" is no faster than this; 0: the
                                 ///< follower's speed limit (a leader capped below it needs less)
+  bool pace = false;  ///< with a wait: slow the chosen command along its own arc (v and w scaled
+                      ///< down to "slow") instead of trying the slow actions first, so that the
+                      ///< leader keeps the path the network chose, in the predictions as well
   RecoverySettings recovery;    ///< on a stall, the path tracker drives while its prediction lasts
 };
 
@@ -59,8 +65,13 @@ class DqnController final : public Controller {
   /// least the margin (`clear`); horizon + 1 when it lasts the horizon or ends in success.
   struct Lasting {
     int safe, clear;
+    double progress = 0.0;  ///< with a margin lag: the leader's path progress at the end [m]
   };
   Lasting lasts(int action, const std::vector<double>& from);
+  /// Whether the candidate `l`, which keeps the margin, is preferred: always without a margin
+  /// lag; with one, when no collision-free candidate came before it or it ends within the lag of
+  /// the first one's progress (`first`).
+  bool preferred(const Lasting& l, const Lasting* first) const;
   /// The same for any policy: `next(d)` gives the command of predicted decision d (the
   /// prediction's world is sim_, its frame stack sim_stack_).
   template <class NextCommand>
@@ -69,6 +80,10 @@ class DqnController final : public Controller {
   /// prediction (the tracker, then the network once the recovery would end) lasts the horizon,
   /// else the shield's action.
   Command shieldedCommand();
+  /// The shield's speed limit while the pair in `env` is beyond the wait distance; 0 outside it.
+  double slowSpeed(const FormationEnv& env) const;
+  /// `c` slowed along its arc to the pace's speed limit in `env` (unchanged without `pace`).
+  Command paced(const Command& c, const FormationEnv& env) const;
 
   ModelInfo info_;
   QNetwork net_{nullptr};
@@ -79,6 +94,8 @@ class DqnController final : public Controller {
   std::unique_ptr<FormationEnv> mirror_, sim_;  ///< the world's copy, and the one predictions run in
   FrameStack sim_stack_;
   StallRecovery recovery_;
+  PathGuide guide_;       ///< with a margin lag: the map's reference path
+  double guide_s_ = 0.0;  ///< the leader's progress along guide_ [m]
   std::vector<float> q_;
 };
 

@@ -4,11 +4,22 @@
 set -euo pipefail
 bin=build/bin
 out=${1:-results}
-# The shipped leader (suite curriculum) and its final network on the fixed maps, generalization
-# and varied maps, on the extra rooms and on the suite.
-$bin/compare --controllers dqn,dqn:model=data/models/leader_last.pt --maps easy,medium,hard,generalization,varied --episodes 500 --out "$out/shipped/maps"
-$bin/compare --controllers dqn --maps data/maps/extra --episodes 100 --out "$out/shipped/extra"
-$bin/compare --controllers dqn,dqn:model=data/models/leader_last.pt --maps suite --episodes 600 --out "$out/shipped/suite"
+# The shipped leader (data/models/leader.pt) alone and behind its shield as it is meant to run,
+# on the suite, the fixed, generalization and varied maps and the extra rooms; its second seed;
+# leader_suite.pt behind the shield under its own label; the figure (about 12 minutes).
+W=dqn:shield=1,recover=1,wait=0.5,wait_speed=0.31,pace=1
+$bin/compare --controllers dqn,dqn:shield=1,recover=1,$W,$W,margin=0.15,margin_lag=0.1 --maps suite --episodes 600 --out "$out/shipped/suite"
+$bin/compare --controllers dqn,$W --maps easy,medium,hard,generalization,varied --episodes 500 --out "$out/shipped/maps"
+$bin/compare --controllers dqn,$W --maps data/maps/extra --episodes 100 --out "$out/shipped/extra"
+S2=data/models/speed/v045-follower-sensing-seed-2/leader.pt
+$bin/compare --controllers dqn:model=$S2,${W#dqn:} --maps suite --episodes 600 --out "$out/shipped/seed-2/suite"
+$bin/compare --controllers dqn:model=$S2,${W#dqn:} --maps hard,generalization --episodes 500 --out "$out/shipped/seed-2/maps"
+$bin/compare --controllers dqn:model=data/models/leader_suite.pt,shield=1 --maps suite --episodes 600 --out "$out/shipped/previous"
+# The suite leader shipped before the current one (leader_suite.pt) and its final network on the
+# fixed maps, generalization and varied maps, on the extra rooms and on the suite.
+$bin/compare --model data/models/leader_suite.pt --controllers dqn,dqn:model=data/models/leader_suite_last.pt --maps easy,medium,hard,generalization,varied --episodes 500 --out "$out/leader-suite/maps"
+$bin/compare --model data/models/leader_suite.pt --controllers dqn --maps data/maps/extra --episodes 100 --out "$out/leader-suite/extra"
+$bin/compare --model data/models/leader_suite.pt --controllers dqn,dqn:model=data/models/leader_suite_last.pt --maps suite --episodes 600 --out "$out/leader-suite/suite"
 # The leader shipped before it (varied layouts).
 $bin/compare --controllers dqn --model data/models/leader_varied.pt --maps easy,medium,hard,generalization,varied --episodes 500 --out "$out/dqn"
 $bin/compare --controllers dqn --model data/models/leader_varied_last.pt --maps easy,medium,hard,generalization,varied --episodes 500 --out "$out/dqn_last"
@@ -27,18 +38,21 @@ $bin/compare --controllers apf,apf:waypoints=1,ompl,ompl:follower_aware=1,dqn:mo
 $bin/compare --controllers apf:path=1,lookahead=0.8,path_margin=0.25 --maps suite --episodes 600 --out "$out/suite-apf-path"
 # The follower-predicting planner on the same suite episodes (about 25 minutes).
 $bin/compare --controllers ompl,ompl:predict=1 --maps suite --episodes 600 --out "$out/suite-predict"
-# The learned leader behind its follower shield on the same suite episodes, and its rivals'
+# leader_suite.pt behind its follower shield on the same suite episodes, and its rivals'
 # figure (about 12 minutes); hard and generalization.
 S=data/models/sensing
-$bin/compare --controllers dqn,dqn:shield=1,dqn:model=$S/seed-1/leader.pt,dqn:model=$S/seed-1/leader_last.pt,dqn:model=$S/seed-2/leader.pt,dqn:model=$S/seed-2/leader_last.pt,dqn:model=$S/seed-1/leader.pt,shield=1,dqn:model=$S/seed-1/leader_last.pt,shield=1,dqn:model=$S/seed-2/leader.pt,shield=1,dqn:model=$S/seed-2/leader_last.pt,shield=1 --maps suite --episodes 600 --out "$out/suite-shield"
-$bin/compare --controllers dqn:shield=1,wait=0.8,dqn:model=data/models/seeds/seed-2/leader.pt,shield=1,dqn:model=data/models/leader_per.pt,shield=1,dqn:model=data/models/leader_varied.pt,shield=1 --maps suite --episodes 600 --out "$out/suite-shield/more"
-$bin/compare --controllers dqn:shield=1,wait=0.6 --maps suite --episodes 600 --out "$out/suite-shield/wait"
-$bin/compare --controllers dqn,dqn:shield=1 --maps data/maps/extra --episodes 100 --out "$out/suite-shield/extra"
-$bin/compare --controllers dqn,dqn:shield=1,dqn:shield=1,wait=0.6,dqn:model=$S/seed-1/leader_last.pt,shield=1,dqn:model=$S/seed-2/leader_last.pt,shield=1 --maps hard,generalization --episodes 500 --out "$out/suite-shield/maps"
+$bin/compare --model data/models/leader_suite.pt --controllers dqn,dqn:shield=1,dqn:model=$S/seed-1/leader.pt,dqn:model=$S/seed-1/leader_last.pt,dqn:model=$S/seed-2/leader.pt,dqn:model=$S/seed-2/leader_last.pt,dqn:model=$S/seed-1/leader.pt,shield=1,dqn:model=$S/seed-1/leader_last.pt,shield=1,dqn:model=$S/seed-2/leader.pt,shield=1,dqn:model=$S/seed-2/leader_last.pt,shield=1 --maps suite --episodes 600 --out "$out/suite-shield"
+$bin/compare --model data/models/leader_suite.pt --controllers dqn:shield=1,wait=0.8,dqn:model=data/models/seeds/seed-2/leader.pt,shield=1,dqn:model=data/models/leader_per.pt,shield=1,dqn:model=data/models/leader_varied.pt,shield=1 --maps suite --episodes 600 --out "$out/suite-shield/more"
+$bin/compare --model data/models/leader_suite.pt --controllers dqn:shield=1,wait=0.6 --maps suite --episodes 600 --out "$out/suite-shield/wait"
+$bin/compare --model data/models/leader_suite.pt --controllers dqn,dqn:shield=1 --maps data/maps/extra --episodes 100 --out "$out/suite-shield/extra"
+$bin/compare --model data/models/leader_suite.pt --controllers dqn,dqn:shield=1,dqn:shield=1,wait=0.6,dqn:model=$S/seed-1/leader_last.pt,shield=1,dqn:model=$S/seed-2/leader_last.pt,shield=1 --maps hard,generalization --episodes 500 --out "$out/suite-shield/maps"
 $bin/plot_runs --maps suite --out "$out/suite-all/success_vs_difficulty" --only dqn:shield=1 --only dqn --only ompl:predict=1 \
   --only apf:path=1,lookahead=0.8,path_margin=0.25 --only apf:waypoints=1 --only ompl --only ompl:follower_aware=1 --only apf \
   --only dqn:model=data/models/leader_varied.pt --only dqn:model=data/models/leader_per.pt \
   "$out/suite-shield" "$out/suite-predict" "$out/suite-apf-path" "$out/suite"
+$bin/plot_runs --maps suite --out "$out/shipped/success_vs_difficulty" --only $W --only dqn --only dqn:model=data/models/leader_suite.pt,shield=1 \
+  --only ompl:predict=1 --only apf:path=1,lookahead=0.8,path_margin=0.25 --only apf:waypoints=1 --only ompl --only ompl:follower_aware=1 \
+  --only apf --only dqn:model=data/models/leader_per.pt "$out/shipped/suite" "$out/shipped/previous" "$out/suite-predict" "$out/suite-apf-path" "$out/suite"
 # The Reeds-Shepp solvers, paired on hard (about 20 minutes).
 $bin/compare --controllers ompl,ompl:rs_solver=exact,ompl:follower_aware=1,ompl:follower_aware=1,rs_solver=exact --maps hard --episodes 500 --out "$out/planning-speed"
 # Ablation seeds 2 and 3 beside seed 1.

@@ -41,6 +41,10 @@ case "$case_name" in
     expect_error "margin=2" "$bin/compare" --controllers dqn:shield=1,margin=2 --out "$work/o"
     expect_error "horizon= needs shield=1" "$bin/compare" --controllers dqn:horizon=20 --out "$work/o"
     expect_error "wait_speed= needs wait > 0" "$bin/compare" --controllers dqn:shield=1,wait_speed=0.31 --out "$work/o"
+    expect_error "pace= needs wait > 0" "$bin/compare" --controllers dqn:shield=1,pace=1 --out "$work/o"
+    expect_error "pace= needs shield=1" "$bin/compare" --controllers dqn:pace=1 --out "$work/o"
+    expect_error "margin_lag= needs margin > 0" "$bin/compare" --controllers dqn:shield=1,margin_lag=0.2 --out "$work/o"
+    expect_error "margin_lag=nan" "$bin/compare" --controllers dqn:shield=1,margin=0.1,margin_lag=nan --out "$work/o"
     expect_error "recover= needs shield=1" "$bin/compare" --controllers dqn:recover=1 --out "$work/o"
     expect_error "recover_after= and recover_for= need recover=1" "$bin/compare" --controllers dqn:shield=1,recover_for=40 --out "$work/o"
     expect_error "recover_after=0" "$bin/compare" --controllers dqn:shield=1,recover=1,recover_after=0 --out "$work/o" ;;

@@ -52,6 +52,15 @@ TEST(Registry, ParsesListsWithParameters) {
   EXPECT_THROW(parseControllerSpec("apf:oops"), std::invalid_argument);
 }
 
+TEST(Registry, FigureLabelsNameTheModelAndKeepTheOtherParameters) {
+  EXPECT_EQ(figureLabel(parseControllerSpec("ompl:predict=1")), "ompl:predict=1");
+  EXPECT_EQ(figureLabel(parseControllerSpec("dqn:shield=1")), "dqn:shield=1");
+  EXPECT_EQ(figureLabel(parseControllerSpec("dqn:model=data/models/leader_suite.pt")), "dqn leader_suite");
+  // two settings of one model are two curves
+  EXPECT_EQ(figureLabel(parseControllerSpec("dqn:model=runs/a/leader.pt,shield=1,wait=0.5")), "dqn leader:shield=1,wait=0.5");
+  EXPECT_EQ(figureLabel(parseControllerSpec("dqn:shield=1,model=m/x.pt,recover=1")), "dqn x:shield=1,recover=1");
+}
+
 TEST(Registry, UnknownNamesAndParametersListWhatExists) {
   const ControllerRegistry r = builtinControllers();
   EXPECT_EQ(r.names(), (std::vector<std::string>{"dqn", "apf", "ompl"}));

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <set>
 #include <sstream>
 
@@ -22,6 +23,7 @@
 #include "learning/trainer.hpp"
 #include "world/map_generator.hpp"
 #include "world/seeding.hpp"
+#include "world/suite_generator.hpp"
 
 namespace fb {
 namespace {
@@ -1000,9 +1002,9 @@ WaitCount countWaiting(const LoadedModel& m, const ShieldSettings& s, uint64_t s
 }
 
 TEST(DqnController, ShieldThatWaitsDrivesNoFasterThanTheFollowerWhileThePairIsApart) {
-  // The shipped leader outruns its follower; with wait = 0.3 m, whenever the pair is more than
-  // d_des + 0.3 m apart and the slow actions are safe, it takes one no faster than the follower.
-  LoadedModel m = loadModel("data/models/leader.pt");
+  // The 0.5 m/s suite leader outruns its follower; with wait = 0.3 m, whenever the pair is more
+  // than d_des + 0.3 m apart and the slow actions are safe, it takes one no faster than the follower.
+  LoadedModel m = loadModel("data/models/leader_suite.pt");
   ShieldSettings s;
   s.on = true, s.wait_m = 0.3;
   const FollowerSettings f;
@@ -1033,18 +1035,55 @@ TEST(DqnController, ShieldThatWaitsAtASpeedOfItsOwnDrivesNoFasterThanIt) {
   EXPECT_THROW(DqnController(m, bad), std::invalid_argument);
 }
 
-/// Successes of `c` in the suite episodes `episodes` (compare's seed 1, with the model's guidance
-/// and sensing); `off_table`, when given, counts the commands the model's action table lacks.
-int suiteSuccesses(DqnController& c, const LoadedModel& m, const std::vector<int>& episodes, int* off_table = nullptr) {
+TEST(DqnController, ShieldThatPacesSlowsTheChosenActionAlongItsOwnArc) {
+  // With pace=1 the wait keeps the network's choice and slows it: while the pair is apart every
+  // command is no faster than wait_speed and has the curvature of an action of the table.
+  LoadedModel m = loadModel("data/models/speed/v045-follower-sensing-seed-1/leader.pt");
+  ShieldSettings s;
+  s.on = true, s.wait_m = 0.5, s.wait_speed_mps = 0.31, s.pace = true;
+  const double apart_m = FollowerSettings{}.d_des_m + s.wait_m;
+  DqnController c(m, s);
+  EnvSettings es;
+  es.guidance = m.info.guidance, es.sensing = m.info.sensing;
+  FormationEnv env(es);
+  env.reset(buildRoom(fixedRoom("hard")), 5);
+  c.resetInWorld(env, 5);
+  const std::vector<Command>& table = m.info.actions.actions;
+  int apart = 0, scaled = 0, off_arc = 0, fast = 0;
+  StepResult r;
+  do {
+    const bool far = env.pairDistance() > apart_m;
+    const Command cmd = c.command(env.view()).command;
+    const bool in_table = std::any_of(table.begin(), table.end(), [&](const Command& a) { return a.v == cmd.v && a.w == cmd.w; });
+    const bool on_arc = std::any_of(table.begin(), table.end(), [&](const Command& a) {
+      return std::abs(a.v) > std::abs(cmd.v) && std::abs(a.w * cmd.v - a.v * cmd.w) < 1e-9;  // same w / v, slower
+    });
+    apart += far, fast += far && std::abs(cmd.v) > 0.31 + 1e-9;
+    scaled += far && !in_table && on_arc, off_arc += !in_table && !on_arc;
+    r = env.step(cmd);
+  } while (!r.terminated && !r.truncated);
+  EXPECT_EQ(r.outcome, Outcome::kSuccess);
+  EXPECT_GT(apart, 10);
+  EXPECT_EQ(fast, 0);
+  EXPECT_GT(scaled, apart / 2);  // mostly a faster action of the table, slowed
+  EXPECT_EQ(off_arc, 0);
+  ShieldSettings no_wait;
+  no_wait.on = true, no_wait.pace = true;
+  EXPECT_THROW(DqnController(m, no_wait), std::invalid_argument);
+}
+
+/// Successes of `c` in the episodes `episodes` of compare's seed 1 (episode i in room(i)), with
+/// the model's guidance and sensing; `off_table`, when given, counts the commands the model's
+/// action table lacks.
+int episodeSuccesses(DqnController& c, const LoadedModel& m, const std::vector<int>& episodes,
+                     const std::function<Map(int)>& room, int* off_table = nullptr) {
   EnvSettings es;
   es.guidance = m.info.guidance, es.sensing = m.info.sensing;
   FormationEnv env(es);
   const auto& table = m.info.actions.actions;
   int ok = 0;
   for (int i : episodes) {
-    char name[64];
-    std::snprintf(name, sizeof name, "data/maps/suite/suite-%05d.yaml", i % 300 + 1);
-    const Map map = loadMap(name);
+    const Map map = room(i);
     const uint64_t seed = episodeSeed(1, i);
     env.reset(map, seed);
     c.resetInWorld(env, seed);
@@ -1060,11 +1099,20 @@ int suiteSuccesses(DqnController& c, const LoadedModel& m, const std::vector<int
   return ok;
 }
 
-TEST(DqnController, ShieldKeepsTheShippedLeadersFollowerSafeWhereTheNetworkAloneFails) {
-  // Twenty suite episodes (compare's seed 1) that the shipped network alone failed in its
-  // committed results and on the machine the test was written on; a machine whose CPU rounds the
+/// The same in the committed suite (`compare --maps suite`: episode i in room i mod 300).
+int suiteSuccesses(DqnController& c, const LoadedModel& m, const std::vector<int>& episodes, int* off_table = nullptr) {
+  return episodeSuccesses(c, m, episodes, [](int i) {
+    char name[64];
+    std::snprintf(name, sizeof name, "data/maps/suite/suite-%05d.yaml", i % 300 + 1);
+    return loadMap(name);
+  }, off_table);
+}
+
+TEST(DqnController, ShieldKeepsTheSuiteLeadersFollowerSafeWhereTheNetworkAloneFails) {
+  // Twenty suite episodes (compare's seed 1) that leader_suite.pt alone failed in its committed
+  // results and on the machine the test was written on; a machine whose CPU rounds the
   // network's sums differently may rescue a few. With the shield, nearly all succeed.
-  LoadedModel m = loadModel("data/models/leader.pt");
+  LoadedModel m = loadModel("data/models/leader_suite.pt");
   ShieldSettings on;
   on.on = true;
   DqnController plain(m), shielded(m, on);
@@ -1105,6 +1153,26 @@ TEST(StallRecovery, StartsAfterItsStallAndEndsOnceTheTrackerHasGainedGround) {
   EXPECT_FALSE(r.recovering());
   EXPECT_LT(driven, s.drive);  // ended by its gain, not by its time
   EXPECT_GE(r.progress() - from, s.gain_m);
+}
+
+TEST(DqnController, MarginLagKeepsTheMarginFromTurningTheLeaderAway) {
+  // Four generated suite-family rooms (make_maps --family suite --seed 5001, the tuning rooms;
+  // compare's episodes 15, 51, 90 and 100) where the shield's margin of 0.15 m keeps the shipped
+  // network from the way on and times out; preferring the margin only while a candidate keeps up
+  // with the first collision-free one's path progress (within 0.1 m) brings it through.
+  LoadedModel m = loadModel("data/models/leader.pt");
+  ShieldSettings s;
+  s.on = true, s.recovery.on = true, s.wait_m = 0.5, s.wait_speed_mps = 0.31, s.pace = true, s.margin_m = 0.15;
+  const std::vector<int> episodes{15, 51, 90, 100};
+  const auto room = [](int i) { return suiteMap(5001 + static_cast<uint64_t>(i % 300)); };
+  DqnController no_lag(m, s);
+  s.margin_lag_m = 0.1;
+  DqnController lag(m, s);
+  EXPECT_LE(episodeSuccesses(no_lag, m, episodes, room), 1);
+  EXPECT_GE(episodeSuccesses(lag, m, episodes, room), 3);
+  ShieldSettings bad = s;
+  bad.margin_lag_m = std::nan("");
+  EXPECT_THROW(DqnController(m, bad), std::invalid_argument);
 }
 
 TEST(DqnController, StallRecoveryFreesLeadersTheShieldLeavesStalled) {
