@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <set>
 
 #include "apps/cli.hpp"
@@ -18,15 +19,18 @@ namespace {
 
 /// The success-by-bin curves of the runs of `maps` in one summary (every run with bins when
 /// `maps` is empty; only the runs labelled in `only` when it is not empty), skipping labels
-/// already drawn.
+/// already drawn; a run whose label `names` holds is drawn under that name.
 void addCurves(const fs::path& file, const std::string& maps, const std::set<std::string>& only,
-               std::set<std::string>& seen, std::vector<fb::SuccessCurve>& curves) {
+               const std::map<std::string, std::string>& names, std::set<std::string>& seen,
+               std::vector<fb::SuccessCurve>& curves) {
   const YAML::Node s = YAML::LoadFile(file.string());
   if (!s["runs"] || !s["runs"].IsSequence()) throw fb::cli::UsageError(file.string() + ": not a compare summary.json (no runs)");
   for (const auto& r : s["runs"]) {
     if (!maps.empty() && r["maps"].as<std::string>() != maps) continue;
     if (!only.empty() && !only.count(r["label"].as<std::string>())) continue;
-    const std::string label = fb::figureLabel(fb::parseControllerSpec(r["label"].as<std::string>()));
+    const std::string run = r["label"].as<std::string>();
+    const auto named = names.find(run);
+    const std::string label = named != names.end() ? named->second : fb::figureLabel(fb::parseControllerSpec(run));
     if (!r["by_difficulty"] || r["by_difficulty"].size() == 0 || !seen.insert(label).second) continue;
     fb::SuccessCurve c;
     c.label = label;
@@ -45,7 +49,7 @@ void addCurves(const fs::path& file, const std::string& maps, const std::set<std
 int main(int argc, char** argv) {
   return fb::cli::run("plot_runs", [&] {
     namespace po = fb::cli::po;
-    std::vector<std::string> inputs, only;
+    std::vector<std::string> inputs, only, name;
     std::string out, maps, title;
     po::options_description desc("options");
     desc.add_options()("help", "this help")("out", po::value<std::string>(&out)->required(),
@@ -54,6 +58,8 @@ int main(int argc, char** argv) {
         "title", po::value<std::string>(&title)->default_value("success by map difficulty"), "figure title")(
         "only", po::value<std::vector<std::string>>(&only)->composing(),
         "draw only the run with this compare label (repeatable; a label may hold commas)")(
+        "name", po::value<std::vector<std::string>>(&name)->composing(),
+        "the legend's name for the --only label in the same place (repeatable: one per --only, or none)")(
         "summary", po::value<std::vector<std::string>>(&inputs), "compare output folders or summary.json files");
     po::positional_options_description pos;
     pos.add("summary", -1);
@@ -62,11 +68,14 @@ int main(int argc, char** argv) {
     std::vector<fb::SuccessCurve> curves;
     std::set<std::string> seen;
     const std::set<std::string> wanted(only.begin(), only.end());
+    if (!name.empty() && name.size() != only.size()) throw fb::cli::UsageError("give one --name per --only, or none");
+    std::map<std::string, std::string> names;
+    for (size_t i = 0; i < name.size(); ++i) names[only[i]] = name[i];
     for (const auto& in : inputs) {
       const fs::path file = fs::is_directory(in) ? fs::path(in) / "summary.json" : fs::path(in);
       if (!fs::exists(file)) throw fb::cli::UsageError(file.string() + ": no such file");
       try {
-        addCurves(file, maps, wanted, seen, curves);
+        addCurves(file, maps, wanted, names, seen, curves);
       } catch (const YAML::Exception& e) {
         throw fb::cli::UsageError(file.string() + ": not a readable summary.json (" + e.what() + ")");
       }

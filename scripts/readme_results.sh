@@ -50,9 +50,13 @@ $bin/plot_runs --maps suite --out "$out/suite-all/success_vs_difficulty" --only 
   --only apf:path=1,lookahead=0.8,path_margin=0.25 --only apf:waypoints=1 --only ompl --only ompl:follower_aware=1 --only apf \
   --only dqn:model=data/models/leader_varied.pt --only dqn:model=data/models/leader_per.pt \
   "$out/suite-shield" "$out/suite-predict" "$out/suite-apf-path" "$out/suite"
-$bin/plot_runs --maps suite --out "$out/shipped/success_vs_difficulty" --only $W --only dqn --only dqn:model=data/models/leader_suite.pt,shield=1 \
-  --only ompl:predict=1 --only apf:path=1,lookahead=0.8,path_margin=0.25 --only apf:waypoints=1 --only ompl --only ompl:follower_aware=1 \
-  --only apf --only dqn:model=data/models/leader_per.pt "$out/shipped/suite" "$out/shipped/previous" "$out/suite-predict" "$out/suite-apf-path" "$out/suite"
+$bin/plot_runs --maps suite --out "$out/shipped/success_vs_difficulty" \
+  --only $W --name "dqn (shipped leader.pt), ${W#dqn:}" --only dqn:model=$S2,${W#dqn:} --name "the same, seed 2" \
+  --only dqn --name "dqn (shipped leader.pt alone)" --only dqn:model=data/models/leader_suite.pt,shield=1 --name "dqn leader_suite (shipped before), shield=1" \
+  --only ompl:predict=1 --name ompl:predict=1 --only apf:path=1,lookahead=0.8,path_margin=0.25 --name apf:path=1,lookahead=0.8,path_margin=0.25 \
+  --only apf:waypoints=1 --name apf:waypoints=1 --only ompl --name ompl --only ompl:follower_aware=1 --name ompl:follower_aware=1 \
+  --only apf --name apf --only dqn:model=data/models/leader_per.pt --name "dqn leader_per (the paper's system)" \
+  "$out/shipped/suite" "$out/shipped/seed-2/suite" "$out/shipped/previous" "$out/suite-predict" "$out/suite-apf-path" "$out/suite"
 # The Reeds-Shepp solvers, paired on hard (about 20 minutes).
 $bin/compare --controllers ompl,ompl:rs_solver=exact,ompl:follower_aware=1,ompl:follower_aware=1,rs_solver=exact --maps hard --episodes 500 --out "$out/planning-speed"
 # Ablation seeds 2 and 3 beside seed 1.

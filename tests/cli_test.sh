@@ -475,6 +475,11 @@ PY
     "$bin/plot_runs" --maps suite --out "$work/one" --only apf:waypoints=1 "$work/a" "$work/b" 2>"$work/err" || fail "plot_runs --only"
     grep -q "1 leaders" "$work/err" || fail "--only draws the one leader"
     expect_error "some --only labels are in no run given" "$bin/plot_runs" --out "$work/x" --only ompl "$work/a"
+    expect_error "give one --name per --only" "$bin/plot_runs" --out "$work/x" --only apf:waypoints=1 --name A --name B "$work/a"
+    "$bin/plot_runs" --maps suite --out "$work/named" --only apf:waypoints=1 --name "APF, gate waypoints" "$work/a" 2>"$work/err" || { cat "$work/err"; fail "plot_runs --name"; }
+    "$bin/plot_runs" --maps suite --out "$work/one2" --only apf:waypoints=1 "$work/a" 2>/dev/null || fail "plot_runs again"
+    cmp -s "$work/one.svg" "$work/one2.svg" || fail "plot_runs: the same figure drawn twice differs"
+    cmp -s "$work/one.svg" "$work/named.svg" && fail "plot_runs --name: the legend did not change"
     [ -s "$work/fig.png" ] && [ -s "$work/fig.svg" ] || fail "figure files"
     expect_error "no such file" "$bin/plot_runs" --out "$work/x" "$work/none"
     printf 'runs: [' >"$work/bad.json"
