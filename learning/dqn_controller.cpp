@@ -39,10 +39,7 @@ void DqnController::resetInWorld(const FormationEnv& env, uint64_t seed) {
   if (!shield_.on) return;
   mirror_ = env.copy();
   sim_ = env.copy();  // the world's settings, delay included; each prediction restores its state
-  recovery_.reset(env.map(), env.leader());
-  guide_ = PathGuide();
-  if (shield_.margin_lag_m > 0 && guide_.build(env.map(), recovery_.settings().margin_m))
-    guide_s_ = guide_.project({env.leader().x, env.leader().y}, 0.0, 1.0);
+  recovery_.reset(env.map(), env.leader(), shield_.margin_lag_m > 0);
 }
 
 ControlOutput DqnController::command(const LeaderView& view) {
@@ -57,7 +54,6 @@ ControlOutput DqnController::command(const LeaderView& view) {
   const Command c = paced(shieldedCommand(), *mirror_);
   mirror_->step(c);
   recovery_.observe(mirror_->leader());
-  if (guide_.active()) guide_s_ = guide_.project({mirror_->leader().x, mirror_->leader().y}, guide_s_ - 0.5, guide_s_ + 1.0);
   return {c, ControlStatus::kOk};
 }
 
@@ -69,14 +65,14 @@ DqnController::Lasting DqnController::predict(const std::vector<double>& from, N
   int clear = lasting;  // the first decision that ends below the margin
   for (int d = 0; d < shield_.horizon; ++d) {
     const StepResult r = sim_->step(paced(next(d), *sim_));
-    if (r.outcome == Outcome::kSuccess || r.truncated) return {lasting, clear, guide_.length()};
+    if (r.outcome == Outcome::kSuccess || r.truncated) return {lasting, clear, recovery_.pathLength()};
     if (r.terminated) return {d, std::min(clear, d)};
     if (clear == lasting && std::min(sim_->leaderClearance(), sim_->followerClearance()) < shield_.margin_m) clear = d;
     sim_stack_.push(r.observation);
   }
   // The leader moves under 0.1 m a decision: the window reaches as far as the horizon can.
   const double reach = 0.1 * shield_.horizon + 0.5;
-  const double progress = guide_.active() ? guide_.project({sim_->leader().x, sim_->leader().y}, guide_s_ - 0.5, guide_s_ + reach) : 0.0;
+  const double progress = recovery_.tracking() ? recovery_.progressAt(sim_->leader(), reach) : 0.0;
   return {lasting, clear, progress};
 }
 
@@ -117,7 +113,7 @@ int DqnController::shielded(const std::vector<double>& from) {
 }
 
 bool DqnController::preferred(const Lasting& l, const Lasting* first) const {
-  return shield_.margin_lag_m <= 0 || !guide_.active() || !first || l.progress >= first->progress - shield_.margin_lag_m;
+  return shield_.margin_lag_m <= 0 || !recovery_.tracking() || !first || l.progress >= first->progress - shield_.margin_lag_m;
 }
 
 double DqnController::slowSpeed(const FormationEnv& env) const {

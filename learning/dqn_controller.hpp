@@ -93,9 +93,7 @@ class DqnController final : public Controller {
   ShieldSettings shield_;
   std::unique_ptr<FormationEnv> mirror_, sim_;  ///< the world's copy, and the one predictions run in
   FrameStack sim_stack_;
-  StallRecovery recovery_;
-  PathGuide guide_;       ///< with a margin lag: the map's reference path
-  double guide_s_ = 0.0;  ///< the leader's progress along guide_ [m]
+  StallRecovery recovery_;  ///< the recovery, and the progress along the map's path a margin lag needs
   std::vector<float> q_;
 };
 

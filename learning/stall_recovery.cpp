@@ -5,10 +5,11 @@
 
 namespace fb {
 
-bool StallRecovery::reset(const Map& map, const Pose2& leader) {
+bool StallRecovery::reset(const Map& map, const Pose2& leader, bool track) {
   s_now_ = mark_ = target_ = 0.0;
   since_ = left_ = 0;
-  if (!s_.on || !guide_.build(map, s_.margin_m)) return false;
+  guide_ = PathGuide();
+  if (!(s_.on || track) || !guide_.build(map, s_.margin_m)) return false;
   s_now_ = mark_ = guide_.project({leader.x, leader.y}, 0.0, 1.0);
   return true;
 }
@@ -17,7 +18,8 @@ void StallRecovery::observe(const Pose2& leader) {
   if (!guide_.active()) return;
   // The leader moves under 0.1 m a decision: a window around the last progress keeps a leg of
   // the path beyond a wall from being taken for the one the leader is on.
-  s_now_ = guide_.project({leader.x, leader.y}, s_now_ - 0.5, s_now_ + 1.0);
+  s_now_ = progressAt(leader, 1.0);
+  if (!s_.on) return;
   if (left_ > 0) {
     if (--left_ == 0 || s_now_ >= target_) left_ = 0, mark_ = s_now_, since_ = 0;
     return;
@@ -27,6 +29,10 @@ void StallRecovery::observe(const Pose2& leader) {
     return;
   }
   if (++since_ >= s_.after) left_ = s_.drive, target_ = s_now_ + s_.gain_m;
+}
+
+double StallRecovery::progressAt(const Pose2& leader, double reach_m) const {
+  return guide_.project({leader.x, leader.y}, s_now_ - 0.5, s_now_ + reach_m);
 }
 
 Command StallRecovery::command(const Pose2& leader) const {

@@ -28,10 +28,18 @@ struct RecoverySettings {
 class StallRecovery {
  public:
   explicit StallRecovery(RecoverySettings s = {}) : s_(s) {}
-  /// Builds the map's path; false (recovery off for the episode) where the map has none.
-  bool reset(const Map& map, const Pose2& leader);
-  /// Updates the progress with the leader's pose after a decision and starts or ends a recovery.
+  /// Builds the map's path when the recovery is on or `track` asks for the progress alone;
+  /// false (no recovery and no progress for the episode) where the map has none.
+  bool reset(const Map& map, const Pose2& leader, bool track = false);
+  /// Updates the progress with the leader's pose after a decision and, with the recovery on,
+  /// starts or ends a recovery.
   void observe(const Pose2& leader);
+  /// Whether the progress is tracked this episode (the map's path was built).
+  bool tracking() const { return guide_.active(); }
+  /// The progress a leader at `leader` would have, looking at most `reach_m` ahead of the
+  /// current progress (and 0.5 m behind it).
+  double progressAt(const Pose2& leader, double reach_m) const;
+  double pathLength() const { return guide_.length(); }
   bool recovering() const { return left_ > 0; }
   /// The tracker's command at the leader's pose, toward the path lookahead_m ahead of progress.
   Command command(const Pose2& leader) const;
