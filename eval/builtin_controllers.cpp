@@ -15,7 +15,7 @@ namespace {
 
 /// Refuses a `dqn` shield setting that would change nothing, so that a misspelt study does not
 /// run silently as another: a shield setting without shield=1, a wait_speed without a wait, a
-/// recovery setting without recover=1.
+/// recovery setting without recover=1, a berth without berth_q.
 void refuseIdleSettings(const ShieldSettings& s) {
   const ShieldSettings d;
   const bool recovery_tuned = s.recovery.after != d.recovery.after || s.recovery.drive != d.recovery.drive;
@@ -24,6 +24,7 @@ void refuseIdleSettings(const ShieldSettings& s) {
                             {"hold", s.hold != d.hold}, {"wait", s.wait_m != d.wait_m},
                             {"wait_speed", s.wait_speed_mps != d.wait_speed_mps}, {"pace", s.pace},
                             {"margin", s.margin_m != d.margin_m}, {"margin_lag", s.margin_lag_m != d.margin_lag_m},
+                            {"berth_q", s.berth_q != d.berth_q}, {"berth", s.berth_m != d.berth_m}, {"berth_pair", s.berth_pair},
                             {"recover", s.recovery.on}, {"recover_after", s.recovery.after != d.recovery.after},
                             {"recover_for", s.recovery.drive != d.recovery.drive}})
       if (set) throw std::invalid_argument(std::string("dqn: parameter ") + key + "= needs shield=1");
@@ -31,8 +32,10 @@ void refuseIdleSettings(const ShieldSettings& s) {
   if (s.wait_speed_mps != d.wait_speed_mps && s.wait_m <= 0)
     throw std::invalid_argument("dqn: parameter wait_speed= needs wait > 0");
   if (s.pace && s.wait_m <= 0) throw std::invalid_argument("dqn: parameter pace= needs wait > 0");
-  if (s.margin_lag_m != d.margin_lag_m && s.margin_m <= 0)
-    throw std::invalid_argument("dqn: parameter margin_lag= needs margin > 0");
+  if (s.margin_lag_m != d.margin_lag_m && s.margin_m <= 0 && s.berth_q <= 0)
+    throw std::invalid_argument("dqn: parameter margin_lag= needs margin > 0 or berth_q > 0");
+  if ((s.berth_m != d.berth_m || s.berth_pair) && s.berth_q <= 0)
+    throw std::invalid_argument("dqn: parameters berth= and berth_pair= need berth_q > 0");
   if (recovery_tuned && !s.recovery.on)
     throw std::invalid_argument("dqn: parameters recover_after= and recover_for= need recover=1");
 }
@@ -47,6 +50,9 @@ ShieldSettings shieldSettings(const Params& p) {
   s.wait_m = paramDouble(p, "dqn", "wait", 0, 10);
   s.wait_speed_mps = paramDouble(p, "dqn", "wait_speed", 0, 1);
   s.pace = paramBool(p, "dqn", "pace");
+  s.berth_q = paramDouble(p, "dqn", "berth_q", 0, 1000);
+  s.berth_m = paramDouble(p, "dqn", "berth", 0, 1);
+  s.berth_pair = paramBool(p, "dqn", "berth_pair");
   s.margin_m = paramDouble(p, "dqn", "margin", 0, 1);
   s.margin_lag_m = paramDouble(p, "dqn", "margin_lag", 0, 10);
   s.recovery.on = paramBool(p, "dqn", "recover");
@@ -73,12 +79,15 @@ ControllerRegistry builtinControllers() {
           {"candidates", {"40", "with shield=1: actions tried, best Q first (all of them when it exceeds the action table)"}},
           {"hold", {"5", "with shield=1: decisions a candidate is held before the network's greedy actions"}},
           {"margin", {"0", "with shield=1: prefer candidates whose prediction keeps both robots this far from the map [m] (rim clearance), then any that avoids collisions"}},
-          {"margin_lag", {"0", "with margin > 0, > 0: a candidate that keeps the margin is preferred only while its prediction ends no more than this behind the first collision-free candidate's along the map's reference path [m]"}},
+          {"margin_lag", {"0", "with margin or berth_q > 0, > 0: a candidate that keeps the margin (or is the wider one of the berth window) is preferred only while its prediction ends no more than this behind the first collision-free candidate's along the map's reference path [m]"}},
           {"recover", {"0", "with shield=1, 1: stall recovery: when the leader gains under 0.3 m along the map's reference path in recover_after decisions, a pure-pursuit tracker drives that path at 0.3 m/s, backing toward a target behind it (each command vetted by the same prediction), for up to recover_for decisions or 1 m of progress"}},
           {"recover_after", {"25", "with recover=1: decisions without progress that make a stall"}},
           {"recover_for", {"25", "with recover=1: decisions the tracker drives at most per stall"}},
           {"wait", {"0", "with shield=1, > 0: while the pair is more than d_des + wait apart [m], try actions no faster than the follower first"}},
           {"wait_speed", {"0", "with wait > 0: try actions no faster than this first [m/s] (0: the follower's speed limit)"}},
+          {"berth_q", {"0", "with shield=1, > 0: among the candidates that avoid collisions (and keep the margin) whose Q is within this of the best's, take the one whose follower keeps the widest predicted berth"}},
+          {"berth", {"0.3", "with berth_q > 0: the follower's rim clearance beyond which candidates are not told apart [m]"}},
+          {"berth_pair", {"0", "with berth_q > 0, 1: the berth is the least rim clearance of both robots, not of the follower alone"}},
           {"pace", {"0", "with wait > 0, 1: instead of trying slower actions first, slow the chosen action along its own arc (v and w scaled) to no faster than wait_speed, in the predictions as well"}}},
          [](const Params& p, const ControllerContext& ctx) -> std::unique_ptr<Controller> {
            return std::make_unique<DqnController>(dqnModelPath(p, ctx), shieldSettings(p));

@@ -19,8 +19,10 @@ DqnController::DqnController(const LoadedModel& m, ShieldSettings shield)
     throw std::invalid_argument("dqn: the recovery's recover_after and recover_for must be at least 1");
   if (!(std::isfinite(shield_.wait_m) && shield_.wait_m >= 0 && std::isfinite(shield_.margin_m) && shield_.margin_m >= 0 &&
         std::isfinite(shield_.wait_speed_mps) && shield_.wait_speed_mps >= 0 && std::isfinite(shield_.margin_lag_m) &&
-        shield_.margin_lag_m >= 0))
-    throw std::invalid_argument("dqn: the shield's wait, wait_speed, margin and margin_lag must be finite and non-negative");
+        shield_.margin_lag_m >= 0 && std::isfinite(shield_.berth_q) && shield_.berth_q >= 0 && std::isfinite(shield_.berth_m) &&
+        shield_.berth_m >= 0))
+    throw std::invalid_argument(
+        "dqn: the shield's wait, wait_speed, margin, margin_lag, berth_q and berth must be finite and non-negative");
   if (shield_.pace && shield_.wait_m <= 0) throw std::invalid_argument("dqn: the shield's pace needs a wait");
   QNetwork src = m.net;
   copyWeights(src, net_);
@@ -63,17 +65,20 @@ DqnController::Lasting DqnController::predict(const std::vector<double>& from, N
   sim_stack_ = stack_;
   const int lasting = shield_.horizon + 1;
   int clear = lasting;  // the first decision that ends below the margin
+  double follower_clear = sim_->followerClearance(), pair_clear = std::min(follower_clear, sim_->leaderClearance());
   for (int d = 0; d < shield_.horizon; ++d) {
     const StepResult r = sim_->step(paced(next(d), *sim_));
-    if (r.outcome == Outcome::kSuccess || r.truncated) return {lasting, clear, recovery_.pathLength()};
+    if (r.outcome == Outcome::kSuccess || r.truncated) return {lasting, clear, recovery_.pathLength(), follower_clear, pair_clear};
     if (r.terminated) return {d, std::min(clear, d)};
+    follower_clear = std::min(follower_clear, sim_->followerClearance());
+    pair_clear = std::min({pair_clear, follower_clear, sim_->leaderClearance()});
     if (clear == lasting && std::min(sim_->leaderClearance(), sim_->followerClearance()) < shield_.margin_m) clear = d;
     sim_stack_.push(r.observation);
   }
   // The leader moves under 0.1 m a decision: the window reaches as far as the horizon can.
   const double reach = 0.1 * shield_.horizon + 0.5;
   const double progress = recovery_.tracking() ? recovery_.progressAt(sim_->leader(), reach) : 0.0;
-  return {lasting, clear, progress};
+  return {lasting, clear, progress, follower_clear, pair_clear};
 }
 
 Command DqnController::shieldedCommand() {
@@ -97,6 +102,7 @@ int DqnController::shielded(const std::vector<double>& from) {
   if (const double slow = slowSpeed(*mirror_); slow > 0 && !shield_.pace)  // wait for the follower: slow actions first
     std::stable_partition(order.begin(), order.end(), [&](int a) { return info_.actions.actions[a].v <= slow; });
   const int tried = std::min<int>(shield_.candidates, static_cast<int>(order.size()));
+  if (const int widest = widestBerth(order, tried, from); widest >= 0) return widest;
   int longest = order[0], longest_len = -1, first_safe = -1;
   Lasting first{0, 0};
   for (int k = 0; k < tried; ++k) {
@@ -110,6 +116,24 @@ int DqnController::shielded(const std::vector<double>& from) {
     if (l.safe > longest_len) longest = order[k], longest_len = l.safe;
   }
   return first_safe >= 0 ? first_safe : longest;
+}
+
+int DqnController::widestBerth(const std::vector<int>& order, int tried, const std::vector<double>& from) {
+  if (shield_.berth_q <= 0) return -1;
+  int best = -1;
+  double widest = -1.0;
+  Lasting first{0, 0};
+  bool have_first = false;
+  for (int k = 0; k < tried && q_[order[k]] >= q_[order[0]] - shield_.berth_q; ++k) {
+    const Lasting l = lasts(order[k], from);
+    if (l.safe <= shield_.horizon) continue;
+    if (!have_first) first = l, have_first = true;
+    if (l.clear <= shield_.horizon || !preferred(l, &first)) continue;
+    const double berth = std::min(shield_.berth_pair ? l.pair_clear : l.follower_clear, shield_.berth_m);
+    if (berth > widest) best = order[k], widest = berth;
+    if (widest >= shield_.berth_m) break;  // no later candidate is wider, and ties go to the higher Q
+  }
+  return best;
 }
 
 bool DqnController::preferred(const Lasting& l, const Lasting* first) const {

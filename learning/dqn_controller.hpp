@@ -18,8 +18,9 @@ namespace fb {
 /// network's greedy actions, `horizon` decisions in all. It takes the first candidate after which
 /// neither robot collides within the horizon; when none of the `candidates` does, the one that
 /// lasts longest (the higher Q on a tie). With a margin, a candidate that lasts while both robots
-/// keep that rim clearance comes first, then one that only avoids collisions. Off, the leader is
-/// the network's greedy policy. The defaults were tuned on 150 generated suite-family rooms
+/// keep that rim clearance comes first, then one that only avoids collisions. With a berth window
+/// (berth_q), the near-best candidates are compared first by the follower's predicted clearance.
+/// Off, the leader is the network's greedy policy. The defaults were tuned on 150 generated suite-family rooms
 /// outside data/maps/suite.
 struct ShieldSettings {
   bool on = false;
@@ -27,14 +28,24 @@ struct ShieldSettings {
   int candidates = 40;  ///< actions tried, in order of Q (more than the table: all of them)
   int hold = 5;         ///< decisions each candidate is held (1 s) before the greedy continuation
   double margin_m = 0.0;  ///< rim clearance a prediction keeps to be preferred [m]
-  double margin_lag_m = 0.0;  ///< > 0: a candidate that keeps the margin is preferred only while
-                              ///< its prediction ends no more than this behind the first
-                              ///< collision-free candidate's along the map's reference path [m]
+  double margin_lag_m = 0.0;  ///< > 0: a candidate that keeps the margin (or the berth window's
+                              ///< wider one) is preferred only while its prediction ends no more
+                              ///< than this behind the first collision-free candidate's along the
+                              ///< map's reference path [m]
   double wait_m = 0.0;  ///< > 0: while the pair is more than d_des + wait_m apart, candidates
                         ///< faster than the follower's speed limit come after the others (a
                         ///< leader that waits for its follower)
   double wait_speed_mps = 0.0;  ///< with a wait, "slow" is no faster than this; 0: the
                                 ///< follower's speed limit (a leader capped below it needs less)
+  double berth_q = 0.0;  ///< > 0: among the candidates that last the horizon (and keep the
+                         ///< margin) whose Q is within this of the first candidate's (the best
+                         ///< Q, unless a wait without pace puts slow actions first), the one whose
+                         ///< follower keeps the widest predicted rim clearance (counted up to
+                         ///< `berth_m`) is taken, the higher Q on a tie
+  double berth_m = 0.3;  ///< with berth_q: the follower's rim clearance beyond which candidates
+                         ///< are not told apart [m]
+  bool berth_pair = false;  ///< with berth_q: the berth is the least rim clearance of both robots,
+                            ///< not of the follower alone
   bool pace = false;  ///< with a wait: slow the chosen command along its own arc (v and w scaled
                       ///< down to "slow") instead of trying the slow actions first, so that the
                       ///< leader keeps the path the network chose, in the predictions as well
@@ -66,8 +77,14 @@ class DqnController final : public Controller {
   struct Lasting {
     int safe, clear;
     double progress = 0.0;  ///< with a margin lag: the leader's path progress at the end [m]
+    double follower_clear = 0.0;  ///< the follower's least rim clearance in the prediction [m]
+    double pair_clear = 0.0;      ///< both robots' least rim clearance in the prediction [m]
   };
   Lasting lasts(int action, const std::vector<double>& from);
+  /// With berth_q: among the first candidates of `order` within berth_q of the first one's Q, the
+  /// one that lasts the horizon, keeps the margin (and is preferred) and whose follower keeps the
+  /// widest berth; -1 when there is none (the shield then chooses as without berth_q).
+  int widestBerth(const std::vector<int>& order, int tried, const std::vector<double>& from);
   /// Whether the candidate `l`, which keeps the margin, is preferred: always without a margin
   /// lag; with one, when no collision-free candidate came before it or it ends within the lag of
   /// the first one's progress (`first`).

@@ -43,8 +43,11 @@ case "$case_name" in
     expect_error "wait_speed= needs wait > 0" "$bin/compare" --controllers dqn:shield=1,wait_speed=0.31 --out "$work/o"
     expect_error "pace= needs wait > 0" "$bin/compare" --controllers dqn:shield=1,pace=1 --out "$work/o"
     expect_error "pace= needs shield=1" "$bin/compare" --controllers dqn:pace=1 --out "$work/o"
-    expect_error "margin_lag= needs margin > 0" "$bin/compare" --controllers dqn:shield=1,margin_lag=0.2 --out "$work/o"
+    expect_error "margin_lag= needs margin > 0 or berth_q > 0" "$bin/compare" --controllers dqn:shield=1,margin_lag=0.2 --out "$work/o"
     expect_error "margin_lag=nan" "$bin/compare" --controllers dqn:shield=1,margin=0.1,margin_lag=nan --out "$work/o"
+    expect_error "berth_q= needs shield=1" "$bin/compare" --controllers dqn:berth_q=1 --out "$work/o"
+    expect_error "berth= and berth_pair= need berth_q > 0" "$bin/compare" --controllers dqn:shield=1,berth=0.2 --out "$work/o"
+    expect_error "berth_q=-1" "$bin/compare" --controllers dqn:shield=1,berth_q=-1 --out "$work/o"
     expect_error "recover= needs shield=1" "$bin/compare" --controllers dqn:recover=1 --out "$work/o"
     expect_error "recover_after= and recover_for= need recover=1" "$bin/compare" --controllers dqn:shield=1,recover_for=40 --out "$work/o"
     expect_error "recover_after=0" "$bin/compare" --controllers dqn:shield=1,recover=1,recover_after=0 --out "$work/o" ;;

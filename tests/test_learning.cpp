@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <numeric>
 #include <set>
 #include <sstream>
 
@@ -1074,9 +1075,11 @@ TEST(DqnController, ShieldThatPacesSlowsTheChosenActionAlongItsOwnArc) {
 
 /// Successes of `c` in the episodes `episodes` of compare's seed 1 (episode i in room(i)), with
 /// the model's guidance and sensing; `off_table`, when given, counts the commands the model's
-/// action table lacks.
+/// action table lacks; `follower_clear`, when given, gets each episode's least follower rim
+/// clearance.
 int episodeSuccesses(DqnController& c, const LoadedModel& m, const std::vector<int>& episodes,
-                     const std::function<Map(int)>& room, int* off_table = nullptr) {
+                     const std::function<Map(int)>& room, int* off_table = nullptr,
+                     std::vector<double>* follower_clear = nullptr) {
   EnvSettings es;
   es.guidance = m.info.guidance, es.sensing = m.info.sensing;
   FormationEnv env(es);
@@ -1088,13 +1091,16 @@ int episodeSuccesses(DqnController& c, const LoadedModel& m, const std::vector<i
     env.reset(map, seed);
     c.resetInWorld(env, seed);
     StepResult r;
+    double least = env.followerClearance();
     do {
       const Command cmd = c.command(env.view()).command;
       if (off_table)
         *off_table += std::none_of(table.begin(), table.end(), [&](const Command& a) { return a.v == cmd.v && a.w == cmd.w; });
       r = env.step(cmd);
+      least = std::min(least, env.followerClearance());
     } while (!r.terminated && !r.truncated);
     ok += r.outcome == Outcome::kSuccess;
+    if (follower_clear) follower_clear->push_back(least);
   }
   return ok;
 }
@@ -1172,6 +1178,37 @@ TEST(DqnController, MarginLagKeepsTheMarginFromTurningTheLeaderAway) {
   EXPECT_GE(episodeSuccesses(lag, m, episodes, room), 3);
   ShieldSettings bad = s;
   bad.margin_lag_m = std::nan("");
+  EXPECT_THROW(DqnController(m, bad), std::invalid_argument);
+}
+
+TEST(DqnController, BerthWindowWidensTheFollowersClearance) {
+  // Four tuning rooms (make_maps --family suite --seed 5001; compare's episodes 61, 120, 142 and
+  // 149) where the shipped setting succeeds with its follower 0.002-0.13 m from the map at the
+  // closest; taking, among the collision-free candidates within 1 of the best Q, the one whose
+  // follower keeps the widest predicted clearance gives it 0.18-0.30 m and still succeeds (on the
+  // machine the test was written on; another CPU's rounding may move an episode). Counting both
+  // robots' clearance instead widens it as well.
+  LoadedModel m = loadModel("data/models/leader.pt");
+  ShieldSettings s;
+  s.on = true, s.recovery.on = true, s.wait_m = 0.5, s.wait_speed_mps = 0.31, s.pace = true;
+  const std::vector<int> episodes{61, 120, 142, 149};
+  const auto room = [](int i) { return suiteMap(5001 + static_cast<uint64_t>(i % 300)); };
+  DqnController narrow(m, s);
+  s.berth_q = 1.0;
+  DqnController wide(m, s);
+  std::vector<double> narrow_clear, wide_clear;
+  EXPECT_GE(episodeSuccesses(narrow, m, episodes, room, nullptr, &narrow_clear), 3);
+  EXPECT_GE(episodeSuccesses(wide, m, episodes, room, nullptr, &wide_clear), 3);
+  const auto mean = [](const std::vector<double>& x) { return std::accumulate(x.begin(), x.end(), 0.0) / x.size(); };
+  EXPECT_LT(mean(narrow_clear), 0.1);
+  EXPECT_GT(mean(wide_clear), mean(narrow_clear) + 0.1);
+  s.berth_pair = true;  // both robots' berth: 0.16-0.24 m for the follower here
+  DqnController pair(m, s);
+  std::vector<double> pair_clear;
+  EXPECT_GE(episodeSuccesses(pair, m, episodes, room, nullptr, &pair_clear), 3);
+  EXPECT_GT(mean(pair_clear), mean(narrow_clear) + 0.1);
+  ShieldSettings bad = s;
+  bad.berth_m = -0.1;
   EXPECT_THROW(DqnController(m, bad), std::invalid_argument);
 }
 
