@@ -1183,11 +1183,12 @@ TEST(DqnController, MarginLagKeepsTheMarginFromTurningTheLeaderAway) {
 
 TEST(DqnController, BerthWindowWidensTheFollowersClearance) {
   // Four tuning rooms (make_maps --family suite --seed 5001; compare's episodes 61, 120, 142 and
-  // 149) where the shipped setting succeeds with its follower 0.002-0.13 m from the map at the
-  // closest; taking, among the collision-free candidates within 1 of the best Q, the one whose
-  // follower keeps the widest predicted clearance gives it 0.18-0.30 m and still succeeds (on the
-  // machine the test was written on; another CPU's rounding may move an episode). Counting both
-  // robots' clearance instead widens it as well.
+  // 149) where the shipped network behind the shield with the recovery and the paced wait
+  // succeeds with its follower 0.002-0.13 m from the map at the closest; taking, among the
+  // collision-free candidates within 1 of the best Q, the one whose follower keeps the widest
+  // predicted clearance gives it 0.18-0.30 m and still succeeds (on the machine the test was
+  // written on; another CPU's rounding may move an episode). Counting both robots' clearance
+  // instead widens it as well.
   LoadedModel m = loadModel("data/models/leader.pt");
   ShieldSettings s;
   s.on = true, s.recovery.on = true, s.wait_m = 0.5, s.wait_speed_mps = 0.31, s.pace = true;
