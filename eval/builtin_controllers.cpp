@@ -25,6 +25,7 @@ void refuseIdleSettings(const ShieldSettings& s) {
                             {"wait_speed", s.wait_speed_mps != d.wait_speed_mps}, {"pace", s.pace},
                             {"margin", s.margin_m != d.margin_m}, {"margin_lag", s.margin_lag_m != d.margin_lag_m},
                             {"berth_q", s.berth_q != d.berth_q}, {"berth", s.berth_m != d.berth_m}, {"berth_pair", s.berth_pair},
+                            {"hurry", s.hurry != d.hurry},
                             {"recover", s.recovery.on}, {"recover_after", s.recovery.after != d.recovery.after},
                             {"recover_for", s.recovery.drive != d.recovery.drive}})
       if (set) throw std::invalid_argument(std::string("dqn: parameter ") + key + "= needs shield=1");
@@ -34,6 +35,8 @@ void refuseIdleSettings(const ShieldSettings& s) {
   if (s.pace && s.wait_m <= 0) throw std::invalid_argument("dqn: parameter pace= needs wait > 0");
   if (s.margin_lag_m != d.margin_lag_m && s.margin_m <= 0 && s.berth_q <= 0)
     throw std::invalid_argument("dqn: parameter margin_lag= needs margin > 0 or berth_q > 0");
+  if (s.hurry != d.hurry && s.wait_m <= 0 && s.berth_q <= 0)
+    throw std::invalid_argument("dqn: parameter hurry= needs wait > 0 or berth_q > 0");
   if ((s.berth_m != d.berth_m || s.berth_pair) && s.berth_q <= 0)
     throw std::invalid_argument("dqn: parameters berth= and berth_pair= need berth_q > 0");
   if (recovery_tuned && !s.recovery.on)
@@ -53,6 +56,7 @@ ShieldSettings shieldSettings(const Params& p) {
   s.berth_q = paramDouble(p, "dqn", "berth_q", 0, 1000);
   s.berth_m = paramDouble(p, "dqn", "berth", 0, 1);
   s.berth_pair = paramBool(p, "dqn", "berth_pair");
+  s.hurry = paramDouble(p, "dqn", "hurry", 0, 1);
   s.margin_m = paramDouble(p, "dqn", "margin", 0, 1);
   s.margin_lag_m = paramDouble(p, "dqn", "margin_lag", 0, 10);
   s.recovery.on = paramBool(p, "dqn", "recover");
@@ -88,6 +92,7 @@ ControllerRegistry builtinControllers() {
           {"berth_q", {"0", "with shield=1, > 0: among the candidates that avoid collisions (and keep the margin) whose Q is within this of the best's, take the one whose follower keeps the widest predicted berth"}},
           {"berth", {"0.3", "with berth_q > 0: the follower's rim clearance beyond which candidates are not told apart [m]"}},
           {"berth_pair", {"0", "with berth_q > 0, 1: the berth is the least rim clearance of both robots, not of the follower alone"}},
+          {"hurry", {"0", "with wait or berth_q > 0, > 0: once this fraction of the episode's time limit has passed, the wait and the berth window are off"}},
           {"pace", {"0", "with wait > 0, 1: instead of trying slower actions first, slow the chosen action along its own arc (v and w scaled) to no faster than wait_speed, in the predictions as well"}}},
          [](const Params& p, const ControllerContext& ctx) -> std::unique_ptr<Controller> {
            return std::make_unique<DqnController>(dqnModelPath(p, ctx), shieldSettings(p));

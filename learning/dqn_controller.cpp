@@ -20,9 +20,9 @@ DqnController::DqnController(const LoadedModel& m, ShieldSettings shield)
   if (!(std::isfinite(shield_.wait_m) && shield_.wait_m >= 0 && std::isfinite(shield_.margin_m) && shield_.margin_m >= 0 &&
         std::isfinite(shield_.wait_speed_mps) && shield_.wait_speed_mps >= 0 && std::isfinite(shield_.margin_lag_m) &&
         shield_.margin_lag_m >= 0 && std::isfinite(shield_.berth_q) && shield_.berth_q >= 0 && std::isfinite(shield_.berth_m) &&
-        shield_.berth_m >= 0))
+        shield_.berth_m >= 0 && std::isfinite(shield_.hurry) && shield_.hurry >= 0))
     throw std::invalid_argument(
-        "dqn: the shield's wait, wait_speed, margin, margin_lag, berth_q and berth must be finite and non-negative");
+        "dqn: the shield's wait, wait_speed, margin, margin_lag, berth_q, berth and hurry must be finite and non-negative");
   if (shield_.pace && shield_.wait_m <= 0) throw std::invalid_argument("dqn: the shield's pace needs a wait");
   QNetwork src = m.net;
   copyWeights(src, net_);
@@ -119,7 +119,7 @@ int DqnController::shielded(const std::vector<double>& from) {
 }
 
 int DqnController::widestBerth(const std::vector<int>& order, int tried, const std::vector<double>& from) {
-  if (shield_.berth_q <= 0) return -1;
+  if (shield_.berth_q <= 0 || hurrying(*mirror_)) return -1;
   int best = -1;
   double widest = -1.0;
   Lasting first{0, 0};
@@ -140,9 +140,13 @@ bool DqnController::preferred(const Lasting& l, const Lasting* first) const {
   return shield_.margin_lag_m <= 0 || !recovery_.tracking() || !first || l.progress >= first->progress - shield_.margin_lag_m;
 }
 
+bool DqnController::hurrying(const FormationEnv& env) const {
+  return shield_.hurry > 0 && env.decision() >= shield_.hurry * env.settings().max_decisions;
+}
+
 double DqnController::slowSpeed(const FormationEnv& env) const {
   const FollowerSettings& f = env.settings().follower;
-  if (shield_.wait_m <= 0 || env.pairDistance() <= f.d_des_m + shield_.wait_m) return 0.0;
+  if (shield_.wait_m <= 0 || hurrying(env) || env.pairDistance() <= f.d_des_m + shield_.wait_m) return 0.0;
   return shield_.wait_speed_mps > 0 ? shield_.wait_speed_mps : f.v_max_mps;
 }
 

@@ -46,6 +46,8 @@ struct ShieldSettings {
                          ///< are not told apart [m]
   bool berth_pair = false;  ///< with berth_q: the berth is the least rim clearance of both robots,
                             ///< not of the follower alone
+  double hurry = 0.0;  ///< > 0: once this fraction of the episode's time limit has passed, the
+                      ///< wait and the berth window are off (the leader makes for the goal)
   bool pace = false;  ///< with a wait: slow the chosen command along its own arc (v and w scaled
                       ///< down to "slow") instead of trying the slow actions first, so that the
                       ///< leader keeps the path the network chose, in the predictions as well
@@ -97,6 +99,8 @@ class DqnController final : public Controller {
   /// prediction (the tracker, then the network once the recovery would end) lasts the horizon,
   /// else the shield's action.
   Command shieldedCommand();
+  /// Whether `env`'s episode has run past the hurry fraction of its time limit.
+  bool hurrying(const FormationEnv& env) const;
   /// The shield's speed limit while the pair in `env` is beyond the wait distance; 0 outside it.
   double slowSpeed(const FormationEnv& env) const;
   /// `c` slowed along its arc to the pace's speed limit in `env` (unchanged without `pace`).

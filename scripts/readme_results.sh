@@ -15,14 +15,22 @@ S2=data/models/speed/v045-follower-sensing-seed-2/leader.pt
 $bin/compare --controllers dqn:model=$S2,${W#dqn:} --maps suite --episodes 600 --out "$out/shipped/seed-2/suite"
 $bin/compare --controllers dqn:model=$S2,${W#dqn:} --maps hard,generalization --episodes 500 --out "$out/shipped/seed-2/maps"
 $bin/compare --controllers dqn:model=data/models/leader_suite.pt,shield=1 --maps suite --episodes 600 --out "$out/shipped/previous"
-# The shipped setting: the same with the berth window (both robots' clearance, within 1.5 of the
-# best Q), on the same maps, and its second seed (about 10 minutes).
+# The same with the berth window (both robots' clearance, within 1.5 of the best Q), on the same
+# maps, and its second seed (about 10 minutes).
 B=$W,berth_q=1.5,berth=0.25,berth_pair=1,margin_lag=0.1
 $bin/compare --controllers $B --maps suite --episodes 600 --out "$out/shipped/berth/suite"
 $bin/compare --controllers $B --maps easy,medium,hard,generalization,varied --episodes 500 --out "$out/shipped/berth/maps"
 $bin/compare --controllers $B --maps data/maps/extra --episodes 100 --out "$out/shipped/berth/extra"
 $bin/compare --controllers dqn:model=$S2,${B#dqn:} --maps suite --episodes 600 --out "$out/shipped/seed-2/berth/suite"
 $bin/compare --controllers dqn:model=$S2,${B#dqn:} --maps hard,generalization --episodes 500 --out "$out/shipped/seed-2/berth/maps"
+# The shipped setting: the same, giving way (no wait, no berth window) after half the episode's
+# time (about 10 minutes).
+H=$B,hurry=0.5
+$bin/compare --controllers $H --maps suite --episodes 600 --out "$out/shipped/hurry/suite"
+$bin/compare --controllers $H --maps easy,medium,hard,generalization,varied --episodes 500 --out "$out/shipped/hurry/maps"
+$bin/compare --controllers $H --maps data/maps/extra --episodes 100 --out "$out/shipped/hurry/extra"
+$bin/compare --controllers dqn:model=$S2,${H#dqn:} --maps suite --episodes 600 --out "$out/shipped/seed-2/hurry/suite"
+$bin/compare --controllers dqn:model=$S2,${H#dqn:} --maps hard,generalization --episodes 500 --out "$out/shipped/seed-2/hurry/maps"
 # The suite leader shipped before the current one (leader_suite.pt) and its final network on the
 # fixed maps, generalization and varied maps, on the extra rooms and on the suite.
 $bin/compare --model data/models/leader_suite.pt --controllers dqn,dqn:model=data/models/leader_suite_last.pt --maps easy,medium,hard,generalization,varied --episodes 500 --out "$out/leader-suite/maps"
@@ -59,13 +67,14 @@ $bin/plot_runs --maps suite --out "$out/suite-all/success_vs_difficulty" --only 
   --only dqn:model=data/models/leader_varied.pt --only dqn:model=data/models/leader_per.pt \
   "$out/suite-shield" "$out/suite-predict" "$out/suite-apf-path" "$out/suite"
 $bin/plot_runs --maps suite --out "$out/shipped/success_vs_difficulty" \
-  --only $B --name "dqn (shipped leader.pt), the shipped shield setting" --only dqn:model=$S2,${B#dqn:} --name "the same, seed 2" \
-  --only $W --name "dqn (shipped leader.pt), the same without the berth window" \
+  --only $H --name "dqn (shipped leader.pt), the shipped shield setting" --only dqn:model=$S2,${H#dqn:} --name "the same, seed 2" \
+  --only $B --name "dqn (shipped leader.pt), the same without hurry=0.5" \
   --only dqn --name "dqn (shipped leader.pt alone)" --only dqn:model=data/models/leader_suite.pt,shield=1 --name "dqn leader_suite (shipped before), shield=1" \
   --only ompl:predict=1 --name ompl:predict=1 --only apf:path=1,lookahead=0.8,path_margin=0.25 --name apf:path=1,lookahead=0.8,path_margin=0.25 \
   --only apf:waypoints=1 --name apf:waypoints=1 --only ompl --name ompl --only ompl:follower_aware=1 --name ompl:follower_aware=1 \
   --only apf --name apf --only dqn:model=data/models/leader_per.pt --name "dqn leader_per (the paper's system)" \
-  "$out/shipped/berth/suite" "$out/shipped/seed-2/berth/suite" "$out/shipped/suite" "$out/shipped/previous" \
+  "$out/shipped/hurry/suite" "$out/shipped/seed-2/hurry/suite" "$out/shipped/berth/suite" "$out/shipped/suite" \
+  "$out/shipped/previous" \
   "$out/suite-predict" "$out/suite-apf-path" "$out/suite"
 # The Reeds-Shepp solvers, paired on hard (about 20 minutes).
 $bin/compare --controllers ompl,ompl:rs_solver=exact,ompl:follower_aware=1,ompl:follower_aware=1,rs_solver=exact --maps hard --episodes 500 --out "$out/planning-speed"

@@ -48,6 +48,8 @@ case "$case_name" in
     expect_error "berth_q= needs shield=1" "$bin/compare" --controllers dqn:berth_q=1 --out "$work/o"
     expect_error "berth= and berth_pair= need berth_q > 0" "$bin/compare" --controllers dqn:shield=1,berth=0.2 --out "$work/o"
     expect_error "berth_q=-1" "$bin/compare" --controllers dqn:shield=1,berth_q=-1 --out "$work/o"
+    expect_error "hurry= needs wait > 0 or berth_q > 0" "$bin/compare" --controllers dqn:shield=1,hurry=0.5 --out "$work/o"
+    expect_error "hurry=2" "$bin/compare" --controllers dqn:shield=1,wait=0.5,hurry=2 --out "$work/o"
     expect_error "recover= needs shield=1" "$bin/compare" --controllers dqn:recover=1 --out "$work/o"
     expect_error "recover_after= and recover_for= need recover=1" "$bin/compare" --controllers dqn:shield=1,recover_for=40 --out "$work/o"
     expect_error "recover_after=0" "$bin/compare" --controllers dqn:shield=1,recover=1,recover_after=0 --out "$work/o" ;;

@@ -1073,6 +1073,38 @@ TEST(DqnController, ShieldThatPacesSlowsTheChosenActionAlongItsOwnArc) {
   EXPECT_THROW(DqnController(m, no_wait), std::invalid_argument);
 }
 
+TEST(DqnController, HurryEndsTheWaitOnceTheEpisodeRunsLong) {
+  // With hurry=H the wait is off once H of the episode's time limit has passed: on hard, paced
+  // with hurry=0.1 (from decision 40 on), the leader drives faster than wait_speed while the
+  // pair is apart, and never before decision 40, when the pair is apart too.
+  LoadedModel m = loadModel("data/models/speed/v045-follower-sensing-seed-1/leader.pt");
+  ShieldSettings s;
+  s.on = true, s.wait_m = 0.5, s.wait_speed_mps = 0.31, s.pace = true, s.hurry = 0.1;
+  const double apart_m = FollowerSettings{}.d_des_m + s.wait_m;
+  DqnController c(m, s);
+  EnvSettings es;
+  es.guidance = m.info.guidance, es.sensing = m.info.sensing;
+  FormationEnv env(es);
+  env.reset(buildRoom(fixedRoom("hard")), 5);
+  c.resetInWorld(env, 5);
+  const int from = static_cast<int>(std::ceil(s.hurry * es.max_decisions));
+  int apart_before = 0, fast_before = 0, fast_after = 0;
+  StepResult r;
+  do {
+    const Command cmd = c.command(env.view()).command;
+    const bool far = env.pairDistance() > apart_m, fast = far && std::abs(cmd.v) > 0.31 + 1e-9;
+    (env.decision() < from ? fast_before : fast_after) += fast;
+    apart_before += far && env.decision() < from;
+    r = env.step(cmd);
+  } while (!r.terminated && !r.truncated);
+  EXPECT_GT(apart_before, 5);
+  EXPECT_EQ(fast_before, 0);
+  EXPECT_GT(fast_after, 5);
+  ShieldSettings bad = s;
+  bad.hurry = std::nan("");
+  EXPECT_THROW(DqnController(m, bad), std::invalid_argument);
+}
+
 /// Successes of `c` in the episodes `episodes` of compare's seed 1 (episode i in room(i)), with
 /// the model's guidance and sensing; `off_table`, when given, counts the commands the model's
 /// action table lacks; `follower_clear`, when given, gets each episode's least follower rim
