@@ -1036,12 +1036,17 @@ TEST(DqnController, ShieldThatWaitsAtASpeedOfItsOwnDrivesNoFasterThanIt) {
   EXPECT_THROW(DqnController(m, bad), std::invalid_argument);
 }
 
-TEST(DqnController, ShieldThatPacesSlowsTheChosenActionAlongItsOwnArc) {
-  // With pace=1 the wait keeps the network's choice and slows it: while the pair is apart every
-  // command is no faster than wait_speed and has the curvature of an action of the table.
-  LoadedModel m = loadModel("data/models/speed/v045-follower-sensing-seed-1/leader.pt");
-  ShieldSettings s;
-  s.on = true, s.wait_m = 0.5, s.wait_speed_mps = 0.31, s.pace = true;
+/// One decision of a drive: its number, whether the pair was more than d_des + wait apart, and
+/// the command.
+struct Decision {
+  int at;
+  bool apart;
+  Command cmd;
+};
+
+/// `m` behind the shield `s` through one episode of hard (seed 5), in a world that observes as
+/// the model was trained to; the episode's outcome into `outcome`.
+std::vector<Decision> driveHard(const LoadedModel& m, const ShieldSettings& s, Outcome& outcome) {
   const double apart_m = FollowerSettings{}.d_des_m + s.wait_m;
   DqnController c(m, s);
   EnvSettings es;
@@ -1049,21 +1054,34 @@ TEST(DqnController, ShieldThatPacesSlowsTheChosenActionAlongItsOwnArc) {
   FormationEnv env(es);
   env.reset(buildRoom(fixedRoom("hard")), 5);
   c.resetInWorld(env, 5);
-  const std::vector<Command>& table = m.info.actions.actions;
-  int apart = 0, scaled = 0, off_arc = 0, fast = 0;
+  std::vector<Decision> out;
   StepResult r;
   do {
-    const bool far = env.pairDistance() > apart_m;
-    const Command cmd = c.command(env.view()).command;
+    out.push_back({env.decision(), env.pairDistance() > apart_m, c.command(env.view()).command});
+    r = env.step(out.back().cmd);
+  } while (!r.terminated && !r.truncated);
+  outcome = r.outcome;
+  return out;
+}
+
+TEST(DqnController, ShieldThatPacesSlowsTheChosenActionAlongItsOwnArc) {
+  // With pace=1 the wait keeps the network's choice and slows it: while the pair is apart every
+  // command is no faster than wait_speed and has the curvature of an action of the table.
+  LoadedModel m = loadModel("data/models/speed/v045-follower-sensing-seed-1/leader.pt");
+  ShieldSettings s;
+  s.on = true, s.wait_m = 0.5, s.wait_speed_mps = 0.31, s.pace = true;
+  const std::vector<Command>& table = m.info.actions.actions;
+  int apart = 0, scaled = 0, off_arc = 0, fast = 0;
+  Outcome outcome;
+  for (const auto& [at, far, cmd] : driveHard(m, s, outcome)) {
     const bool in_table = std::any_of(table.begin(), table.end(), [&](const Command& a) { return a.v == cmd.v && a.w == cmd.w; });
     const bool on_arc = std::any_of(table.begin(), table.end(), [&](const Command& a) {
       return std::abs(a.v) > std::abs(cmd.v) && std::abs(a.w * cmd.v - a.v * cmd.w) < 1e-9;  // same w / v, slower
     });
     apart += far, fast += far && std::abs(cmd.v) > 0.31 + 1e-9;
     scaled += far && !in_table && on_arc, off_arc += !in_table && !on_arc;
-    r = env.step(cmd);
-  } while (!r.terminated && !r.truncated);
-  EXPECT_EQ(r.outcome, Outcome::kSuccess);
+  }
+  EXPECT_EQ(outcome, Outcome::kSuccess);
   EXPECT_GT(apart, 10);
   EXPECT_EQ(fast, 0);
   EXPECT_GT(scaled, apart / 2);  // mostly a faster action of the table, slowed
@@ -1080,23 +1098,14 @@ TEST(DqnController, HurryEndsTheWaitOnceTheEpisodeRunsLong) {
   LoadedModel m = loadModel("data/models/speed/v045-follower-sensing-seed-1/leader.pt");
   ShieldSettings s;
   s.on = true, s.wait_m = 0.5, s.wait_speed_mps = 0.31, s.pace = true, s.hurry = 0.1;
-  const double apart_m = FollowerSettings{}.d_des_m + s.wait_m;
-  DqnController c(m, s);
-  EnvSettings es;
-  es.guidance = m.info.guidance, es.sensing = m.info.sensing;
-  FormationEnv env(es);
-  env.reset(buildRoom(fixedRoom("hard")), 5);
-  c.resetInWorld(env, 5);
-  const int from = static_cast<int>(std::ceil(s.hurry * es.max_decisions));
+  const int from = static_cast<int>(std::ceil(s.hurry * EnvSettings{}.max_decisions));
   int apart_before = 0, fast_before = 0, fast_after = 0;
-  StepResult r;
-  do {
-    const Command cmd = c.command(env.view()).command;
-    const bool far = env.pairDistance() > apart_m, fast = far && std::abs(cmd.v) > 0.31 + 1e-9;
-    (env.decision() < from ? fast_before : fast_after) += fast;
-    apart_before += far && env.decision() < from;
-    r = env.step(cmd);
-  } while (!r.terminated && !r.truncated);
+  Outcome outcome;
+  for (const auto& [at, far, cmd] : driveHard(m, s, outcome)) {
+    const bool fast = far && std::abs(cmd.v) > 0.31 + 1e-9;
+    (at < from ? fast_before : fast_after) += fast;
+    apart_before += far && at < from;
+  }
   EXPECT_GT(apart_before, 5);
   EXPECT_EQ(fast_before, 0);
   EXPECT_GT(fast_after, 5);
