@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <optional>
 #include <stdexcept>
 
 namespace fb {
@@ -65,20 +66,20 @@ DqnController::Lasting DqnController::predict(const std::vector<double>& from, N
   sim_stack_ = stack_;
   const int lasting = shield_.horizon + 1;
   int clear = lasting;  // the first decision that ends below the margin
-  double follower_clear = sim_->followerClearance(), pair_clear = std::min(follower_clear, sim_->leaderClearance());
+  double follower_clear = sim_->followerClearance(), leader_clear = sim_->leaderClearance();
   for (int d = 0; d < shield_.horizon; ++d) {
     const StepResult r = sim_->step(paced(next(d), *sim_));
-    if (r.outcome == Outcome::kSuccess || r.truncated) return {lasting, clear, recovery_.pathLength(), follower_clear, pair_clear};
+    if (r.outcome == Outcome::kSuccess || r.truncated) return {lasting, clear, recovery_.pathLength(), follower_clear, leader_clear};
     if (r.terminated) return {d, std::min(clear, d)};
     follower_clear = std::min(follower_clear, sim_->followerClearance());
-    pair_clear = std::min({pair_clear, follower_clear, sim_->leaderClearance()});
+    leader_clear = std::min(leader_clear, sim_->leaderClearance());
     if (clear == lasting && std::min(sim_->leaderClearance(), sim_->followerClearance()) < shield_.margin_m) clear = d;
     sim_stack_.push(r.observation);
   }
   // The leader moves under 0.1 m a decision: the window reaches as far as the horizon can.
   const double reach = 0.1 * shield_.horizon + 0.5;
   const double progress = recovery_.tracking() ? recovery_.progressAt(sim_->leader(), reach) : 0.0;
-  return {lasting, clear, progress, follower_clear, pair_clear};
+  return {lasting, clear, progress, follower_clear, leader_clear};
 }
 
 Command DqnController::shieldedCommand() {
@@ -102,11 +103,16 @@ int DqnController::shielded(const std::vector<double>& from) {
   if (const double slow = slowSpeed(*mirror_); slow > 0 && !shield_.pace)  // wait for the follower: slow actions first
     std::stable_partition(order.begin(), order.end(), [&](int a) { return info_.actions.actions[a].v <= slow; });
   const int tried = std::min<int>(shield_.candidates, static_cast<int>(order.size()));
-  if (const int widest = widestBerth(order, tried, from); widest >= 0) return widest;
+  std::vector<std::optional<Lasting>> seen(static_cast<size_t>(tried));  // predictions are deterministic
+  const auto at = [&](int k) -> const Lasting& {
+    if (!seen[k]) seen[k] = lasts(order[k], from);
+    return *seen[k];
+  };
+  if (const int widest = widestBerth(order, tried, at); widest >= 0) return widest;
   int longest = order[0], longest_len = -1, first_safe = -1;
   Lasting first{0, 0};
   for (int k = 0; k < tried; ++k) {
-    const Lasting l = lasts(order[k], from);
+    const Lasting& l = at(k);
     if (l.clear > shield_.horizon && preferred(l, first_safe >= 0 ? &first : nullptr))
       return order[k];  // safe and clear: the best-Q such action
     if (l.safe > shield_.horizon) {
@@ -118,18 +124,20 @@ int DqnController::shielded(const std::vector<double>& from) {
   return first_safe >= 0 ? first_safe : longest;
 }
 
-int DqnController::widestBerth(const std::vector<int>& order, int tried, const std::vector<double>& from) {
+int DqnController::widestBerth(const std::vector<int>& order, int tried,
+                               const std::function<const Lasting&(int)>& at) {
   if (shield_.berth_q <= 0 || hurrying(*mirror_)) return -1;
   int best = -1;
   double widest = -1.0;
   Lasting first{0, 0};
   bool have_first = false;
   for (int k = 0; k < tried && q_[order[k]] >= q_[order[0]] - shield_.berth_q; ++k) {
-    const Lasting l = lasts(order[k], from);
+    const Lasting& l = at(k);
     if (l.safe <= shield_.horizon) continue;
     if (!have_first) first = l, have_first = true;
     if (l.clear <= shield_.horizon || !preferred(l, &first)) continue;
-    const double berth = std::min(shield_.berth_pair ? l.pair_clear : l.follower_clear, shield_.berth_m);
+    const double clear = shield_.berth_pair ? std::min(l.follower_clear, l.leader_clear) : l.follower_clear;
+    const double berth = std::min(clear, shield_.berth_m);
     if (berth > widest) best = order[k], widest = berth;
     if (widest >= shield_.berth_m) break;  // no later candidate is wider, and ties go to the higher Q
   }

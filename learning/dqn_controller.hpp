@@ -2,6 +2,7 @@
 // The `dqn` leader: greedy actions of a trained model (SPEC section 5), with its own frame stack,
 // optionally behind a follower shield.
 #include <filesystem>
+#include <functional>
 #include <memory>
 
 #include "learning/frame_stack.hpp"
@@ -80,13 +81,14 @@ class DqnController final : public Controller {
     int safe, clear;
     double progress = 0.0;  ///< with a margin lag: the leader's path progress at the end [m]
     double follower_clear = 0.0;  ///< the follower's least rim clearance in the prediction [m]
-    double pair_clear = 0.0;      ///< both robots' least rim clearance in the prediction [m]
+    double leader_clear = 0.0;    ///< the leader's least rim clearance in the prediction [m]
   };
   Lasting lasts(int action, const std::vector<double>& from);
   /// With berth_q: among the first candidates of `order` within berth_q of the first one's Q, the
   /// one that lasts the horizon, keeps the margin (and is preferred) and whose follower keeps the
-  /// widest berth; -1 when there is none (the shield then chooses as without berth_q).
-  int widestBerth(const std::vector<int>& order, int tried, const std::vector<double>& from);
+  /// widest berth; -1 when there is none (the shield then chooses as without berth_q). `at(k)` is
+  /// the prediction of candidate order[k], made once per decision and shared with the shield.
+  int widestBerth(const std::vector<int>& order, int tried, const std::function<const Lasting&(int)>& at);
   /// Whether the candidate `l`, which keeps the margin, is preferred: always without a margin
   /// lag; with one, when no collision-free candidate came before it or it ends within the lag of
   /// the first one's progress (`first`).
