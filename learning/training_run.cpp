@@ -156,6 +156,17 @@ class TrainingRun {
   Map mapOf(Slot& sl);
   /// One step of every environment while the learner updates; returns the episodes that ended.
   std::vector<std::pair<int, Outcome>> vectorStep();
+  /// The learner's part of a vector step: the last step's transitions into replay, the updates,
+  /// the weight average, and the next actor network packed from the online one.
+  void learnerJob(double beta, double lr);
+  /// Slot i's step with the greedy action `greedy` (or epsilon's random one).
+  void actorStep(int i, std::vector<std::pair<int, Outcome>>& ended, int greedy);
+  /// Adds the last vector step's transitions to replay (the learner is idle).
+  void addPending();
+  bool learning() const;
+  /// The network the run validates and saves: the weight average with --average-tau, else the
+  /// online network.
+  QNetwork& kept() { return s_.average_tau > 0 ? average_ : agent_.online(); }
   /// Logs the ended episodes and starts new ones; true when a validation is due.
   bool endEpisodes(const std::vector<std::pair<int, Outcome>>& ended);
   void validateNow();
@@ -171,10 +182,11 @@ class TrainingRun {
   const AgentDesign d_;
   const EnvSettings es_;
   DqnAgent agent_;
-  QNetwork actor_, helper_;   ///< the online network as of the last learning step, and a copy
+  QNetwork helper_;           ///< a copy of the validated network for validation's second thread
   QNetwork average_;          ///< with --average-tau: the average of the online network's weights
-  GreedyNetwork actor_fast_;  ///< the actor's forward pass, packed from actor_ while the learner works
-  bool actor_stale_ = false;
+  /// The actor's forward pass: the online network as of the last learning step, and the buffer
+  /// the learner packs the next one into while the actor steps (swapped once the learner is done).
+  GreedyNetwork actor_fast_, actor_next_;
   std::unique_ptr<ReplayBuffer> replay_;
   const uint64_t base_;
   std::mt19937_64 sample_rng_, action_rng_, curriculum_rng_;
@@ -196,9 +208,16 @@ class TrainingRun {
   std::ofstream csv_, val_, diag_csv_;
   std::vector<Slot> slots_;
   Worker learner_;
-  std::vector<float> obs_batch_, t_next_;  ///< the actor's batch and the stacks after the step
-  std::vector<NStepQueue::Ready> t_ready_;  ///< the transitions the step completed
-  std::vector<int> t_slot_;                 ///< ... and the slot of each (whose t_next_ they end in)
+  /// The transitions of one vector step: the n-step transitions it completed, the slot of each,
+  /// and the stacks after the step (each transition's next state is its slot's).
+  struct StepTransitions {
+    std::vector<NStepQueue::Ready> ready;
+    std::vector<int> slot;
+    std::vector<float> next;
+  };
+  std::vector<float> obs_batch_;  ///< the actor's batch
+  StepTransitions stepping_;      ///< what the actor's step in progress completes
+  StepTransitions pending_;       ///< the last step's, not yet in replay (the next learner job adds them)
   std::uniform_real_distribution<double> u01_{0.0, 1.0};
   std::uniform_int_distribution<int> any_action_;
 };
@@ -234,18 +253,17 @@ AgentDesign seededDesign(const TrainSettings& s) {
 TrainingRun::TrainingRun(const TrainSettings& s, const std::filesystem::path& out, bool resume)
     : s_(s), out_(out), resume_(resume), ckpt_(out / "checkpoint.pt"), csv_path_(out / "training.csv"),
       val_path_(out / "validation.csv"), diag_path_(out / "diagnostics.csv"), d_(seededDesign(s)), es_(envSettingsFor(s, d_)),
-      agent_(d_.net, agentSettings(s)), actor_(d_.net), helper_(d_.net), average_(d_.net),
+      agent_(d_.net, agentSettings(s)), helper_(d_.net), average_(d_.net),
       replay_(makeReplay(s, d_)), base_(static_cast<uint64_t>(s.seed)), sample_rng_(splitmix64(base_ * 4 + 1)),
       action_rng_(splitmix64(base_ * 4 + 2)), curriculum_rng_(splitmix64(base_ * 4 + 3)), cs_(curriculumOf(s)),
       fixed_map_(s.curriculum ? Map{} : resolveTrainingMap(s.maps)),
       info_{d_.net, d_.features, d_.stack, d_.actions, parseAblations(s.ablation), modelSettings(s), "", es_.guidance,
             es_.sensing} {
-  copyWeights(agent_.online(), actor_);
   copyWeights(agent_.online(), average_);
-  actor_fast_.load(actor_);
+  actor_fast_.load(agent_.online());
   any_action_ = std::uniform_int_distribution<int>(0, d_.actions.size() - 1);
   const size_t n = static_cast<size_t>(s.envs), in = static_cast<size_t>(d_.net.inputs);
-  obs_batch_.resize(n * in), t_next_.resize(n * in);
+  obs_batch_.resize(n * in), stepping_.next.resize(n * in), pending_.next.resize(n * in);
 }
 
 void TrainingRun::restore(torch::serialize::InputArchive& saved) {
@@ -271,8 +289,7 @@ void TrainingRun::restore(torch::serialize::InputArchive& saved) {
   readRng(saved, "rng_sample", sample_rng_);
   readRng(saved, "rng_action", action_rng_);
   readRng(saved, "rng_curriculum", curriculum_rng_);
-  copyWeights(agent_.online(), actor_);
-  actor_fast_.load(actor_);
+  actor_fast_.load(agent_.online());
   torch::serialize::InputArchive a_average;
   if (s_.average_tau > 0 && saved.try_read("average", a_average)) average_->load(a_average);
   else copyWeights(agent_.online(), average_);  // a checkpoint without it: the average starts here
@@ -368,7 +385,8 @@ void TrainingRun::startSlots(torch::serialize::InputArchive& saved) {
 void TrainingRun::validateNow() {
   const int ve = static_cast<int>(s_.validation_episodes);
   const Map hard = buildRoom(fixedRoom("hard"));
-  QNetwork& validated = s_.average_tau > 0 ? average_ : actor_;  // the network the run saves
+  addPending();  // the replay size it logs counts the last step's transitions
+  QNetwork& validated = kept();
   copyWeights(validated, helper_);
   GreedyRecord hard_out, gen_out;
   Worker side;
@@ -406,6 +424,7 @@ void TrainingRun::validateNow() {
 
 void TrainingRun::checkpoint() {
   namespace fs = std::filesystem;
+  addPending();
   csv_.flush();
   val_.flush();
   diag_csv_.flush();
@@ -443,59 +462,72 @@ void TrainingRun::checkpoint() {
   fs::rename(tmp, ckpt_);
 }
 
+void TrainingRun::addPending() {
+  const int64_t in_dim = d_.net.inputs;
+  for (size_t k = 0; k < pending_.ready.size(); ++k) {
+    const NStepQueue::Ready& t = pending_.ready[k];
+    replay_->add(t.obs.data(), t.action, t.reward, &pending_.next[pending_.slot[k] * in_dim], t.terminated, t.steps);
+  }
+  pending_.ready.clear(), pending_.slot.clear();
+}
+
+bool TrainingRun::learning() const {
+  return s_.updates_per_step > 0 && replay_->size() >= s_.learning_starts;
+}
+
+void TrainingRun::learnerJob(double beta, double lr) {
+  addPending();  // the last step's transitions enter replay before this step's samples, as they always did
+  agent_.setLearningRate(lr);
+  for (int64_t k = 0; k < s_.updates_per_step; ++k) {
+    ReplayBatch b = replay_->sample(static_cast<int>(s_.batch), sample_rng_, beta);
+    UpdateStats st = agent_.update(b);
+    replay_->updatePriorities(b.indices, st.td_abs);
+    diag_.add(st);
+    last_loss_ = st.loss;
+    last_q_ = st.mean_q;
+  }
+  if (s_.average_tau > 0)  // the same as one Polyak step per update of this vector step
+    polyakUpdate(agent_.online(), average_, 1.0 - std::pow(1.0 - s_.average_tau, double(s_.updates_per_step)));
+  actor_next_.load(agent_.online());
+}
+
+void TrainingRun::actorStep(int i, std::vector<std::pair<int, Outcome>>& ended, int greedy) {
+  const int64_t in_dim = d_.net.inputs;
+  Slot& sl = slots_[i];
+  const int a = u01_(action_rng_) < sl.eps ? any_action_(action_rng_) : greedy;
+  const StepResult r = sl.env->step(d_.actions.actions[a]);
+  const bool over = r.terminated || r.truncated;
+  sl.nstep.push(sl.stack.values().data(), static_cast<int>(in_dim), a, r.reward, over, storedAsTerminal(r),
+                stepping_.ready);
+  stepping_.slot.resize(stepping_.ready.size(), i);
+  sl.stack.push(r.observation);
+  std::copy(sl.stack.values().begin(), sl.stack.values().end(), stepping_.next.begin() + i * in_dim);
+  sl.ret += r.reward;
+  ++sl.length;
+  if (over) ended.push_back({i, r.outcome});
+}
+
 std::vector<std::pair<int, Outcome>> TrainingRun::vectorStep() {
   const int n = static_cast<int>(slots_.size());
   const int64_t in_dim = d_.net.inputs;
-  const bool learn = replay_->size() >= s_.learning_starts && s_.updates_per_step > 0;
+  if (!learning()) addPending();  // before learning starts the main thread adds them, and counts them
+  const bool learn = learning();
   const double beta = perBeta(s_, double(completed_) / double(s_.episodes));
   const double lr = learningRate(s_, double(completed_) / double(s_.episodes));
-  if (learn) {
-    learner_.post([this, beta, lr] {
-      agent_.setLearningRate(lr);
-      for (int64_t k = 0; k < s_.updates_per_step; ++k) {
-        ReplayBatch b = replay_->sample(static_cast<int>(s_.batch), sample_rng_, beta);
-        UpdateStats st = agent_.update(b);
-        replay_->updatePriorities(b.indices, st.td_abs);
-        diag_.add(st);
-        last_loss_ = st.loss;
-        last_q_ = st.mean_q;
-      }
-    });
-  }
-  // Actor: one step of every environment with epsilon-greedy actions of the actor's copy.
-  if (actor_stale_) actor_fast_.load(actor_);
-  actor_stale_ = false;
+  if (learn) learner_.post([this, beta, lr] { learnerJob(beta, lr); });
+  // Actor: one step of every environment with epsilon-greedy actions of the actor's network.
   for (int i = 0; i < n; ++i)
     std::copy(slots_[i].stack.values().begin(), slots_[i].stack.values().end(), obs_batch_.begin() + i * in_dim);
   const std::vector<int> greedy = actor_fast_.greedy(obs_batch_.data(), n);
   std::vector<std::pair<int, Outcome>> ended;
-  for (int i = 0; i < n; ++i) {
-    Slot& sl = slots_[i];
-    const int a = u01_(action_rng_) < sl.eps ? any_action_(action_rng_) : greedy[i];
-    const StepResult r = sl.env->step(d_.actions.actions[a]);
-    const bool over = r.terminated || r.truncated;
-    sl.nstep.push(sl.stack.values().data(), static_cast<int>(in_dim), a, r.reward, over, storedAsTerminal(r), t_ready_);
-    t_slot_.resize(t_ready_.size(), i);
-    sl.stack.push(r.observation);
-    std::copy(sl.stack.values().begin(), sl.stack.values().end(), t_next_.begin() + i * in_dim);
-    sl.ret += r.reward;
-    ++sl.length;
-    if (over) ended.push_back({i, r.outcome});
-  }
+  for (int i = 0; i < n; ++i) actorStep(i, ended, greedy[i]);
   if (learn) learner_.wait();
-  for (size_t k = 0; k < t_ready_.size(); ++k) {
-    const NStepQueue::Ready& t = t_ready_[k];
-    replay_->add(t.obs.data(), t.action, t.reward, &t_next_[t_slot_[k] * in_dim], t.terminated, t.steps);
-  }
-  t_ready_.clear(), t_slot_.clear();
+  std::swap(pending_, stepping_);  // the learner has added the old pending ones: stepping_ is empty
   transitions_ += n;
   ++vector_steps_;
   if (learn) {
     updates_ += s_.updates_per_step;
-    if (s_.average_tau > 0)  // the same as one Polyak step per update of this vector step
-      polyakUpdate(agent_.online(), average_, 1.0 - std::pow(1.0 - s_.average_tau, double(s_.updates_per_step)));
-    copyWeights(agent_.online(), actor_);
-    actor_stale_ = true;
+    std::swap(actor_fast_, actor_next_);
   }
   return ended;
 }
@@ -539,7 +571,7 @@ TrainSummary TrainingRun::finish() {
   // run changes nothing and validates nothing again.
   const bool ended_now = start_completed_ < s_.episodes;
   if (sum_.finished && ended_now && last_validation_ != completed_) validateNow();
-  QNetwork& last = s_.average_tau > 0 ? average_ : agent_.online();
+  QNetwork& last = kept();
   saveModel(out_ / "model_last.pt", last, info_);
   if (s_.average_tau > 0) saveModel(out_ / "model_last_online.pt", agent_.online(), info_);
   if (sum_.best_score < 0) saveModel(out_ / "model_best.pt", last, info_);
