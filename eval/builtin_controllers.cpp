@@ -14,33 +14,38 @@ namespace fb {
 namespace {
 
 /// Refuses a `dqn` shield setting that would change nothing, so that a misspelt study does not
-/// run silently as another: a shield setting without shield=1, a wait_speed without a wait, a
-/// recovery setting without recover=1, a berth without berth_q.
+/// run silently as another: every shield setting needs shield=1, and a setting that modifies
+/// another (wait_speed and pace the wait, berth and berth_pair the berth window, ...) needs it on.
 void refuseIdleSettings(const ShieldSettings& s) {
   const ShieldSettings d;
-  const bool recovery_tuned = s.recovery.after != d.recovery.after || s.recovery.drive != d.recovery.drive;
-  if (!s.on) {
-    for (auto [key, set] : {std::pair{"horizon", s.horizon != d.horizon}, {"candidates", s.candidates != d.candidates},
-                            {"hold", s.hold != d.hold}, {"wait", s.wait_m != d.wait_m},
-                            {"wait_speed", s.wait_speed_mps != d.wait_speed_mps}, {"pace", s.pace},
-                            {"margin", s.margin_m != d.margin_m}, {"margin_lag", s.margin_lag_m != d.margin_lag_m},
-                            {"berth_q", s.berth_q != d.berth_q}, {"berth", s.berth_m != d.berth_m}, {"berth_pair", s.berth_pair},
-                            {"hurry", s.hurry != d.hurry},
-                            {"recover", s.recovery.on}, {"recover_after", s.recovery.after != d.recovery.after},
-                            {"recover_for", s.recovery.drive != d.recovery.drive}})
-      if (set) throw std::invalid_argument(std::string("dqn: parameter ") + key + "= needs shield=1");
+  struct Setting {
+    const char* key;
+    bool set;          ///< differs from its default
+    bool modifies;     ///< what it modifies is on (true for the settings that modify nothing else)
+    const char* needs; ///< what it modifies, as the error names it
+  };
+  const bool waits = s.wait_m > 0, window = s.berth_q > 0, recovers = s.recovery.on;
+  const Setting settings[] = {
+      {"horizon", s.horizon != d.horizon, true, ""},
+      {"candidates", s.candidates != d.candidates, true, ""},
+      {"hold", s.hold != d.hold, true, ""},
+      {"wait", s.wait_m != d.wait_m, true, ""},
+      {"wait_speed", s.wait_speed_mps != d.wait_speed_mps, waits, "wait > 0"},
+      {"pace", s.pace, waits, "wait > 0"},
+      {"margin", s.margin_m != d.margin_m, true, ""},
+      {"margin_lag", s.margin_lag_m != d.margin_lag_m, s.margin_m > 0 || window, "margin > 0 or berth_q > 0"},
+      {"berth_q", s.berth_q != d.berth_q, true, ""},
+      {"berth", s.berth_m != d.berth_m, window, "berth_q > 0"},
+      {"berth_pair", s.berth_pair, window, "berth_q > 0"},
+      {"hurry", s.hurry != d.hurry, waits || window, "wait > 0 or berth_q > 0"},
+      {"recover", recovers, true, ""},
+      {"recover_after", s.recovery.after != d.recovery.after, recovers, "recover=1"},
+      {"recover_for", s.recovery.drive != d.recovery.drive, recovers, "recover=1"},
+  };
+  for (const Setting& x : settings) {
+    const char* needs = !x.set ? nullptr : !s.on ? "shield=1" : !x.modifies ? x.needs : nullptr;
+    if (needs) throw std::invalid_argument(std::string("dqn: parameter ") + x.key + "= needs " + needs);
   }
-  if (s.wait_speed_mps != d.wait_speed_mps && s.wait_m <= 0)
-    throw std::invalid_argument("dqn: parameter wait_speed= needs wait > 0");
-  if (s.pace && s.wait_m <= 0) throw std::invalid_argument("dqn: parameter pace= needs wait > 0");
-  if (s.margin_lag_m != d.margin_lag_m && s.margin_m <= 0 && s.berth_q <= 0)
-    throw std::invalid_argument("dqn: parameter margin_lag= needs margin > 0 or berth_q > 0");
-  if (s.hurry != d.hurry && s.wait_m <= 0 && s.berth_q <= 0)
-    throw std::invalid_argument("dqn: parameter hurry= needs wait > 0 or berth_q > 0");
-  if ((s.berth_m != d.berth_m || s.berth_pair) && s.berth_q <= 0)
-    throw std::invalid_argument("dqn: parameters berth= and berth_pair= need berth_q > 0");
-  if (recovery_tuned && !s.recovery.on)
-    throw std::invalid_argument("dqn: parameters recover_after= and recover_for= need recover=1");
 }
 
 /// The `dqn` shield's parameters.

@@ -46,12 +46,13 @@ case "$case_name" in
     expect_error "margin_lag= needs margin > 0 or berth_q > 0" "$bin/compare" --controllers dqn:shield=1,margin_lag=0.2 --out "$work/o"
     expect_error "margin_lag=nan" "$bin/compare" --controllers dqn:shield=1,margin=0.1,margin_lag=nan --out "$work/o"
     expect_error "berth_q= needs shield=1" "$bin/compare" --controllers dqn:berth_q=1 --out "$work/o"
-    expect_error "berth= and berth_pair= need berth_q > 0" "$bin/compare" --controllers dqn:shield=1,berth=0.2 --out "$work/o"
+    expect_error "berth= needs berth_q > 0" "$bin/compare" --controllers dqn:shield=1,berth=0.2 --out "$work/o"
+    expect_error "berth_pair= needs berth_q > 0" "$bin/compare" --controllers dqn:shield=1,berth_pair=1 --out "$work/o"
     expect_error "berth_q=-1" "$bin/compare" --controllers dqn:shield=1,berth_q=-1 --out "$work/o"
     expect_error "hurry= needs wait > 0 or berth_q > 0" "$bin/compare" --controllers dqn:shield=1,hurry=0.5 --out "$work/o"
     expect_error "hurry=2" "$bin/compare" --controllers dqn:shield=1,wait=0.5,hurry=2 --out "$work/o"
     expect_error "recover= needs shield=1" "$bin/compare" --controllers dqn:recover=1 --out "$work/o"
-    expect_error "recover_after= and recover_for= need recover=1" "$bin/compare" --controllers dqn:shield=1,recover_for=40 --out "$work/o"
+    expect_error "recover_for= needs recover=1" "$bin/compare" --controllers dqn:shield=1,recover_for=40 --out "$work/o"
     expect_error "recover_after=0" "$bin/compare" --controllers dqn:shield=1,recover=1,recover_after=0 --out "$work/o" ;;
   compare_missing_map)
     expect_error "no such map" "$bin/compare" --controllers apf --maps /no/such.yaml --out "$work/o" ;;
