@@ -1376,6 +1376,48 @@ TEST(Trainer, CheckpointRoundTripAndResume) {
   std::filesystem::remove_all(dir);
 }
 
+/// Column `k` (from 0) of each data row of a CSV file.
+std::vector<std::string> csvColumn(const std::filesystem::path& file, int k) {
+  std::ifstream in(file);
+  std::string line;
+  std::getline(in, line);  // header
+  std::vector<std::string> out;
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    std::string cell;
+    for (int i = 0; i <= k; ++i) std::getline(ss, cell, ',');
+    out.push_back(cell);
+  }
+  return out;
+}
+
+TEST(Trainer, ReplayHoldsEveryStepByEachValidation) {
+  // The learner adds each vector step's transitions at the start of its next job; a validation
+  // (and a checkpoint) adds those still pending first. With one environment and one-step returns,
+  // a validation right after episode E must see one transition per decision of episodes 1..E.
+  const auto dir = tempDir("replay_count");
+  TrainSettings s = tinySettings(openMapFile(dir));
+  s.envs = 1;
+  s.validate_every = 4;
+  Trainer(s, dir / "run", false).run();
+  const auto lengths = csvColumn(dir / "run" / "training.csv", 6);
+  const auto episodes = csvColumn(dir / "run" / "diagnostics.csv", 0);
+  const auto replay = csvColumn(dir / "run" / "diagnostics.csv", 11);
+  ASSERT_EQ(lengths.size(), 24u);
+  ASSERT_EQ(replay.size(), 6u);
+  int64_t steps = 0;
+  size_t row = 0;
+  for (size_t e = 0; e < lengths.size(); ++e) {
+    steps += std::stoll(lengths[e]);
+    if (row < episodes.size() && std::stoll(episodes[row]) == static_cast<int64_t>(e + 1)) {
+      EXPECT_EQ(std::stoll(replay[row++]), steps) << "validation at episode " << e + 1;
+    }
+  }
+  EXPECT_EQ(row, replay.size());
+  EXPECT_GT(steps, s.learning_starts) << "the run must learn, so that its learner adds the transitions";
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Trainer, CurriculumThroughRunFollowsItsPhases) {
   const auto dir = tempDir("curriculum_run");
   TrainSettings s = tinySettings(openMapFile(dir));
