@@ -161,7 +161,8 @@ class TrainingRun {
   void learnerJob(double beta, double lr);
   /// Slot i's step with the greedy action `greedy` (or epsilon's random one).
   void actorStep(int i, std::vector<std::pair<int, Outcome>>& ended, int greedy);
-  /// Adds the last vector step's transitions to replay (the learner is idle).
+  /// Adds the last vector step's transitions to replay: in the learner's job, or on the main thread
+  /// while the learner is idle (before learning starts, and before a validation or a checkpoint).
   void addPending();
   bool learning() const;
   /// The network the run validates and saves: the weight average with --average-tau, else the
