@@ -93,6 +93,7 @@ std::vector<SettingField> settingFields(TrainSettings& s) {
       {"phase1-pair-collision", "curriculum: pair-collision distance in phase 1 [m]", &s.phase1_pair_collision},
       {"validate-every", "greedy validation every this many episodes (0: never)", &s.validate_every},
       {"validation-episodes", "validation episodes per map set (hard, generalization)", &s.validation_episodes},
+      {"keep-validated", "also save every validated network as validated/episode-N.pt, for model-selection studies (under 1 MB each at the default widths)", &s.keep_validated},
       {"checkpoint-minutes", "checkpoint interval [min]", &s.checkpoint_minutes},
       {"max-minutes", "stop cleanly with a checkpoint after this long [min]; 0: no limit", &s.max_minutes},
       {"update-threads", "threads of each gradient update: 1, 2, or 0 for 2 where the machine has two cores (the result is the same)", &s.update_threads},

@@ -88,6 +88,7 @@ struct TrainSettings {
   double phase1_pair_collision = 0.35;  ///< curriculum: pair-collision distance in phase 1 [m]
   int64_t validate_every = 1000;   ///< greedy validation every this many episodes
   int64_t validation_episodes = 50;  ///< per validation map set (hard, generalization)
+  bool keep_validated = false;     ///< also save every validated network (validated/episode-N.pt)
   double checkpoint_minutes = 5.0; ///< checkpoint interval
   double max_minutes = 0.0;        ///< stop cleanly (with a checkpoint) after this long; 0 = no limit
   int64_t update_threads = 0;      ///< threads of each update (1, 2; 0: 2 where there are two cores); same result

@@ -129,13 +129,15 @@ void readSlot(torch::serialize::InputArchive& ar, int i, Slot& sl, const std::fu
     sl.nstep.restore(std::vector<double>(q.data_ptr<double>(), q.data_ptr<double>() + q.numel()), sl.stack.size());
 }
 
-/// The training settings a model file records: all but the session controls (time limits, threads),
-/// which do not change the network, so an interrupted and resumed run saves the same bytes.
+/// The training settings a model file records: all but the session controls (time limits, threads,
+/// kept snapshots), which do not change the network, so an interrupted and resumed run saves the
+/// same bytes, and a run that keeps its validated networks saves the same model_best.pt.
 std::map<std::string, std::string> modelSettings(const TrainSettings& s) {
   auto m = settingsAsText(s);
   m.erase("max-minutes");
   m.erase("checkpoint-minutes");
   m.erase("update-threads");
+  m.erase("keep-validated");
   return m;
 }
 
@@ -405,6 +407,10 @@ void TrainingRun::validateNow() {
   const double hr = double(hard_ok) / ve, gr = double(gen_ok) / ve, score = 0.5 * (hr + gr);
   sum_.last_score = score;
   const bool best = score > sum_.best_score;
+  if (s_.keep_validated) {
+    std::filesystem::create_directories(out_ / "validated");
+    saveModel(out_ / "validated" / ("episode-" + std::to_string(completed_) + ".pt"), validated, info_);
+  }
   if (best) {
     sum_.best_score = score;
     sum_.best_episode = completed_;

@@ -502,6 +502,35 @@ PY
     python3 scripts/stability.py --reach 1.01 data/models/leader.validation.csv 2>"$work/err" && fail "--reach above 1"
     python3 scripts/stability.py README.md 2>"$work/err" && fail "not a run"
     grep -q "not a training folder" "$work/err" || fail "no reason given" ;;
+  selection_script)
+    # scripts/selection.py: a row per validated network (--keep-validated), the trainer's pick is
+    # model_best.pt and scores what compare gives that file on the same episodes, the oracle is
+    # the best test row, and a run without validated networks is refused with its reason
+    args=(--maps easy --episodes 60 --envs 4 --hidden 32 --head 16 --buffer 4000 --batch 32
+          --learning-starts 64 --validate-every 20 --validation-episodes 4 --update-threads 1)
+    "$bin/train_leader" "${args[@]}" --keep-validated --out "$work/run" >/dev/null 2>&1 || fail "train_leader"
+    [ "$(ls "$work/run/validated" | wc -l)" -eq 3 ] || fail "three validated networks"
+    python3 scripts/selection.py "$work/run" --bin "$bin" --out "$work/sel" --maps easy,hard --episodes 8 \
+      --select-episodes 6 >"$work/t" || fail "selection.py"
+    [ "$(($(wc -l <"$work/sel/run.csv") - 1))" -eq 3 ] || { cat "$work/sel/run.csv"; fail "one row per validated network"; }
+    best=$(awk -F, 'NR > 1 && $5 == "1" { e = $1 } END { print e }' "$work/run/validation.csv")
+    grep -q "^run,trainer,$best," "$work/sel/selection.csv" || { cat "$work/sel/selection.csv"; fail "the trainer's pick is not episode $best"; }
+    "$bin/compare" --controllers dqn:model="$work/run/model_best.pt" --maps easy,hard --episodes 8 --out "$work/c" --quiet >/dev/null || fail "compare"
+    want=$(python3 -c "import json,sys; r=json.load(open(sys.argv[1]))['runs']; print(sum(x['success_rate'] for x in r) / len(r))" "$work/c/summary.json")
+    python3 - "$work/sel/selection.csv" "$work/sel/run.csv" "$want" <<'PY' || fail "selection.py rows"
+import csv, sys
+rules = {r["rule"]: r for r in csv.DictReader(open(sys.argv[1]))}
+rows = list(csv.DictReader(open(sys.argv[2])))
+assert set(rules) == {"trainer", "select", "last", "oracle"}, rules
+assert abs(float(rules["trainer"]["test_mean"]) - float(sys.argv[3])) < 1e-9, (rules["trainer"], sys.argv[3])
+assert float(rules["oracle"]["test_mean"]) == max(float(r["test"]) for r in rows)
+assert int(rules["last"]["episode"]) == max(int(r["episode"]) for r in rows)
+PY
+    "$bin/train_leader" "${args[@]}" --out "$work/plain" >/dev/null 2>&1 || fail "plain run"
+    python3 scripts/selection.py "$work/plain" --bin "$bin" --out "$work/sel2" 2>"$work/err" && fail "a run without validated/"
+    grep -q "train it with --keep-validated" "$work/err" || { cat "$work/err"; fail "no reason given"; }
+    python3 scripts/selection.py "$work/run" --bin "$bin" --test-seed 3 --select-seed 3 2>"$work/err" && fail "one seed for both sets"
+    grep -q "must differ" "$work/err" || fail "no reason given for the seeds" ;;
   plot_training)
     # validation curves and diagnostics of several runs in one figure; bad input gets one line
     "$bin/plot_training" --out "$work/fig" data/results/stability/probe-paper-seed-2 data/models/leader.validation.csv 2>"$work/err" || { cat "$work/err"; fail "plot_training"; }

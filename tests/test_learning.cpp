@@ -1418,6 +1418,36 @@ TEST(Trainer, ReplayHoldsEveryStepByEachValidation) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(Trainer, KeepValidatedSavesEachValidatedNetworkAndLeavesTheModelsAlone) {
+  // --keep-validated writes one model per validation; the one of the last best episode is
+  // model_best.pt byte for byte, and the run's model files are those of a run without the flag.
+  const auto dir = tempDir("keep_validated");
+  TrainSettings s = tinySettings(openMapFile(dir));
+  s.validate_every = 4;
+  Trainer(s, dir / "plain", false).run();
+  s.keep_validated = true;
+  Trainer(s, dir / "kept", false).run();
+  const auto episodes = csvColumn(dir / "kept" / "validation.csv", 0);
+  const auto best = csvColumn(dir / "kept" / "validation.csv", 4);
+  ASSERT_EQ(episodes.size(), 6u);
+  std::string best_episode;
+  for (size_t i = 0; i < episodes.size(); ++i) {
+    EXPECT_TRUE(std::filesystem::exists(dir / "kept" / "validated" / ("episode-" + episodes[i] + ".pt"))) << episodes[i];
+    if (best[i] == "1") best_episode = episodes[i];
+  }
+  ASSERT_FALSE(best_episode.empty());
+  size_t files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir / "kept" / "validated")) files += e.is_regular_file();
+  EXPECT_EQ(files, episodes.size());
+  const std::string model_best = slurp(dir / "kept" / "model_best.pt");
+  EXPECT_EQ(slurp(dir / "kept" / "validated" / ("episode-" + best_episode + ".pt")), model_best);
+  EXPECT_EQ(model_best, slurp(dir / "plain" / "model_best.pt"));
+  EXPECT_EQ(slurp(dir / "kept" / "model_last.pt"), slurp(dir / "plain" / "model_last.pt"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "plain" / "validated"));
+  EXPECT_NO_THROW(loadModel(dir / "kept" / "validated" / ("episode-" + episodes[0] + ".pt")));
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Trainer, CurriculumThroughRunFollowsItsPhases) {
   const auto dir = tempDir("curriculum_run");
   TrainSettings s = tinySettings(openMapFile(dir));
