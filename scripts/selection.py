@@ -13,7 +13,9 @@ episodes (--select-seed, --select-episodes). The rules:
   oracle    the best mean success on the test set itself: an upper bound, not a rule
 
 Writes OUT/NAME.csv per run (episode, the trainer's validation score, selection and test
-success per map) and OUT/selection.csv (one row per run and rule), and prints the latter.
+success per map), with the default maps OUT/NAME.test.validation.csv (the test set in the form
+of validation.csv, for plot_training), and OUT/selection.csv (one row per run and rule), and
+prints the latter.
 
 Usage: scripts/selection.py RUN [RUN ...] [--out DIR] [--maps hard,generalization]
                             [--episodes 500] [--test-seed 1] [--select-episodes 200]
@@ -104,6 +106,14 @@ def study(run, args, maps):
         w = csv.DictWriter(f, fieldnames=fields, extrasaction="ignore")
         w.writeheader()
         w.writerows(table)
+    if maps == ["hard", "generalization"]:  # the test set as a validation.csv, for plot_training
+        with open(os.path.join(args.out, name + ".test.validation.csv"), "w") as f:
+            f.write("episode,hard_success,generalization_success,score,best\n")
+            top = -1.0
+            for t in table:
+                best = t["test"] > top
+                top = max(top, t["test"])
+                f.write(f"{t['episode']},{t['test_hard']},{t['test_generalization']},{t['test']},{int(best)}\n")
     best_file = os.path.join(run, "model_best.pt")
     trainer = [t for t in table if t["trainer_best"]]
     picks = {"trainer": trainer[-1] if trainer else None,

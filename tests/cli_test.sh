@@ -526,6 +526,10 @@ assert abs(float(rules["trainer"]["test_mean"]) - float(sys.argv[3])) < 1e-9, (r
 assert float(rules["oracle"]["test_mean"]) == max(float(r["test"]) for r in rows)
 assert int(rules["last"]["episode"]) == max(int(r["episode"]) for r in rows)
 PY
+    # with the default maps, the test set also as a validation.csv that plot_training draws
+    python3 scripts/selection.py "$work/run" --bin "$bin" --out "$work/sel3" --episodes 4 --select-episodes 2 >/dev/null || fail "selection.py, default maps"
+    [ "$(wc -l <"$work/sel3/run.test.validation.csv")" -eq 4 ] || fail "the test set's validation.csv: a row per network"
+    "$bin/plot_training" --out "$work/fig" "$work/sel3/run.test.validation.csv" 2>/dev/null || fail "plot_training of the test set"
     "$bin/train_leader" "${args[@]}" --out "$work/plain" >/dev/null 2>&1 || fail "plain run"
     python3 scripts/selection.py "$work/plain" --bin "$bin" --out "$work/sel2" 2>"$work/err" && fail "a run without validated/"
     grep -q "train it with --keep-validated" "$work/err" || { cat "$work/err"; fail "no reason given"; }
