@@ -23,7 +23,7 @@ Usage: scripts/selection.py RUN [RUN ...] [--out DIR] [--maps hard,generalizatio
 """
 import argparse
 import csv
-import hashlib
+import filecmp
 import json
 import os
 import re
@@ -59,7 +59,10 @@ def validation_rows(run):
     if not os.path.isfile(path):
         fail(f"{run} has no validation.csv")
     with open(path) as f:
-        return {int(r["episode"]): (float(r["score"]), r["best"] == "1") for r in csv.DictReader(f)}
+        try:
+            return {int(r["episode"]): (float(r["score"]), r["best"] == "1") for r in csv.DictReader(f)}
+        except (KeyError, TypeError, ValueError):
+            fail(f"{path} is not a validation.csv (episode, score and best columns)")
 
 
 def success(binary, nets, maps, episodes, seed, out):
@@ -82,9 +85,15 @@ def mean(rates, maps):
     return sum(rates[m] for m in maps) / len(maps)
 
 
-def same_bytes(a, b):
-    digest = lambda p: hashlib.sha256(open(p, "rb").read()).hexdigest()  # noqa: E731
-    return digest(a) == digest(b)
+def write_test_validation(path, table):
+    """The test set's success per network in the form of validation.csv (best: a new highest
+    mean), so that plot_training draws it beside a run's own validation."""
+    with open(path, "w") as f:
+        f.write("episode,hard_success,generalization_success,score,best\n")
+        top = -1.0
+        for t in table:
+            f.write(f"{t['episode']},{t['test_hard']},{t['test_generalization']},{t['test']},{int(t['test'] > top)}\n")
+            top = max(top, t["test"])
 
 
 def study(run, args, maps):
@@ -106,21 +115,15 @@ def study(run, args, maps):
         w = csv.DictWriter(f, fieldnames=fields, extrasaction="ignore")
         w.writeheader()
         w.writerows(table)
-    if maps == ["hard", "generalization"]:  # the test set as a validation.csv, for plot_training
-        with open(os.path.join(args.out, name + ".test.validation.csv"), "w") as f:
-            f.write("episode,hard_success,generalization_success,score,best\n")
-            top = -1.0
-            for t in table:
-                best = t["test"] > top
-                top = max(top, t["test"])
-                f.write(f"{t['episode']},{t['test_hard']},{t['test_generalization']},{t['test']},{int(best)}\n")
+    if maps == ["hard", "generalization"]:
+        write_test_validation(os.path.join(args.out, name + ".test.validation.csv"), table)
     best_file = os.path.join(run, "model_best.pt")
     trainer = [t for t in table if t["trainer_best"]]
     picks = {"trainer": trainer[-1] if trainer else None,
              "select": max(table, key=lambda t: (t["select"], -t["episode"])),
              "last": table[-1],
              "oracle": max(table, key=lambda t: (t["test"], -t["episode"]))}
-    if picks["trainer"] and os.path.isfile(best_file) and not same_bytes(best_file, picks["trainer"]["path"]):
+    if picks["trainer"] and os.path.isfile(best_file) and not filecmp.cmp(best_file, picks["trainer"]["path"], shallow=False):
         fail(f"{run}: model_best.pt is not validated/episode-{picks['trainer']['episode']}.pt")
     return [{"run": name, "rule": rule, "episode": t["episode"],
              **{f"test_{m}": t[f"test_{m}"] for m in maps}, "test_mean": t["test"]}
