@@ -10,7 +10,6 @@
 #include <ompl/geometric/planners/est/EST.h>
 #include <ompl/geometric/planners/fmt/BFMT.h>
 #include <ompl/geometric/planners/fmt/FMT.h>
-#include <ompl/geometric/planners/kpiece/LBKPIECE1.h>
 #include <ompl/geometric/planners/pdst/PDST.h>
 #include <ompl/geometric/planners/prm/LazyPRM.h>
 #include <ompl/geometric/planners/prm/LazyPRMstar.h>
@@ -27,6 +26,7 @@
 #include <ompl/util/Console.h>
 
 #include "planners/reeds_shepp_distance.hpp"
+#include "planners/seeded_kpiece.hpp"
 #include "planners/se2_nearest_neighbors.hpp"
 
 #include <array>
@@ -162,11 +162,13 @@ class FastReedsShepp final : public ob::ReedsSheppStateSpace {
 };
 
 /// OMPL planners keep their own generator in a protected member; this seeds it. Planners without
-/// one draw only from the seeded state sampler (PLAIN below). Left out because no seed makes them
+/// one draw only from the seeded state sampler (PLAIN below); the KPIECE family also has a
+/// generator in each grid (planners/seeded_kpiece.hpp). Left out because no seed makes them
 /// repeatable: PRM and PRM* grow their roadmap in a second thread that races the solution check;
 /// BIT*, ABIT*, AIT*, Informed RRT* and SORRT* sample through informed samplers with generators
-/// of their own; KPIECE1, BKPIECE1 and STRIDE gave different plans from the same seed
-/// (tests/test_eval.cpp, EveryListedPlannerIsRepeatable).
+/// of their own; STRIDE picks the motion to extend from a GNAT tree whose pivots an unseeded
+/// generator chooses (tests/test_eval.cpp, EveryListedPlannerIsRepeatable; tests/test_controllers.cpp,
+/// the plans-twice tests).
 template <class P>
 class Seeded : public P {
  public:
@@ -227,6 +229,7 @@ using Alloc = std::function<ob::PlannerPtr(const ob::SpaceInformationPtr&, uint3
 
 const std::map<std::string, Alloc>& planners() {
 #define SEEDED(NAME, CLASS) {NAME, [](const ob::SpaceInformationPtr& si, uint32_t s) { return std::make_shared<Seeded<CLASS>>(si, s); }}
+#define SEEDS_ITSELF(NAME, CLASS) {NAME, [](const ob::SpaceInformationPtr& si, uint32_t s) { return std::make_shared<CLASS>(si, s); }}
 #define PLAIN(NAME, CLASS) {NAME, [](const ob::SpaceInformationPtr& si, uint32_t) { return std::make_shared<CLASS>(si); }}
 #define BOUNDED(NAME, CLASS, BOUNDED_CLASS)                                                      \
   {NAME, [](const ob::SpaceInformationPtr& si, uint32_t s) -> ob::PlannerPtr {                   \
@@ -237,7 +240,8 @@ const std::map<std::string, Alloc>& planners() {
   static const std::map<std::string, Alloc> m{
       BOUNDED("RRTstar", og::RRTstar, SeededBoundedRRTstar), BOUNDED("RRT", og::RRT, SeededBounded<og::RRT>),
       BOUNDED("RRTConnect", og::RRTConnect, SeededRRTConnect),
-      SEEDED("LBKPIECE1", og::LBKPIECE1), SEEDED("EST", og::EST), SEEDED("BiEST", og::BiEST),
+      SEEDS_ITSELF("LBKPIECE1", kpiece::SeededLbkpiece1),
+      SEEDS_ITSELF("KPIECE1", kpiece::SeededKpiece1), SEEDS_ITSELF("BKPIECE1", kpiece::SeededBkpiece1), SEEDED("EST", og::EST), SEEDED("BiEST", og::BiEST),
       SEEDED("SBL", og::SBL), SEEDED("SST", og::SST), SEEDED("TRRT", og::TRRT),
       SEEDED("LBTRRT", og::LBTRRT), SEEDED("PDST", og::PDST),
       SEEDED("RRTXstatic", og::RRTXstatic), PLAIN("LazyPRM", og::LazyPRM), PLAIN("LazyPRMstar", og::LazyPRMstar),
@@ -245,6 +249,7 @@ const std::map<std::string, Alloc>& planners() {
       PLAIN("BFMT", og::BFMT),
   };
 #undef SEEDED
+#undef SEEDS_ITSELF
 #undef PLAIN
 #undef BOUNDED
   return m;

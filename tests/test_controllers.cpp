@@ -314,6 +314,58 @@ TEST(ReedsShepp, ExactSolverPlansExactlyWhatOmplDefaultsPlan) {
   EXPECT_TRUE(samePlan(maps[0], PlannerSettings{}, env.leader(), "RRTstar, 1,000 iterations, hard"));
 }
 
+/// Two plans from the same seed in one process: the same poses, bit for bit; `solved` says
+/// whether the first found a path.
+bool samePlanTwice(ReedsSheppPlanner& planner, const Pose2& start, uint32_t seed, bool* solved = nullptr) {
+  const PlanResult a = planner.plan(start, seed), b = planner.plan(start, seed);
+  if (solved) *solved = a.solved;
+  if (a.solved != b.solved || a.path.size() != b.path.size()) return false;
+  for (size_t i = 0; i < a.path.size(); ++i)
+    if (a.path[i].x != b.path[i].x || a.path[i].y != b.path[i].y || a.path[i].theta != b.path[i].theta) return false;
+  return true;
+}
+
+/// Every listed planner plans the same twice from the same seed in one process. OMPL hands each
+/// generator it makes the next seed of a process-wide sequence, so a generator that a planner
+/// does not seed draws other numbers in the second plan.
+TEST(ReedsShepp, EveryListedPlannerPlansTheSameTwiceInOneProcess) {
+  const Map map = buildRoom(fixedRoom("medium"));
+  FormationEnv env;
+  env.reset(map, 4);
+  int solved = 0;
+  for (const std::string& name : omplPlannerNames()) {
+    PlannerSettings s;
+    s.planner = name;
+    s.ptc_checks = 400;
+    ReedsSheppPlanner planner(map, s);
+    bool ok = false;
+    EXPECT_TRUE(samePlanTwice(planner, env.leader(), 5, &ok)) << name;
+    solved += ok;
+  }
+  EXPECT_GE(solved, 10) << "too few plans solved to compare paths";
+}
+
+/// KPIECE1, BKPIECE1 and LBKPIECE1 pick cells and motions with their grids' own generators, which
+/// OMPL does not seed (planners/seeded_kpiece.hpp seeds them). Unseeded, about one pair of plans
+/// in twelve differed here (the first solution ends their search, so most plans never draw where
+/// it matters): 72 pairs on three rooms.
+TEST(ReedsShepp, KpieceGridsDrawTheSameInEveryPlan) {
+  FormationEnv env;
+  for (const std::string room : {"easy", "medium", "hard"}) {
+    const Map map = buildRoom(fixedRoom(room));
+    for (int e = 0; e < 8; ++e) {
+      env.reset(map, 10 + e);
+      for (const std::string name : {"KPIECE1", "BKPIECE1", "LBKPIECE1"}) {
+        PlannerSettings s;
+        s.planner = name;
+        ReedsSheppPlanner planner(map, s);
+        EXPECT_TRUE(samePlanTwice(planner, env.leader(), 5)) << name << " on " << room << ", start " << e;
+      }
+    }
+  }
+}
+
+
 TEST(ReedsShepp, UnknownPlannerIsAnErrorListingTheKnownOnes) {
   try {
     ReedsSheppPlanner p(Map{}, PlannerSettings{"NoSuchPlanner"});

@@ -1,0 +1,69 @@
+#pragma once
+// KPIECE-family planners seeded per plan. OMPL 1.5's Discretization (the grid of a KPIECE tree)
+// picks the cell and the motion to extend with a generator of its own, which no API seeds: it
+// takes the next seed of OMPL's process-wide sequence, so a plan depended on how many OMPL
+// generators the process had made before it (LBKPIECE1 gave another plan from the same seed in
+// about one process in four). The generator is private; an explicit instantiation may name a
+// private member ([temp.spec.general]/6), which is how MemberOf below reaches it to seed it.
+#include <ompl/geometric/planners/kpiece/BKPIECE1.h>
+#include <ompl/geometric/planners/kpiece/KPIECE1.h>
+#include <ompl/geometric/planners/kpiece/LBKPIECE1.h>
+
+#include <cstdint>
+
+namespace fb::kpiece {
+
+/// Tag::type is a pointer to a member; MemberOf<Tag, &C::m> makes get(Tag) return it.
+template <class Tag, typename Tag::type Member>
+struct MemberOf {
+  friend typename Tag::type get(Tag) { return Member; }
+};
+
+/// The planner P with its protected Motion type named, so that the grid type can be spelled.
+template <class P>
+struct Open : P {
+  using Grid = ompl::geometric::Discretization<typename P::Motion>;
+};
+
+/// Tags naming each planner's grid generator (one per planner: the grids' types differ).
+#define FB_GRID_RNG_TAG(TAG, PLANNER)                                                   \
+  struct TAG {                                                                          \
+    using Planner = ompl::geometric::PLANNER;                                           \
+    using type = ompl::RNG Open<Planner>::Grid::*;                                      \
+    friend type get(TAG);                                                               \
+  };                                                                                    \
+  template struct MemberOf<TAG, &Open<ompl::geometric::PLANNER>::Grid::rng_>;
+FB_GRID_RNG_TAG(Kpiece1Rng, KPIECE1)
+FB_GRID_RNG_TAG(Bkpiece1Rng, BKPIECE1)
+FB_GRID_RNG_TAG(Lbkpiece1Rng, LBKPIECE1)
+#undef FB_GRID_RNG_TAG
+
+/// Seeds a grid's generator; `salt` tells a planner's grids apart.
+template <class Tag>
+void seedGrid(typename Open<typename Tag::Planner>::Grid& grid, uint32_t seed, uint32_t salt) {
+  (grid.*get(Tag{})).setLocalSeed(seed ^ (0x9e3779b9u * salt));
+}
+
+/// KPIECE1, BKPIECE1 and LBKPIECE1 with their own generator and their grids' seeded from `seed`.
+class SeededKpiece1 : public ompl::geometric::KPIECE1 {
+ public:
+  SeededKpiece1(const ompl::base::SpaceInformationPtr& si, uint32_t seed) : KPIECE1(si) {
+    rng_.setLocalSeed(seed);
+    seedGrid<Kpiece1Rng>(disc_, seed, 1);
+  }
+};
+
+/// The bidirectional ones (Tag: Bkpiece1Rng or Lbkpiece1Rng): a grid per tree.
+template <class Tag>
+class SeededBidirectional : public Tag::Planner {
+ public:
+  SeededBidirectional(const ompl::base::SpaceInformationPtr& si, uint32_t seed) : Tag::Planner(si) {
+    this->rng_.setLocalSeed(seed);
+    seedGrid<Tag>(this->dStart_, seed, 1);
+    seedGrid<Tag>(this->dGoal_, seed, 2);
+  }
+};
+using SeededBkpiece1 = SeededBidirectional<Bkpiece1Rng>;
+using SeededLbkpiece1 = SeededBidirectional<Lbkpiece1Rng>;
+
+}  // namespace fb::kpiece
