@@ -35,14 +35,20 @@ struct Goal {
   double r_plus;   ///< |(x + sin phi, y - 1 - cos phi)|: the same for the L.R words
 };
 
-/// The shortest length so far; `offer` keeps a shorter one.
+/// The shortest length so far, with the word, symmetry and free segments (t, u, v) that gave it;
+/// `offer` keeps a shorter one. `word` and `sym` name the candidate being tried.
 struct Shortest {
   double len;
   bool found = false;
-  void offer(double l) {
+  int word = -1, sym = -1;
+  int best_word = -1, best_sym = -1;
+  std::array<double, 3> tuv{};
+  void offer(double l, double t, double u, double v) {
     if (l < len) {
       len = l;
       found = true;
+      best_word = word, best_sym = sym;
+      tuv = {t, u, v};
     }
   }
 };
@@ -62,7 +68,7 @@ void lpSpLp(const Goal& g, Shortest& best) {  // L+ S+ L+
   if (t < -kZero) return;
   const double v = mod2pi(g.phi - t);
   if (v < -kZero) return;
-  best.offer(std::abs(t) + u + std::abs(v));
+  best.offer(std::abs(t) + u + std::abs(v), t, u, v);
 }
 
 void lpSpRp(const Goal& g, Shortest& best) {  // L+ S+ R+
@@ -74,7 +80,7 @@ void lpSpRp(const Goal& g, Shortest& best) {  // L+ S+ R+
   if (t < -kZero) return;
   const double v = mod2pi(t - g.phi);
   if (v < -kZero) return;
-  best.offer(std::abs(t) + u + std::abs(v));
+  best.offer(std::abs(t) + u + std::abs(v), t, u, v);
 }
 
 void lpRmL(const Goal& g, Shortest& best) {  // L+ R- L
@@ -86,7 +92,7 @@ void lpRmL(const Goal& g, Shortest& best) {  // L+ R- L
   const double t = mod2pi(std::atan2(eta, xi) + 0.5 * u + kPi);
   if (t < -kZero || u > kZero) return;
   const double v = mod2pi(g.phi - t + u);
-  best.offer(std::abs(t) + std::abs(u) + std::abs(v));
+  best.offer(std::abs(t) + std::abs(u) + std::abs(v), t, u, v);
 }
 
 /// The last two segments of the CCCC words, as the paper solves them.
@@ -109,7 +115,7 @@ void lpRupLumRm(const Goal& g, Shortest& best) {  // L+ R+ L- R-
   double t, v;
   tauOmega(u, -u, xi, eta, g.phi, t, v);
   if (t < -kZero || v > kZero) return;
-  best.offer(std::abs(t) + 2.0 * std::abs(u) + std::abs(v));
+  best.offer(std::abs(t) + 2.0 * std::abs(u) + std::abs(v), t, u, v);
 }
 
 void lpRumLumRp(const Goal& g, Shortest& best) {  // L+ R- L- R+
@@ -121,7 +127,7 @@ void lpRumLumRp(const Goal& g, Shortest& best) {  // L+ R- L- R+
   double t, v;
   tauOmega(u, u, xi, eta, g.phi, t, v);
   if (t < -kZero || v < -kZero) return;
-  best.offer(std::abs(t) + 2.0 * std::abs(u) + std::abs(v));
+  best.offer(std::abs(t) + 2.0 * std::abs(u) + std::abs(v), t, u, v);
 }
 
 void lpRmSmLm(const Goal& g, Shortest& best) {  // L+ R-(pi/2) S- L-
@@ -135,7 +141,7 @@ void lpRmSmLm(const Goal& g, Shortest& best) {  // L+ R-(pi/2) S- L-
   if (t < -kZero) return;
   const double v = mod2pi(g.phi - kHalfPi - t);
   if (v > kZero) return;
-  best.offer(std::abs(t) + std::abs(u) + std::abs(v) + kHalfPi);
+  best.offer(std::abs(t) + std::abs(u) + std::abs(v) + kHalfPi, t, u, v);
 }
 
 void lpRmSmRm(const Goal& g, Shortest& best) {  // L+ R-(pi/2) S- R-
@@ -148,7 +154,7 @@ void lpRmSmRm(const Goal& g, Shortest& best) {  // L+ R-(pi/2) S- R-
   if (t < -kZero) return;
   const double v = mod2pi(t + kHalfPi - g.phi);
   if (v > kZero) return;
-  best.offer(std::abs(t) + std::abs(u) + std::abs(v) + kHalfPi);
+  best.offer(std::abs(t) + std::abs(u) + std::abs(v) + kHalfPi, t, u, v);
 }
 
 void lpRmSLmRp(const Goal& g, Shortest& best) {  // L+ R-(pi/2) S- L-(pi/2) R+
@@ -161,7 +167,7 @@ void lpRmSLmRp(const Goal& g, Shortest& best) {  // L+ R-(pi/2) S- L-(pi/2) R+
   if (t < -kZero) return;
   const double v = mod2pi(t - g.phi);
   if (v < -kZero) return;
-  best.offer(std::abs(t) + std::abs(u) + std::abs(v) + kPi);
+  best.offer(std::abs(t) + std::abs(u) + std::abs(v) + kPi, t, u, v);
 }
 
 // Lower bounds of each word's length from the part computed without trigonometry (infinity
@@ -214,11 +220,17 @@ double boundRmSLmRp(const Goal& g) {
 using WordFn = void (*)(const Goal&, Shortest&);
 using BoundFn = double (*)(const Goal&);
 
+constexpr std::array<std::pair<WordFn, BoundFn>, 11> kWords{{
+    {lpSpLp, boundSpLp}, {lpSpRp, boundSpRp}, {lpRmL, boundRmL}, {lpRupLumRm, boundRupLumRm},
+    {lpRumLumRp, boundRumLumRp}, {lpRmSmLm, boundRmSmLm}, {lpRmSmRm, boundRmSmRm}, {lpRmSLmRp, boundRmSLmRp},
+    {lpRmL, boundRmL}, {lpRmSmLm, boundRmSmLm}, {lpRmSmRm, boundRmSmRm}}};  // the last three: backward
+
 /// One word in one symmetry, with its lower bound.
 struct Candidate {
   double bound;
   WordFn word;
   Goal goal;
+  int word_index, sym;
 };
 
 /// The paper's four symmetries of a goal: as it is, time-flipped (every segment driven the
@@ -237,34 +249,72 @@ std::array<Goal, 4> symmetries(const Goal& g) {
   return all;
 }
 
-}  // namespace
-
-double reedsSheppLength(double x, double y, double phi, double below) {
+/// The shortest word to (x, y, phi) below `below` (best.found is false when there is none).
+Shortest solve(double x, double y, double phi, double below) {
   const Goal g{x, y, phi, std::sin(phi), std::cos(phi), std::abs(mod2pi(phi)),
                std::abs(mod2pi(mod2pi(phi) - kHalfPi)), std::abs(mod2pi(-mod2pi(phi) - kHalfPi)), 0, 0};
   // The backward words: the same words driven from the goal to the start.
   const Goal back{x * g.c + y * g.s, x * g.s - y * g.c, phi, g.s, g.c, g.turn, g.turn_ccsc, g.turn_ccsc_flipped, 0, 0};
-  static constexpr std::array<std::pair<WordFn, BoundFn>, 11> kWords{{
-      {lpSpLp, boundSpLp}, {lpSpRp, boundSpRp}, {lpRmL, boundRmL}, {lpRupLumRm, boundRupLumRm},
-      {lpRumLumRp, boundRumLumRp}, {lpRmSmLm, boundRmSmLm}, {lpRmSmRm, boundRmSmRm}, {lpRmSLmRp, boundRmSLmRp},
-      {lpRmL, boundRmL}, {lpRmSmLm, boundRmSmLm}, {lpRmSmRm, boundRmSmRm}}};  // the last three: backward
   const std::array<Goal, 4> fwd = symmetries(g), bwd = symmetries(back);
   // Best first: words in the order of their bounds, until no bound is below the shortest.
   std::array<Candidate, 44> cands;
   size_t n = 0;
   for (size_t w = 0; w < kWords.size(); ++w)
-    for (const Goal& q : w < 8 ? fwd : bwd) {
+    for (int k = 0; k < 4; ++k) {
+      const Goal& q = (w < 8 ? fwd : bwd)[static_cast<size_t>(k)];
       const double b = kWords[w].second(q);
-      if (!beaten(b, below)) cands[n++] = {b, kWords[w].first, q};
+      if (!beaten(b, below)) cands[n++] = {b, kWords[w].first, q, static_cast<int>(w), k};
     }
   const auto later = [](const Candidate& a, const Candidate& b) { return a.bound > b.bound; };
   std::make_heap(cands.begin(), cands.begin() + n, later);  // usually a few are tried: no full sort
   Shortest best{below};
   for (auto end = cands.begin() + n; end != cands.begin() && !beaten(cands.front().bound, best.len); --end) {
     std::pop_heap(cands.begin(), end, later);
+    best.word = (end - 1)->word_index, best.sym = (end - 1)->sym;
     (end - 1)->word((end - 1)->goal, best);
   }
+  return best;
+}
+
+}  // namespace
+
+double reedsSheppLength(double x, double y, double phi, double below) {
+  const Shortest best = solve(x, y, phi, below);
   return best.found ? best.len : kInf;
+}
+
+ReedsSheppSegments reedsSheppPath(double x, double y, double phi) {
+  using K = ReedsSheppSegments::Kind;
+  constexpr K L = K::kLeft, S = K::kStraight, R = K::kRight;
+  // Each word of kWords in its first symmetry: its segments' kinds, and which value each
+  // segment's length is (0-2: the word's t, u, v; 3: -pi/2; 4: -u), as Reeds and Shepp write
+  // them (the backward words driven from the start). The other symmetries negate every length
+  // (time flip), swap left and right (reflection), or both.
+  struct Layout {
+    int count;
+    std::array<K, 5> kinds;
+    std::array<int, 5> from;
+  };
+  static constexpr std::array<Layout, 11> kLayouts{{
+      {3, {L, S, L}, {0, 1, 2}},       {3, {L, S, R}, {0, 1, 2}},          {3, {L, R, L}, {0, 1, 2}},
+      {4, {L, R, L, R}, {0, 1, 4, 2}}, {4, {L, R, L, R}, {0, 1, 1, 2}},    {4, {L, R, S, L}, {0, 3, 1, 2}},
+      {4, {L, R, S, R}, {0, 3, 1, 2}}, {5, {L, R, S, L, R}, {0, 3, 1, 3, 2}},
+      {3, {L, R, L}, {2, 1, 0}},       {4, {L, S, R, L}, {2, 1, 3, 0}},    {4, {R, S, R, L}, {2, 1, 3, 0}},
+  }};
+  const Shortest best = solve(x, y, phi, kInf);
+  ReedsSheppSegments out;
+  if (!best.found) return out;
+  const Layout& lay = kLayouts[static_cast<size_t>(best.best_word)];
+  const bool flip = best.best_sym == 1 || best.best_sym == 3, reflect = best.best_sym >= 2;
+  const std::array<double, 5> value{best.tuv[0], best.tuv[1], best.tuv[2], -kHalfPi, -best.tuv[1]};
+  out.count = lay.count;
+  for (size_t i = 0; i < static_cast<size_t>(lay.count); ++i) {
+    const K k = lay.kinds[i];
+    out.kind[i] = reflect && k != S ? (k == L ? R : L) : k;
+    const double v = value[static_cast<size_t>(lay.from[i])];
+    out.length[i] = flip ? -v : v;
+  }
+  return out;
 }
 
 double reedsSheppDistance(double x1, double y1, double yaw1, double x2, double y2, double yaw2,

@@ -9,6 +9,7 @@
 // that cannot beat the shortest length found so far (or a caller's `below`) is dropped before
 // its arc tangents. The words and their feasibility tests are the paper's; the result equals
 // OMPL's ReedsSheppStateSpace::distance to rounding (tests/test_controllers.cpp).
+#include <array>
 #include <limits>
 
 namespace fb {
@@ -19,6 +20,19 @@ namespace fb {
 /// every goal has a path).
 double reedsSheppLength(double x, double y, double phi,
                         double below = std::numeric_limits<double>::infinity());
+
+/// A shortest Reeds-Shepp path as its segments, in units of the turning radius: each a left arc,
+/// a straight line or a right arc, with its signed length (negative: driven backwards; an arc's
+/// length is the angle it turns).
+struct ReedsSheppSegments {
+  enum class Kind { kLeft, kStraight, kRight };
+  std::array<Kind, 5> kind{};
+  std::array<double, 5> length{};
+  int count = 0;  ///< 0 only if no word was found, which does not happen for a finite goal
+};
+/// The segments of the path whose length reedsSheppLength(x, y, phi) gives: the same word,
+/// its lengths summing to that length up to rounding, ending at (x, y, phi).
+ReedsSheppSegments reedsSheppPath(double x, double y, double phi);
 
 /// The shortest Reeds-Shepp path length [m] between two poses for turning radius `rho` [m];
 /// >= `below` [m] when none is shorter than `below`.

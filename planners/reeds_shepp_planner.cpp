@@ -86,7 +86,9 @@ class SeededSe2Sampler final : public ob::StateSampler {
 /// with `own` false) and a memory of the distances to the last second argument. RRT* asks for the distance from every
 /// neighbour to a new state twice: in the neighbour search and again as the motion's cost (same
 /// arguments, same order); the second time is answered from memory, keyed by the states'
-/// contents (OMPL reuses scratch states). Paths and interpolation stay OMPL's.
+/// contents (OMPL reuses scratch states). With `own`, a motion check follows the fast solver's
+/// path (reedsSheppPath: the word it found, OMPL's path but where two words tie) instead of
+/// OMPL's solution of all 48 words; the interpolation along a path is OMPL's arithmetic.
 class FastReedsShepp final : public ob::ReedsSheppStateSpace {
  public:
   FastReedsShepp(double rho, bool own) : ob::ReedsSheppStateSpace(rho), own_(own) {}
@@ -113,9 +115,25 @@ class FastReedsShepp final : public ob::ReedsSheppStateSpace {
     return d < below ? d : std::numeric_limits<double>::infinity();
   }
   double turningRadius() const { return rho_; }
+  using ob::ReedsSheppStateSpace::interpolate;
+  /// As OMPL's, but with the fast solver's path (own_) instead of OMPL's solution of all 48 words,
+  /// which was half of a motion check's time: the motion validator calls this with firstTime
+  /// set once per motion, and every interpolated state of the motion follows that path.
+  void interpolate(const ob::State* from, const ob::State* to, double t, bool& firstTime, ReedsSheppPath& path,
+                   ob::State* state) const override {
+    if (!own_) return ob::ReedsSheppStateSpace::interpolate(from, to, t, firstTime, path, state);
+    if (firstTime) {
+      if (t >= 1.0 || t <= 0.0) {  // an end of the motion: no path needed
+        if (state != (t >= 1.0 ? to : from)) copyState(state, t >= 1.0 ? to : from);
+        return;
+      }
+      path = fastPath(from, to);
+      firstTime = false;
+    }
+    interpolate(from, path, t, state);
+  }
   /// OMPL's interpolation along a path, step for step the same arithmetic, without the scratch
   /// state it allocates and frees per call (a motion check interpolates every 0.05 m).
-  using ob::ReedsSheppStateSpace::interpolate;
   void interpolate(const ob::State* from, const ReedsSheppPath& path, double t, ob::State* state) const override {
     const auto* f = from->as<StateType>();
     double x = 0.0, y = 0.0, yaw = f->getYaw();
@@ -155,6 +173,35 @@ class FastReedsShepp final : public ob::ReedsSheppStateSpace {
   static Key key(const ob::State* s) {
     const auto* q = s->as<ob::SE2StateSpace::StateType>();
     return {q->getX(), q->getY(), q->getYaw()};
+  }
+  /// The fast solver's shortest path from a to b as OMPL's path type (OMPL's when none is found).
+  ReedsSheppPath fastPath(const ob::State* a, const ob::State* b) const {
+    const auto *p = a->as<StateType>(), *q = b->as<StateType>();
+    const double dx = q->getX() - p->getX(), dy = q->getY() - p->getY();
+    const double c = std::cos(p->getYaw()), s = std::sin(p->getYaw());
+    const ReedsSheppSegments seg =
+        reedsSheppPath((c * dx + s * dy) / rho_, (-s * dx + c * dy) / rho_, q->getYaw() - p->getYaw());
+    const ReedsSheppPathSegmentType* type = omplType(seg);
+    if (!type) return reedsShepp(a, b);
+    const auto& l = seg.length;
+    return ReedsSheppPath(type, l[0], l[1], seg.count > 2 ? l[2] : 0.0, seg.count > 3 ? l[3] : 0.0,
+                          seg.count > 4 ? l[4] : 0.0);
+  }
+  /// The row of OMPL's table of path types with the segments' kinds; null when none has them.
+  static const ReedsSheppPathSegmentType* omplType(const ReedsSheppSegments& seg) {
+    using Kind = ReedsSheppSegments::Kind;
+    for (const auto& row : reedsSheppPathType) {
+      bool same = seg.count > 0;
+      for (int i = 0; i < 5 && same; ++i) {
+        const ReedsSheppPathSegmentType want =
+            i >= seg.count ? RS_NOP
+                           : seg.kind[static_cast<size_t>(i)] == Kind::kLeft ? RS_LEFT
+                           : seg.kind[static_cast<size_t>(i)] == Kind::kRight ? RS_RIGHT : RS_STRAIGHT;
+        same = row[i] == want;
+      }
+      if (same) return row;
+    }
+    return nullptr;
   }
   bool own_;
   mutable Key to_{NAN, NAN, NAN};

@@ -200,6 +200,79 @@ TEST(ReedsShepp, FastDistanceEqualsOmplsToRounding) {
   }
 }
 
+/// Drives a path's segments from the origin with heading 0 (units of the turning radius).
+std::array<double, 3> driveSegments(const ReedsSheppSegments& seg) {
+  double x = 0.0, y = 0.0, yaw = 0.0;
+  for (int i = 0; i < seg.count; ++i) {
+    const double v = seg.length[static_cast<size_t>(i)];
+    switch (seg.kind[static_cast<size_t>(i)]) {
+      case ReedsSheppSegments::Kind::kLeft: x += std::sin(yaw + v) - std::sin(yaw), y += std::cos(yaw) - std::cos(yaw + v), yaw += v; break;
+      case ReedsSheppSegments::Kind::kRight: x += std::sin(yaw) - std::sin(yaw - v), y += std::cos(yaw - v) - std::cos(yaw), yaw -= v; break;
+      case ReedsSheppSegments::Kind::kStraight: x += v * std::cos(yaw), y += v * std::sin(yaw); break;
+    }
+  }
+  return {x, y, yaw};
+}
+
+/// The fast solver's path (what the planner's motion checks follow) ends at the goal and is as
+/// long as the fast distance and as OMPL's path. It is OMPL's path, word and segment lengths,
+/// unless another word is as long (a tie, common among the C|C|C words, which OMPL breaks by its
+/// order of words and by rounding); every one of OMPL's 18 path types is met as an exact match.
+TEST(ReedsShepp, FastPathEndsAtTheGoalAndIsOmplsPath) {
+  namespace ob = ompl::base;
+  ob::ReedsSheppStateSpace space(1.0);
+  ob::State* a = space.allocState();
+  ob::State* b = space.allocState();
+  auto* q = b->as<ob::SE2StateSpace::StateType>();
+  a->as<ob::SE2StateSpace::StateType>()->setXY(0.0, 0.0);
+  a->as<ob::SE2StateSpace::StateType>()->setYaw(0.0);
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-4.0, 4.0), small(-0.3, 0.3), yaw(-M_PI, M_PI);
+  int same_word = 0, ties = 0;
+  const int n = 60000;
+  std::array<int, 18> types_seen{};
+  for (int i = 0; i < n; ++i) {
+    const bool near = i % 3 == 1, turned = i % 3 == 2;
+    q->setXY(turned ? 0.0 : near ? small(rng) : u(rng), turned ? 0.0 : near ? small(rng) : u(rng));
+    q->setYaw(yaw(rng));
+    const double x = q->getX(), y = q->getY(), phi = q->getYaw();
+    const ReedsSheppSegments seg = reedsSheppPath(x, y, phi);
+    ASSERT_GT(seg.count, 0);
+    double total = 0.0;
+    for (int k = 0; k < seg.count; ++k) total += std::abs(seg.length[static_cast<size_t>(k)]);
+    const double len = reedsSheppLength(x, y, phi);
+    ASSERT_NEAR(total, len, 1e-12 * (1.0 + len)) << "pair " << i;
+    const auto end = driveSegments(seg);
+    ASSERT_NEAR(end[0], x, 1e-9) << "pair " << i;
+    ASSERT_NEAR(end[1], y, 1e-9) << "pair " << i;
+    ASSERT_NEAR(std::remainder(end[2] - phi, 2.0 * M_PI), 0.0, 1e-9) << "pair " << i;
+    const auto want = space.reedsShepp(a, b);
+    ASSERT_NEAR(total, want.length(), 1e-12 * (1.0 + len)) << "pair " << i;
+    bool same = true;
+    for (int k = 0; k < 5; ++k) {
+      const auto kind = k < seg.count ? seg.kind[static_cast<size_t>(k)] : ReedsSheppSegments::Kind::kStraight;
+      const auto rs = want.type_[k];
+      const bool kind_same = k >= seg.count ? rs == ob::ReedsSheppStateSpace::RS_NOP
+                             : kind == ReedsSheppSegments::Kind::kLeft ? rs == ob::ReedsSheppStateSpace::RS_LEFT
+                             : kind == ReedsSheppSegments::Kind::kRight ? rs == ob::ReedsSheppStateSpace::RS_RIGHT
+                                                                         : rs == ob::ReedsSheppStateSpace::RS_STRAIGHT;
+      const double l = k < seg.count ? seg.length[static_cast<size_t>(k)] : 0.0;
+      same = same && kind_same && std::abs(l - want.length_[k]) < 1e-9;
+    }
+    if (same) {
+      ++same_word;
+      ++types_seen[static_cast<size_t>((want.type_ - ob::ReedsSheppStateSpace::reedsSheppPathType[0]) / 5)];
+    } else {
+      ++ties;  // another word of the same length (asserted above)
+    }
+  }
+  std::cout << "fast path = OMPL's path on " << same_word << " of " << n << " goals, a tie on " << ties << "\n";
+  EXPECT_GE(same_word, n / 2);
+  for (size_t k = 0; k < types_seen.size(); ++k) EXPECT_GT(types_seen[k], 0) << "path type " << k << " never met";
+  space.freeState(a);
+  space.freeState(b);
+}
+
 /// A tree node as the bounded search sees it: a planner's Motion with its SE(2) state.
 struct TestMotion {
   ompl::base::State* state;
