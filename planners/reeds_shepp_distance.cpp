@@ -33,6 +33,13 @@ struct Goal {
   double turn_ccsc_flipped;  ///< the same for -phi
   double r_minus;  ///< |(x - sin phi, y - 1 + cos phi)|: the far circle's centre, as the L.L words see it
   double r_plus;   ///< |(x + sin phi, y - 1 - cos phi)|: the same for the L.R words
+  /// atan2(y - 1 + cos phi, x - sin phi): the far circle's direction, which three words use
+  /// (L+S+L+, L+R-L, L+R-S-L-); computed by the first of them that is tried.
+  mutable double theta_minus = std::numeric_limits<double>::quiet_NaN();
+  double thetaMinus() const {
+    if (std::isnan(theta_minus)) theta_minus = std::atan2(y - 1.0 + c, x - s);
+    return theta_minus;
+  }
 };
 
 /// The shortest length so far, with the word, symmetry and free segments (t, u, v) that gave it;
@@ -62,9 +69,8 @@ bool beaten(double bound, double best) { return bound * (1.0 - 1e-12) >= best; }
 // CCC and CCCC words check again once their arc sine or cosine tightens the bound.
 
 void lpSpLp(const Goal& g, Shortest& best) {  // L+ S+ L+
-  const double xi = g.x - g.s, eta = g.y - 1.0 + g.c;
   const double u = g.r_minus;
-  const double t = std::atan2(eta, xi);
+  const double t = g.thetaMinus();
   if (t < -kZero) return;
   const double v = mod2pi(g.phi - t);
   if (v < -kZero) return;
@@ -84,12 +90,11 @@ void lpSpRp(const Goal& g, Shortest& best) {  // L+ S+ R+
 }
 
 void lpRmL(const Goal& g, Shortest& best) {  // L+ R- L
-  const double xi = g.x - g.s, eta = g.y - 1.0 + g.c;
   const double r = g.r_minus;
   if (r > 4.0) return;
   const double u = -2.0 * std::asin(0.25 * r);
   if (beaten(-u, best.len)) return;
-  const double t = mod2pi(std::atan2(eta, xi) + 0.5 * u + kPi);
+  const double t = mod2pi(g.thetaMinus() + 0.5 * u + kPi);
   if (t < -kZero || u > kZero) return;
   const double v = mod2pi(g.phi - t + u);
   best.offer(std::abs(t) + std::abs(u) + std::abs(v), t, u, v);
@@ -131,13 +136,12 @@ void lpRumLumRp(const Goal& g, Shortest& best) {  // L+ R- L- R+
 }
 
 void lpRmSmLm(const Goal& g, Shortest& best) {  // L+ R-(pi/2) S- L-
-  const double xi = g.x - g.s, eta = g.y - 1.0 + g.c;
   const double rho = g.r_minus;
   if (rho < 2.0) return;
   const double r = std::sqrt(rho * rho - 4.0);
   const double u = 2.0 - r;
   if (u > kZero) return;
-  const double t = mod2pi(std::atan2(eta, xi) + std::atan2(r, -2.0));
+  const double t = mod2pi(g.thetaMinus() + std::atan2(r, -2.0));
   if (t < -kZero) return;
   const double v = mod2pi(g.phi - kHalfPi - t);
   if (v > kZero) return;
@@ -225,11 +229,12 @@ constexpr std::array<std::pair<WordFn, BoundFn>, 11> kWords{{
     {lpRumLumRp, boundRumLumRp}, {lpRmSmLm, boundRmSmLm}, {lpRmSmRm, boundRmSmRm}, {lpRmSLmRp, boundRmSLmRp},
     {lpRmL, boundRmL}, {lpRmSmLm, boundRmSmLm}, {lpRmSmRm, boundRmSmRm}}};  // the last three: backward
 
-/// One word in one symmetry, with its lower bound.
+/// One word in one symmetry, with its lower bound; the goal is the symmetry's, which the words
+/// of that symmetry share (a small candidate keeps the heap's moves cheap).
 struct Candidate {
   double bound;
   WordFn word;
-  Goal goal;
+  const Goal* goal;
   int word_index, sym;
 };
 
@@ -263,7 +268,7 @@ Shortest solve(double x, double y, double phi, double below) {
     for (int k = 0; k < 4; ++k) {
       const Goal& q = (w < 8 ? fwd : bwd)[static_cast<size_t>(k)];
       const double b = kWords[w].second(q);
-      if (!beaten(b, below)) cands[n++] = {b, kWords[w].first, q, static_cast<int>(w), k};
+      if (!beaten(b, below)) cands[n++] = {b, kWords[w].first, &q, static_cast<int>(w), k};
     }
   const auto later = [](const Candidate& a, const Candidate& b) { return a.bound > b.bound; };
   std::make_heap(cands.begin(), cands.begin() + n, later);  // usually a few are tried: no full sort
@@ -271,7 +276,7 @@ Shortest solve(double x, double y, double phi, double below) {
   for (auto end = cands.begin() + n; end != cands.begin() && !beaten(cands.front().bound, best.len); --end) {
     std::pop_heap(cands.begin(), end, later);
     best.word = (end - 1)->word_index, best.sym = (end - 1)->sym;
-    (end - 1)->word((end - 1)->goal, best);
+    (end - 1)->word(*(end - 1)->goal, best);
   }
   return best;
 }
