@@ -134,7 +134,7 @@ ControllerRegistry builtinControllers() {
           {"follower_aware", {"0", "1: the follower's virtual target must keep clearance too"}},
           {"follower_clearance", {"0.25", "centre clearance of the virtual target [m]"}},
           {"simplify", {"1", "OMPL path simplification"}},
-          {"rs_solver", {"fast", "Reeds-Shepp distances: fast (default), exact (OMPL's plans bit for bit, 2x slower), ompl (OMPL's defaults, 5x slower)"}},
+          {"rs_solver", {"fast", "Reeds-Shepp distances: fast (default), exact (OMPL's plans bit for bit, 2x slower), ompl (OMPL's defaults, about 10x slower)"}},
           {"lookahead", {"0.35", "pure-pursuit lookahead [m]"}},
           {"speed", {"0.4", "cruise speed [m/s]"}},
           {"replan", {"0.3", "replan when this far off the path [m]"}},
