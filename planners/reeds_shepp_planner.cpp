@@ -265,6 +265,11 @@ class SeededRRTConnect : public Seeded<og::RRTConnect> {
   }
 };
 
+/// The KPIECE family: Seeded, and their grids' generators too.
+using SeededKpiece1 = kpiece::WithSeededGrid<Seeded<og::KPIECE1>>;
+using SeededBkpiece1 = kpiece::WithSeededGrids<Seeded<og::BKPIECE1>, kpiece::Bkpiece1Rng>;
+using SeededLbkpiece1 = kpiece::WithSeededGrids<Seeded<og::LBKPIECE1>, kpiece::Lbkpiece1Rng>;
+
 class SeededSimplifier : public og::PathSimplifier {
  public:
   SeededSimplifier(const ob::SpaceInformationPtr& si, uint32_t seed) : og::PathSimplifier(si) { rng_.setLocalSeed(seed); }
@@ -287,8 +292,8 @@ const std::map<std::string, Alloc>& planners() {
   static const std::map<std::string, Alloc> m{
       BOUNDED("RRTstar", og::RRTstar, SeededBoundedRRTstar), BOUNDED("RRT", og::RRT, SeededBounded<og::RRT>),
       BOUNDED("RRTConnect", og::RRTConnect, SeededRRTConnect),
-      SEEDS_ITSELF("LBKPIECE1", kpiece::SeededLbkpiece1),
-      SEEDS_ITSELF("KPIECE1", kpiece::SeededKpiece1), SEEDS_ITSELF("BKPIECE1", kpiece::SeededBkpiece1), SEEDED("EST", og::EST), SEEDED("BiEST", og::BiEST),
+      SEEDS_ITSELF("LBKPIECE1", SeededLbkpiece1), SEEDS_ITSELF("KPIECE1", SeededKpiece1),
+      SEEDS_ITSELF("BKPIECE1", SeededBkpiece1), SEEDED("EST", og::EST), SEEDED("BiEST", og::BiEST),
       SEEDED("SBL", og::SBL), SEEDED("SST", og::SST), SEEDED("TRRT", og::TRRT),
       SEEDED("LBTRRT", og::LBTRRT), SEEDED("PDST", og::PDST),
       SEEDED("RRTXstatic", og::RRTXstatic), PLAIN("LazyPRM", og::LazyPRM), PLAIN("LazyPRMstar", og::LazyPRMstar),

@@ -1,10 +1,10 @@
 #pragma once
-// KPIECE-family planners seeded per plan. OMPL 1.5's Discretization (the grid of a KPIECE tree)
-// picks the cell and the motion to extend with a generator of its own, which no API seeds: it
-// takes the next seed of OMPL's process-wide sequence, so a plan depended on how many OMPL
-// generators the process had made before it (LBKPIECE1 gave another plan from the same seed in
-// about one process in four). The generator is private; an explicit instantiation may name a
-// private member ([temp.spec.general]/6), which is how MemberOf below reaches it to seed it.
+// The grids of KPIECE-family planners seeded per plan. OMPL 1.5's Discretization (the grid of
+// a KPIECE tree) picks the cell and the motion to extend with a generator of its own, which no
+// API seeds: it takes the next seed of OMPL's process-wide sequence, so a plan depended on how
+// many OMPL generators the process had made before it (LBKPIECE1 gave another plan from the same
+// seed in about one process in four). The generator is private; an explicit instantiation may
+// name a private member ([temp.spec.general]/6), which is how MemberOf below reaches it.
 #include <ompl/geometric/planners/kpiece/BKPIECE1.h>
 #include <ompl/geometric/planners/kpiece/KPIECE1.h>
 #include <ompl/geometric/planners/kpiece/LBKPIECE1.h>
@@ -44,26 +44,24 @@ void seedGrid(typename Open<typename Tag::Planner>::Grid& grid, uint32_t seed, u
   (grid.*get(Tag{})).setLocalSeed(seed ^ (0x9e3779b9u * salt));
 }
 
-/// KPIECE1, BKPIECE1 and LBKPIECE1 with their own generator and their grids' seeded from `seed`.
-class SeededKpiece1 : public ompl::geometric::KPIECE1 {
+/// Base (KPIECE1 with its own generator seeded, as the planner registry's Seeded<P>) with its
+/// grid seeded from the same seed.
+template <class Base>
+class WithSeededGrid : public Base {
  public:
-  SeededKpiece1(const ompl::base::SpaceInformationPtr& si, uint32_t seed) : KPIECE1(si) {
-    rng_.setLocalSeed(seed);
-    seedGrid<Kpiece1Rng>(disc_, seed, 1);
+  WithSeededGrid(const ompl::base::SpaceInformationPtr& si, uint32_t seed) : Base(si, seed) {
+    seedGrid<Kpiece1Rng>(this->disc_, seed, 1);
   }
 };
 
-/// The bidirectional ones (Tag: Bkpiece1Rng or Lbkpiece1Rng): a grid per tree.
-template <class Tag>
-class SeededBidirectional : public Tag::Planner {
+/// The same for the bidirectional ones (Tag: Bkpiece1Rng or Lbkpiece1Rng): a grid per tree.
+template <class Base, class Tag>
+class WithSeededGrids : public Base {
  public:
-  SeededBidirectional(const ompl::base::SpaceInformationPtr& si, uint32_t seed) : Tag::Planner(si) {
-    this->rng_.setLocalSeed(seed);
+  WithSeededGrids(const ompl::base::SpaceInformationPtr& si, uint32_t seed) : Base(si, seed) {
     seedGrid<Tag>(this->dStart_, seed, 1);
     seedGrid<Tag>(this->dGoal_, seed, 2);
   }
 };
-using SeededBkpiece1 = SeededBidirectional<Bkpiece1Rng>;
-using SeededLbkpiece1 = SeededBidirectional<Lbkpiece1Rng>;
 
 }  // namespace fb::kpiece

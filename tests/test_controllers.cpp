@@ -438,7 +438,6 @@ TEST(ReedsShepp, KpieceGridsDrawTheSameInEveryPlan) {
   }
 }
 
-
 TEST(ReedsShepp, UnknownPlannerIsAnErrorListingTheKnownOnes) {
   try {
     ReedsSheppPlanner p(Map{}, PlannerSettings{"NoSuchPlanner"});
