@@ -91,6 +91,7 @@ struct TrainSettings {
   bool keep_validated = false;     ///< also save every validated network (validated/episode-N.pt)
   double checkpoint_minutes = 5.0; ///< checkpoint interval
   double max_minutes = 0.0;        ///< stop cleanly (with a checkpoint) after this long; 0 = no limit
+  std::string learner = "native";  ///< who computes each update: native (hand-written) or torch (LibTorch autograd)
   int64_t update_threads = 0;      ///< threads of each update (1, 2; 0: 2 where there are two cores); same result
   int64_t max_decisions = 400;     ///< episode time limit in decisions
 };

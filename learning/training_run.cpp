@@ -244,6 +244,7 @@ AgentSettings agentSettings(const TrainSettings& s) {
   AgentSettings a{s.gamma, s.lr, s.grad_clip, s.tau, s.double_dqn, s.huber_delta, s.n_step > 1};
   a.update_threads = s.update_threads > 0 ? static_cast<int>(s.update_threads)
                                           : (std::thread::hardware_concurrency() > 1 ? 2 : 1);
+  a.learner = s.learner == "torch" ? Learner::kTorch : Learner::kNative;
   return a;
 }
 

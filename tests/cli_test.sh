@@ -352,6 +352,21 @@ PY
     done
     expect_error "--n-step must be in" "$bin/train_leader" --n-step 0 --out "$work/x"
     expect_error "--update-threads must be 0, 1 or 2" "$bin/train_leader" --update-threads 3 --out "$work/x" ;;
+  train_leader_learner)
+    # --learner torch: LibTorch's autograd and Adam compute the updates. The switch reaches the
+    # update (the run differs from the native one in its losses), is recorded, and repeats.
+    args=(--maps easy --episodes 120 --envs 4 --hidden 32 --head 16 --buffer 4000 --batch 32
+          --learning-starts 64 --validate-every 60 --validation-episodes 4)
+    "$bin/train_leader" "${args[@]}" --out "$work/native" >/dev/null 2>&1 || fail "native run"
+    "$bin/train_leader" "${args[@]}" --learner torch --out "$work/t1" >/dev/null 2>&1 || fail "torch run"
+    "$bin/train_leader" "${args[@]}" --learner torch --out "$work/t2" >/dev/null 2>&1 || fail "torch rerun"
+    grep -q '^learner: "torch"$' "$work/t1/settings.yaml" || fail "settings.yaml lacks learner: torch"
+    grep -q '^learner: "native"$' "$work/native/settings.yaml" || fail "settings.yaml lacks learner: native"
+    cmp -s "$work/t1/diagnostics.csv" "$work/native/diagnostics.csv" && fail "--learner torch trained as native"
+    for f in training.csv validation.csv diagnostics.csv model_last.pt; do
+      cmp -s "$work/t1/$f" "$work/t2/$f" || fail "$f of the torch learner differs between two runs"
+    done
+    expect_error "--learner must be native or torch" "$bin/train_leader" --learner autograd --out "$work/x" ;;
   compare_ompl_log)
     # OMPL benchmark logs -> Debian's ompl_benchmark_statistics -> the SQLite database of
     # Planner Arena: one experiment per map set and delay, one planner config per controller,
