@@ -129,105 +129,136 @@ constexpr size_t kColors = sizeof(kPalette) / sizeof(kPalette[0]);
 
 }  // namespace
 
+namespace {
+
+/// Where a trajectory panel lies in the figure and how it maps metres to pixels.
+struct PanelView {
+  double ox, oy, margin, title_h, scale;
+  Vec2 lo, hi;
+  double x(double mx) const { return ox + margin + (mx - lo.x()) * scale; }
+  double y(double my) const { return oy + title_h + margin + (hi.y() - my) * scale; }
+};
+
+/// The room of a panel: its bounds, obstacles, gates (dashed) and goal circle.
+void drawRoom(cairo_t* cr, const Map& m, const PanelView& v) {
+  cairo_set_source_rgb(cr, 0.85, 0.85, 0.85);
+  cairo_set_line_width(cr, 1);
+  cairo_rectangle(cr, v.x(m.bounds_min.x()), v.y(m.bounds_max.y()), (m.bounds_max.x() - m.bounds_min.x()) * v.scale,
+                  (m.bounds_max.y() - m.bounds_min.y()) * v.scale);
+  cairo_stroke(cr);
+  cairo_set_source_rgb(cr, 0.25, 0.25, 0.25);
+  for (const Box& b : m.obstacles) {
+    const double c = std::cos(b.yaw_rad), s = std::sin(b.yaw_rad);
+    const double hx = b.size.x() / 2, hy = b.size.y() / 2;
+    const double cx[4] = {-hx, hx, hx, -hx}, cy[4] = {-hy, -hy, hy, hy};
+    for (int i = 0; i < 4; ++i) {
+      const double x = b.center.x() + c * cx[i] - s * cy[i], y = b.center.y() + s * cx[i] + c * cy[i];
+      if (i == 0) cairo_move_to(cr, v.x(x), v.y(y));
+      else cairo_line_to(cr, v.x(x), v.y(y));
+    }
+    cairo_close_path(cr);
+    cairo_fill(cr);
+  }
+  const double dash_gate[] = {3, 3};
+  cairo_set_source_rgb(cr, 0.6, 0.8, 0.6);
+  cairo_set_dash(cr, dash_gate, 2, 0);
+  for (const Gate& g : m.gates) {
+    cairo_move_to(cr, v.x(g.from.x()), v.y(g.from.y()));
+    cairo_line_to(cr, v.x(g.to.x()), v.y(g.to.y()));
+    cairo_stroke(cr);
+  }
+  cairo_set_dash(cr, nullptr, 0, 0);
+  cairo_set_source_rgb(cr, 0.1, 0.6, 0.1);
+  cairo_arc(cr, v.x(m.goal.position.x()), v.y(m.goal.position.y()), m.goal.tolerance_m * v.scale, 0, 2 * M_PI);
+  cairo_stroke(cr);
+}
+
+/// A panel's episodes, one colour each: the leader solid with a dot at its start, the follower dashed.
+void drawEpisodes(cairo_t* cr, const TrajectoryPanel& p, const PanelView& v) {
+  auto polyline = [&](const std::vector<Pose2>& t) {
+    for (size_t i = 0; i < t.size(); ++i) {
+      if (i == 0) cairo_move_to(cr, v.x(t[i].x), v.y(t[i].y));
+      else cairo_line_to(cr, v.x(t[i].x), v.y(t[i].y));
+    }
+    cairo_stroke(cr);
+  };
+  for (size_t e = 0; e < p.leader.size(); ++e) {
+    const double* col = kPalette[e % kColors];
+    cairo_set_line_width(cr, 1.8);
+    cairo_set_source_rgb(cr, col[0], col[1], col[2]);
+    polyline(p.leader[e]);
+    const double dash[] = {5, 3};
+    cairo_set_dash(cr, dash, 2, 0);
+    cairo_set_source_rgba(cr, col[0], col[1], col[2], 0.75);
+    cairo_set_line_width(cr, 1.4);
+    polyline(p.follower[e]);
+    cairo_set_dash(cr, nullptr, 0, 0);
+    if (!p.leader[e].empty()) {
+      cairo_set_source_rgb(cr, col[0], col[1], col[2]);
+      cairo_arc(cr, v.x(p.leader[e][0].x), v.y(p.leader[e][0].y), 3, 0, 2 * M_PI);
+      cairo_fill(cr);
+    }
+  }
+}
+
+/// The grid of trajectory panels: one scale for every panel, so rooms of different sizes
+/// compare (up to 40 px per metre, the largest room's longer side at most 520 px), and room
+/// above the rooms for the longest wrapped title.
+struct TrajectoryLayout {
+  double px_per_m, margin = 20, pw, ph, title_h;
+  int cols, rows;
+  std::vector<std::vector<std::string>> titles;
+  std::vector<std::string> legend;
+
+  TrajectoryLayout(const std::vector<TrajectoryPanel>& panels, const Measure& measure) {
+    Vec2 extent{1.0, 1.0};
+    for (const auto& p : panels) extent = extent.cwiseMax(p.map.bounds_max - p.map.bounds_min + Vec2(0.4, 0.4));
+    px_per_m = std::min(40.0, 520.0 / extent.maxCoeff());
+    pw = std::max(340.0, extent.x() * px_per_m + 2 * margin);
+    size_t title_lines = 1;
+    for (const auto& p : panels) {
+      titles.push_back(measure.wrap(p.title, 13, true, pw - 2 * margin));
+      title_lines = std::max(title_lines, titles.back().size());
+    }
+    title_h = 16.0 * title_lines + 8;
+    ph = title_h + extent.y() * px_per_m + 2 * margin + 10;
+    cols = std::min<int>(pw > 400 ? 3 : 4, panels.size()), rows = (panels.size() + cols - 1) / cols;
+    const std::string legend_text =
+        "leader solid, follower dashed, dot = start; green circle = goal, dashed green = gates; "
+        "outcomes: S success, T timeout, L / F / P leader / follower / pair collision";
+    legend = measure.wrap(legend_text, 11, false, cols * pw - 20);
+  }
+  PanelView view(size_t k, const Map& m) const {
+    return {(k % cols) * pw, (k / cols) * ph, margin, title_h, px_per_m, m.bounds_min - Vec2(0.2, 0.2),
+            m.bounds_max + Vec2(0.2, 0.2)};
+  }
+};
+
+}  // namespace
+
 void writeTrajectoryFigure(const std::vector<TrajectoryPanel>& panels, const std::filesystem::path& stem) {
   if (panels.empty()) return;
-  // One scale for every panel, so rooms of different sizes compare: up to 40 px per metre, and
-  // the largest room's longer side at most 520 px.
-  Vec2 extent{1.0, 1.0};
-  for (const auto& p : panels) extent = extent.cwiseMax(p.map.bounds_max - p.map.bounds_min + Vec2(0.4, 0.4));
-  const double px_per_m = std::min(40.0, 520.0 / extent.maxCoeff());
-  const double margin = 20;
-  const double pw = std::max(340.0, extent.x() * px_per_m + 2 * margin);
   const Measure measure;
-  std::vector<std::vector<std::string>> titles;
-  size_t title_lines = 1;
-  for (const auto& p : panels) {
-    titles.push_back(measure.wrap(p.title, 13, true, pw - 2 * margin));
-    title_lines = std::max(title_lines, titles.back().size());
-  }
-  const double title_h = 16.0 * title_lines + 8;
-  const double ph = title_h + extent.y() * px_per_m + 2 * margin + 10;
-  const int cols = std::min<int>(pw > 400 ? 3 : 4, panels.size()), rows = (panels.size() + cols - 1) / cols;
-  const std::string legend_text =
-      "leader solid, follower dashed, dot = start; green circle = goal, dashed green = gates; "
-      "outcomes: S success, T timeout, L / F / P leader / follower / pair collision";
-  const std::vector<std::string> legend = measure.wrap(legend_text, 11, false, cols * pw - 20);
-  render(stem, static_cast<int>(cols * pw), static_cast<int>(rows * ph + 16 * legend.size() + 12), [&](cairo_t* cr) {
+  const TrajectoryLayout lay(panels, measure);
+  const int w = static_cast<int>(lay.cols * lay.pw), h = static_cast<int>(lay.rows * lay.ph + 16 * lay.legend.size() + 12);
+  render(stem, w, h, [&](cairo_t* cr) {
     cairo_set_source_rgb(cr, 1, 1, 1);
     cairo_paint(cr);
     for (size_t k = 0; k < panels.size(); ++k) {
       const TrajectoryPanel& p = panels[k];
-      const double ox = (k % cols) * pw, oy = (k / cols) * ph;
-      const Vec2 lo = p.map.bounds_min - Vec2(0.2, 0.2), hi = p.map.bounds_max + Vec2(0.2, 0.2);
-      const double scale = px_per_m;
-      auto X = [&](double x) { return ox + margin + (x - lo.x()) * scale; };
-      auto Y = [&](double y) { return oy + title_h + margin + (hi.y() - y) * scale; };
+      const PanelView v = lay.view(k, p.map);
       cairo_set_source_rgb(cr, 0, 0, 0);
-      lines(cr, ox + margin, oy + 18, titles[k], 13, true, 16);
-      // map: bounds, obstacles, gates, goal
-      cairo_set_source_rgb(cr, 0.85, 0.85, 0.85);
-      cairo_set_line_width(cr, 1);
-      cairo_rectangle(cr, X(p.map.bounds_min.x()), Y(p.map.bounds_max.y()), (p.map.bounds_max.x() - p.map.bounds_min.x()) * scale,
-                      (p.map.bounds_max.y() - p.map.bounds_min.y()) * scale);
-      cairo_stroke(cr);
-      cairo_set_source_rgb(cr, 0.25, 0.25, 0.25);
-      for (const Box& b : p.map.obstacles) {
-        const double c = std::cos(b.yaw_rad), s = std::sin(b.yaw_rad);
-        const double hx = b.size.x() / 2, hy = b.size.y() / 2;
-        const double cx[4] = {-hx, hx, hx, -hx}, cy[4] = {-hy, -hy, hy, hy};
-        for (int i = 0; i < 4; ++i) {
-          const double x = b.center.x() + c * cx[i] - s * cy[i], y = b.center.y() + s * cx[i] + c * cy[i];
-          if (i == 0) cairo_move_to(cr, X(x), Y(y));
-          else cairo_line_to(cr, X(x), Y(y));
-        }
-        cairo_close_path(cr);
-        cairo_fill(cr);
-      }
-      const double dash_gate[] = {3, 3};
-      cairo_set_source_rgb(cr, 0.6, 0.8, 0.6);
-      cairo_set_dash(cr, dash_gate, 2, 0);
-      for (const Gate& g : p.map.gates) {
-        cairo_move_to(cr, X(g.from.x()), Y(g.from.y()));
-        cairo_line_to(cr, X(g.to.x()), Y(g.to.y()));
-        cairo_stroke(cr);
-      }
-      cairo_set_dash(cr, nullptr, 0, 0);
-      cairo_set_source_rgb(cr, 0.1, 0.6, 0.1);
-      cairo_arc(cr, X(p.map.goal.position.x()), Y(p.map.goal.position.y()), p.map.goal.tolerance_m * scale, 0, 2 * M_PI);
-      cairo_stroke(cr);
-      // trajectories: leader solid, follower dashed; one colour per episode
-      for (size_t e = 0; e < p.leader.size(); ++e) {
-        const double* col = kPalette[e % kColors];
-        auto polyline = [&](const std::vector<Pose2>& t) {
-          for (size_t i = 0; i < t.size(); ++i) {
-            if (i == 0) cairo_move_to(cr, X(t[i].x), Y(t[i].y));
-            else cairo_line_to(cr, X(t[i].x), Y(t[i].y));
-          }
-          cairo_stroke(cr);
-        };
-        cairo_set_line_width(cr, 1.8);
-        cairo_set_source_rgb(cr, col[0], col[1], col[2]);
-        polyline(p.leader[e]);
-        const double dash[] = {5, 3};
-        cairo_set_dash(cr, dash, 2, 0);
-        cairo_set_source_rgba(cr, col[0], col[1], col[2], 0.75);
-        cairo_set_line_width(cr, 1.4);
-        polyline(p.follower[e]);
-        cairo_set_dash(cr, nullptr, 0, 0);
-        if (!p.leader[e].empty()) {
-          cairo_set_source_rgb(cr, col[0], col[1], col[2]);
-          cairo_arc(cr, X(p.leader[e][0].x), Y(p.leader[e][0].y), 3, 0, 2 * M_PI);
-          cairo_fill(cr);
-        }
-      }
+      lines(cr, v.ox + v.margin, v.oy + 18, lay.titles[k], 13, true, 16);
+      drawRoom(cr, p.map, v);
+      drawEpisodes(cr, p, v);
       cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
       // One letter per drawn episode, in the order of their colours, so that it always fits.
       std::string outcomes = "outcomes:";
       for (const auto& o : p.outcomes) outcomes += std::string(" ") + outcomeCode(o);
-      text(cr, ox + margin, oy + ph - 4, outcomes, 10);
+      text(cr, v.ox + v.margin, v.oy + lay.ph - 4, outcomes, 10);
     }
     cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
-    lines(cr, 10, rows * ph + 18, legend, 11, false, 16);
+    lines(cr, 10, lay.rows * lay.ph + 18, lay.legend, 11, false, 16);
   });
 }
 

@@ -341,21 +341,31 @@ StepResult FormationEnv::step(Command cmd) {
   cmd.w = std::clamp(cmd.w, -s_.w_max_radps, s_.w_max_radps);
 
   StepResult out;
-  RewardTerms& t = out.terms;
-  const RewardSettings& rw = s_.reward;
   const Vec2 wp_before = waypoint();
   const double d_wp_before = (leader_.position() - wp_before).norm();
   const double s_before = guide_s_;
+  simulate(cmd, out.terms.gate_bonus);
+  ++decision_;
+  const double prev_w = last_cmd_.w;
+  last_cmd_ = cmd;
+  if (pathGuided()) guide_s_ = guide_.project(leader_.position(), guide_s_ - kGuideWindow_m, guide_s_ + kGuideWindow_m);
+  out.observation = observe();
+  const double gained = pathGuided() ? guide_s_ - s_before : d_wp_before - (leader_.position() - wp_before).norm();
+  shapeReward(cmd, prev_w, gained, out.terms);
+  settleOutcome(out);
+  return out;
+}
+
+void FormationEnv::simulate(const Command& cmd, double& gate_bonus) {
   const double r = s_.robot_radius_m;
   leader_clear_m_ = follower_clear_m_ = s_.clearance_cap_m;
-
   for (int k = 0; k < s_.substeps && outcome_ == Outcome::kRunning; ++k) {
     const Command fc = pd_.command(follower_, delay_line_.delayed(), s_.physics_dt_s);
     const Pose2 next = integrateUnicycle(leader_, cmd.v, cmd.w, s_.physics_dt_s);
     if (next_gate_ < static_cast<int>(map_.gates.size())) {
       const Gate& g = map_.gates[next_gate_];
       if (segmentsIntersect(leader_.position(), next.position(), g.from, g.to)) {
-        t.gate_bonus += g.bonus;
+        gate_bonus += g.bonus;
         ++next_gate_;
       }
     }
@@ -367,24 +377,22 @@ StepResult FormationEnv::step(Command cmd) {
     const double cf = world_->clearance({follower_.position(), r}, s_.clearance_cap_m);
     leader_clear_m_ = std::min(leader_clear_m_, cl);
     follower_clear_m_ = std::min(follower_clear_m_, cf);
-    if (cl <= 0.0 || !inBounds(leader_.position())) {
-      outcome_ = Outcome::kLeaderCollision;
-    } else if (s_.follower_collisions && (cf <= 0.0 || !inBounds(follower_.position()))) {
-      outcome_ = Outcome::kFollowerCollision;
-    } else if (s_.follower_collisions && pairDistance() < s_.d_collision_m) {
-      outcome_ = Outcome::kPairCollision;
-    } else if (next_gate_ == static_cast<int>(map_.gates.size()) &&
-               (leader_.position() - map_.goal.position).norm() <= map_.goal.tolerance_m) {
-      outcome_ = Outcome::kSuccess;  // the goal counts only after every gate, in order
-    }
+    outcome_ = substepOutcome(cl, cf);
   }
-  ++decision_;
-  const double prev_w = last_cmd_.w;
-  last_cmd_ = cmd;
-  if (pathGuided()) guide_s_ = guide_.project(leader_.position(), guide_s_ - kGuideWindow_m, guide_s_ + kGuideWindow_m);
-  out.observation = observe();
-  const double d_wp_after = (leader_.position() - wp_before).norm();
-  const double gained = pathGuided() ? guide_s_ - s_before : d_wp_before - d_wp_after;
+}
+
+Outcome FormationEnv::substepOutcome(double cl, double cf) const {
+  if (cl <= 0.0 || !inBounds(leader_.position())) return Outcome::kLeaderCollision;
+  if (s_.follower_collisions && (cf <= 0.0 || !inBounds(follower_.position()))) return Outcome::kFollowerCollision;
+  if (s_.follower_collisions && pairDistance() < s_.d_collision_m) return Outcome::kPairCollision;
+  if (next_gate_ == static_cast<int>(map_.gates.size()) &&
+      (leader_.position() - map_.goal.position).norm() <= map_.goal.tolerance_m)
+    return Outcome::kSuccess;  // the goal counts only after every gate, in order
+  return Outcome::kRunning;
+}
+
+void FormationEnv::shapeReward(const Command& cmd, double prev_w, double gained, RewardTerms& t) const {
+  const RewardSettings& rw = s_.reward;
   t.progress = std::clamp(rw.progress_gain * gained, -rw.progress_clip, rw.progress_clip);
   const Vec2 to_wp = waypoint() - leader_.position();
   const double psi = wrapAngle(std::atan2(to_wp.y(), to_wp.x()) - leader_.theta);
@@ -398,7 +406,11 @@ StepResult FormationEnv::step(Command cmd) {
   if (rw.follower_safety && follower_obs_m_ < rw.follower_buffer_m) t.follower_safety = -rw.follower_safety_penalty;
   if (leader_clear_m_ < rw.leader_buffer_m) t.leader_safety = -rw.leader_safety_penalty;  // the step's closest
   if (pairDistance() < s_.d_safe_m) t.pair = -rw.pair_penalty;
+}
 
+void FormationEnv::settleOutcome(StepResult& out) {
+  const RewardSettings& rw = s_.reward;
+  RewardTerms& t = out.terms;
   if (outcome_ == Outcome::kSuccess) {
     t.terminal = rw.goal_reward;
   } else if (outcome_ != Outcome::kRunning) {
@@ -412,7 +424,6 @@ StepResult FormationEnv::step(Command cmd) {
   out.terminated = outcome_ != Outcome::kRunning && outcome_ != Outcome::kTimeout;
   out.outcome = outcome_;
   out.reward = t.total();
-  return out;
 }
 
 LeaderView FormationEnv::view() const {

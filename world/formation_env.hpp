@@ -227,6 +227,15 @@ class FormationEnv {
   /// kFollower sensing: appends the follower's clearance and the follower and rear rays to `o`.
   void observeSurroundings(Observation& o);
   bool inBounds(const Vec2& p) const;
+  /// step()'s physics: the decision's substeps of both robots under `cmd` until the episode
+  /// ends; adds the bonus of each gate the leader crosses to `gate_bonus`.
+  void simulate(const Command& cmd, double& gate_bonus);
+  /// The outcome after a substep: a collision, out of bounds, the goal after every gate, or running.
+  Outcome substepOutcome(double leader_clearance, double follower_clearance) const;
+  /// The shaping terms of the decision just simulated (paper eq. 1-3), but for the gate bonus.
+  void shapeReward(const Command& cmd, double prev_w, double gained, RewardTerms& t) const;
+  /// The terminal term and flags of `out` once the outcome is known; a timeout ends the episode.
+  void settleOutcome(StepResult& out);
   /// fairStart() on the current map (sampleStart has set it once for all its candidates).
   bool followerStaysClear(const Pose2& leader, const Pose2& follower) const;
   /// Distance of a point to the edge of the map's bounds (negative outside).
