@@ -359,24 +359,66 @@ bool ReedsSheppPlanner::isValid(const Pose2& q, const Vec2& start) const {
   return true;
 }
 
+namespace {
+
+/// SE(2) over the map's bounds with the Reeds-Shepp curves of `s.rs_solver`; the samplers it
+/// makes draw from `seed`, `seed + 1`, ... in the order the planner asks for them.
+ob::StateSpacePtr rsSpace(const PlannerSettings& s, const Map& map, uint32_t seed) {
+  std::shared_ptr<ob::ReedsSheppStateSpace> space;
+  if (s.rs_solver == "ompl")
+    space = std::make_shared<ob::ReedsSheppStateSpace>(s.turning_radius_m);
+  else
+    space = std::make_shared<FastReedsShepp>(s.turning_radius_m, s.rs_solver == "fast");
+  ob::RealVectorBounds bounds(2);
+  bounds.setLow(0, map.bounds_min.x());
+  bounds.setLow(1, map.bounds_min.y());
+  bounds.setHigh(0, map.bounds_max.x());
+  bounds.setHigh(1, map.bounds_max.y());
+  space->setBounds(bounds);
+  const Vec2 lo = map.bounds_min, hi = map.bounds_max;
+  auto next_seed = std::make_shared<uint64_t>(seed);
+  space->setStateSamplerAllocator([lo, hi, next_seed](const ob::StateSpace* sp) {
+    return std::make_shared<SeededSe2Sampler>(sp, lo, hi, (*next_seed)++);
+  });
+  return space;
+}
+
+/// From `start` to `goal` (within 0.1 in OMPL's SE(2) distance), minimising path length.
+ob::ProblemDefinitionPtr rsProblem(const ob::SpaceInformationPtr& si, const Pose2& start, const Pose2& goal) {
+  ob::ScopedState<ob::SE2StateSpace> from(si->getStateSpace()), to(si->getStateSpace());
+  from->setXY(start.x, start.y);
+  from->setYaw(so2(start.theta));
+  to->setXY(goal.x, goal.y);
+  to->setYaw(so2(goal.theta));
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  pdef->setStartAndGoalStates(from, to, 0.1);
+  pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
+  return pdef;
+}
+
+/// The solution of `pdef` into `r`: simplified (seeded, until `stop_simplifying`) when
+/// `s.simplify`, its length, and its states interpolated about `s.path_spacing_m` apart.
+void readSolution(const ob::SpaceInformationPtr& si, const ob::ProblemDefinition& pdef, const PlannerSettings& s,
+                  uint32_t seed, const std::function<bool()>& stop_simplifying, PlanResult& r) {
+  og::PathGeometric path(*pdef.getSolutionPath()->as<og::PathGeometric>());
+  if (s.simplify) {
+    SeededSimplifier simplifier(si, seed ^ 0x5eedu);
+    simplifier.simplify(path, ob::PlannerTerminationCondition(stop_simplifying));
+  }
+  r.length_m = path.length();
+  path.interpolate(std::max<unsigned>(2, static_cast<unsigned>(std::ceil(path.length() / s.path_spacing_m))));
+  for (const ob::State* st : path.getStates()) {
+    const auto* q = st->as<ob::SE2StateSpace::StateType>();
+    r.path.push_back({q->getX(), q->getY(), q->getYaw()});
+  }
+}
+
+}  // namespace
+
 PlanResult ReedsSheppPlanner::plan(const Pose2& start, uint32_t seed) {
   const auto t0 = std::chrono::steady_clock::now();
-  std::shared_ptr<ob::ReedsSheppStateSpace> space;
-  if (s_.rs_solver == "ompl")
-    space = std::make_shared<ob::ReedsSheppStateSpace>(s_.turning_radius_m);
-  else
-    space = std::make_shared<FastReedsShepp>(s_.turning_radius_m, s_.rs_solver == "fast");
-  ob::RealVectorBounds bounds(2);
-  bounds.setLow(0, map_.bounds_min.x());
-  bounds.setLow(1, map_.bounds_min.y());
-  bounds.setHigh(0, map_.bounds_max.x());
-  bounds.setHigh(1, map_.bounds_max.y());
-  space->setBounds(bounds);
-  const Vec2 lo = map_.bounds_min, hi = map_.bounds_max;
-  uint64_t sampler_seed = seed;
-  space->setStateSamplerAllocator([lo, hi, &sampler_seed](const ob::StateSpace* sp) {
-    return std::make_shared<SeededSe2Sampler>(sp, lo, hi, sampler_seed++);
-  });
+  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  const ob::StateSpacePtr space = rsSpace(s_, map_, seed);
   auto si = std::make_shared<ob::SpaceInformation>(space);
   const Vec2 start_p = start.position();
   si->setStateValidityChecker([this, start_p](const ob::State* s) {
@@ -386,44 +428,21 @@ PlanResult ReedsSheppPlanner::plan(const Pose2& start, uint32_t seed) {
   si->setStateValidityCheckingResolution(s_.resolution_m / space->getMaximumExtent());
   if (s_.rs_solver != "ompl") si->setMotionValidator(std::make_shared<ob::ReedsSheppMotionValidator>(si));
   si->setup();
-
-  ob::ScopedState<ob::SE2StateSpace> from(space), to(space);
-  from->setXY(start.x, start.y);
-  from->setYaw(so2(start.theta));
-  const Pose2 g = goalPose();
-  to->setXY(g.x, g.y);
-  to->setYaw(so2(g.theta));
-  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-  pdef->setStartAndGoalStates(from, to, 0.1);
-  pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
+  const ob::ProblemDefinitionPtr pdef = rsProblem(si, start, goalPose());
 
   ob::PlannerPtr planner = planners().at(s_.planner)(si, seed);
   planner->setProblemDefinition(pdef);
   planner->setup();
   int64_t count = 0;
   const double cap = s_.time_s;
-  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   ob::PlannerTerminationCondition ptc([&] { return ++count > s_.ptc_checks || elapsed() > cap; });
   const ob::PlannerStatus st = planner->solve(ptc);
 
   PlanResult r;
   r.status = st.asString();
   r.solved = st == ob::PlannerStatus::EXACT_SOLUTION;
-  if (r.solved) {
-    og::PathGeometric path(*pdef->getSolutionPath()->as<og::PathGeometric>());
-    if (s_.simplify) {
-      SeededSimplifier simplifier(si, seed ^ 0x5eedu);
-      int64_t k = 0;
-      ob::PlannerTerminationCondition sptc([&] { return ++k > 200 || elapsed() > 2 * cap; });
-      simplifier.simplify(path, sptc);
-    }
-    r.length_m = path.length();
-    path.interpolate(std::max<unsigned>(2, static_cast<unsigned>(std::ceil(path.length() / s_.path_spacing_m))));
-    for (const ob::State* s : path.getStates()) {
-      const auto* q = s->as<ob::SE2StateSpace::StateType>();
-      r.path.push_back({q->getX(), q->getY(), q->getYaw()});
-    }
-  }
+  int64_t k = 0;
+  if (r.solved) readSolution(si, *pdef, s_, seed, [&] { return ++k > 200 || elapsed() > 2 * cap; }, r);
   r.planning_time_s = elapsed();
   return r;
 }
