@@ -74,71 +74,94 @@ std::string formatTable(const std::vector<RunSummary>& runs) {
   return os.str();
 }
 
+namespace {
+
+/// A run's controller, parameters, model and what it ran on (the start of its summary object).
+void runIdentityJson(std::ostream& os, const RunSummary& r) {
+  os << "{\"controller\": " << jsonString(r.controller) << ", \"label\": " << jsonString(r.label) << ", \"params\": {";
+  bool first = true;
+  for (const auto& [k, v] : r.params) os << (first ? "" : ", ") << jsonString(k) << ": " << jsonString(v), first = false;
+  os << "}, \"model\": ";
+  if (r.learned) os << "{\"path\": " << jsonString(r.model) << ", \"hash\": " << jsonString(r.model_hash) << "}";
+  else os << "null";
+  os << ", \"ablation\": ";
+  if (r.learned) {
+    os << "[";
+    for (size_t k = 0; k < r.ablations.size(); ++k) os << (k ? ", " : "") << jsonString(r.ablations[k]);
+    os << "]";
+  } else {
+    os << "null";
+  }
+  os << ",\n   \"maps\": " << jsonString(r.maps) << ", \"episodes\": " << r.episodes << ", \"seed\": " << r.seed
+     << ", \"delay\": " << r.delay << ", \"leader_only\": " << (r.leader_only ? "true" : "false");
+}
+
+/// The outcome rates with their 95% intervals, then the episode metrics' means.
+void runMetricsJson(std::ostream& os, const RunSummary& r) {
+  const char* names[5] = {"success_rate", "leader_collision_rate", "follower_collision_rate", "pair_collision_rate", "timeout_rate"};
+  for (int k = 0; k < 5; ++k) {
+    os << ",\n   \"" << names[k] << "\": " << num(r.rate(k)) << ", \"" << names[k] << "_ci95\": [" << num(r.intervals[k].lo)
+       << ", " << num(r.intervals[k].hi) << "]";
+  }
+  os << ",\n   \"collision_rate\": " << num(r.rate(1) + r.rate(2) + r.rate(3));
+  os << ",\n  ";
+  os << " \"time_mean_s\": " << num(r.time_s.mean) << ", \"time_std_s\": " << num(r.time_s.std);
+  os << ", \"final_dist_mean_m\": " << num(r.final_dist_m.mean) << ", \"final_dist_std_m\": " << num(r.final_dist_m.std);
+  os << ",\n   \"formation_error_mean_m\": " << num(r.formation_err_m.mean) << ", \"formation_error_std_m\": " << num(r.formation_err_m.std);
+  os << ", \"formation_error_max_mean_m\": " << num(r.formation_err_max_m.mean);
+  os << ",\n   \"leader_path_mean_m\": " << num(r.leader_path_m.mean) << ", \"follower_path_mean_m\": " << num(r.follower_path_m.mean);
+  os << ", \"leader_min_clearance_mean_m\": " << num(r.leader_min_clear_m.mean)
+     << ", \"follower_min_clearance_mean_m\": " << num(r.follower_min_clear_m.mean);
+  os << ",\n   \"follower_buffer_time_mean_s\": " << num(r.follower_buffer_s.mean);
+  os << ", \"decision_time_mean_us\": " << num(r.decision_us.mean) << ", \"decision_time_std_us\": " << num(r.decision_us.std)
+     << ", \"decision_time_max_us\": " << num(r.decision_us_max);
+  os << ", \"planning_time_mean_s\": " << num(r.planning_s.mean);
+}
+
+/// The score, success per difficulty bin, the failure counts and the command (the object's end).
+void runBreakdownJson(std::ostream& os, const RunSummary& r) {
+  os << ",\n   \"score_mean\": " << num(r.score_mean) << ", \"by_difficulty\": [";
+  for (size_t k = 0; k < r.by_difficulty.size(); ++k) {
+    const DifficultyBinStats& b = r.by_difficulty[k];
+    os << (k ? ", " : "") << "{\"bin\": " << b.bin + 1 << ", \"label\": " << jsonString(difficultyBinLabel(b.bin))
+       << ", \"episodes\": " << b.episodes << ", \"success_rate\": " << num(double(b.successes) / b.episodes)
+       << ", \"success_rate_ci95\": [" << num(b.interval.lo) << ", " << num(b.interval.hi) << "]}";
+  }
+  os << "]";
+  os << ",\n   \"failures\": {";
+  for (size_t k = 0; k < r.failures.size(); ++k)
+    os << (k ? ", " : "") << jsonString(r.failures[k].first) << ": " << r.failures[k].second;
+  os << "},\n   \"command\": " << jsonString(r.command) << "}";
+}
+
+/// One paired comparison: the counts of who succeeded, McNemar's p, and both-succeeded metrics.
+void pairedJson(std::ostream& os, const PairedRecord& p, const std::vector<RunSummary>& runs) {
+  const RunSummary &a = runs.at(p.a), &b = runs.at(p.b);
+  os << "{\"a\": " << jsonString(a.label) << ", \"b\": " << jsonString(b.label)
+     << ", \"maps\": " << jsonString(a.maps) << ", \"delay\": " << a.delay << ", \"episodes\": "
+     << (p.result.a_only + p.result.b_only + p.result.both + p.result.neither) << ", \"a_only\": " << p.result.a_only
+     << ", \"b_only\": " << p.result.b_only << ", \"both\": " << p.result.both << ", \"neither\": " << p.result.neither
+     << ", \"mcnemar_p\": " << num(p.result.p_value) << ", \"both_follower_min_clearance_m\": ["
+     << num(p.result.both_follower_clear_a_m) << ", " << num(p.result.both_follower_clear_b_m)
+     << "], \"both_formation_error_m\": [" << num(p.result.both_formation_err_a_m) << ", "
+     << num(p.result.both_formation_err_b_m) << "]}";
+}
+
+}  // namespace
+
 std::string summaryJson(const std::vector<RunSummary>& runs, const std::vector<PairedRecord>& paired) {
   std::ostringstream os;
   os << "{\"format\": " << jsonString(kSummaryFormat) << ",\n \"runs\": [";
   for (size_t i = 0; i < runs.size(); ++i) {
-    const RunSummary& r = runs[i];
-    os << (i ? ",\n  " : "\n  ") << "{\"controller\": " << jsonString(r.controller) << ", \"label\": " << jsonString(r.label)
-       << ", \"params\": {";
-    bool first = true;
-    for (const auto& [k, v] : r.params) os << (first ? "" : ", ") << jsonString(k) << ": " << jsonString(v), first = false;
-    os << "}, \"model\": ";
-    if (r.learned) os << "{\"path\": " << jsonString(r.model) << ", \"hash\": " << jsonString(r.model_hash) << "}";
-    else os << "null";
-    os << ", \"ablation\": ";
-    if (r.learned) {
-      os << "[";
-      for (size_t k = 0; k < r.ablations.size(); ++k) os << (k ? ", " : "") << jsonString(r.ablations[k]);
-      os << "]";
-    } else {
-      os << "null";
-    }
-    os << ",\n   \"maps\": " << jsonString(r.maps) << ", \"episodes\": " << r.episodes << ", \"seed\": " << r.seed
-       << ", \"delay\": " << r.delay << ", \"leader_only\": " << (r.leader_only ? "true" : "false");
-    const char* names[5] = {"success_rate", "leader_collision_rate", "follower_collision_rate", "pair_collision_rate", "timeout_rate"};
-    for (int k = 0; k < 5; ++k) {
-      os << ",\n   \"" << names[k] << "\": " << num(r.rate(k)) << ", \"" << names[k] << "_ci95\": [" << num(r.intervals[k].lo)
-         << ", " << num(r.intervals[k].hi) << "]";
-    }
-    os << ",\n   \"collision_rate\": " << num(r.rate(1) + r.rate(2) + r.rate(3));
-    os << ",\n  ";
-    os << " \"time_mean_s\": " << num(r.time_s.mean) << ", \"time_std_s\": " << num(r.time_s.std);
-    os << ", \"final_dist_mean_m\": " << num(r.final_dist_m.mean) << ", \"final_dist_std_m\": " << num(r.final_dist_m.std);
-    os << ",\n   \"formation_error_mean_m\": " << num(r.formation_err_m.mean) << ", \"formation_error_std_m\": " << num(r.formation_err_m.std);
-    os << ", \"formation_error_max_mean_m\": " << num(r.formation_err_max_m.mean);
-    os << ",\n   \"leader_path_mean_m\": " << num(r.leader_path_m.mean) << ", \"follower_path_mean_m\": " << num(r.follower_path_m.mean);
-    os << ", \"leader_min_clearance_mean_m\": " << num(r.leader_min_clear_m.mean)
-       << ", \"follower_min_clearance_mean_m\": " << num(r.follower_min_clear_m.mean);
-    os << ",\n   \"follower_buffer_time_mean_s\": " << num(r.follower_buffer_s.mean);
-    os << ", \"decision_time_mean_us\": " << num(r.decision_us.mean) << ", \"decision_time_std_us\": " << num(r.decision_us.std)
-       << ", \"decision_time_max_us\": " << num(r.decision_us_max);
-    os << ", \"planning_time_mean_s\": " << num(r.planning_s.mean);
-    os << ",\n   \"score_mean\": " << num(r.score_mean) << ", \"by_difficulty\": [";
-    for (size_t k = 0; k < r.by_difficulty.size(); ++k) {
-      const DifficultyBinStats& b = r.by_difficulty[k];
-      os << (k ? ", " : "") << "{\"bin\": " << b.bin + 1 << ", \"label\": " << jsonString(difficultyBinLabel(b.bin))
-         << ", \"episodes\": " << b.episodes << ", \"success_rate\": " << num(double(b.successes) / b.episodes)
-         << ", \"success_rate_ci95\": [" << num(b.interval.lo) << ", " << num(b.interval.hi) << "]}";
-    }
-    os << "]";
-    os << ",\n   \"failures\": {";
-    for (size_t k = 0; k < r.failures.size(); ++k)
-      os << (k ? ", " : "") << jsonString(r.failures[k].first) << ": " << r.failures[k].second;
-    os << "},\n   \"command\": " << jsonString(r.command) << "}";
+    os << (i ? ",\n  " : "\n  ");
+    runIdentityJson(os, runs[i]);
+    runMetricsJson(os, runs[i]);
+    runBreakdownJson(os, runs[i]);
   }
   os << "\n ],\n \"paired\": [";
   for (size_t i = 0; i < paired.size(); ++i) {
-    const PairedRecord& p = paired[i];
-    const RunSummary &a = runs.at(p.a), &b = runs.at(p.b);
-    os << (i ? ",\n  " : "\n  ") << "{\"a\": " << jsonString(a.label) << ", \"b\": " << jsonString(b.label)
-       << ", \"maps\": " << jsonString(a.maps) << ", \"delay\": " << a.delay << ", \"episodes\": "
-       << (p.result.a_only + p.result.b_only + p.result.both + p.result.neither) << ", \"a_only\": " << p.result.a_only
-       << ", \"b_only\": " << p.result.b_only << ", \"both\": " << p.result.both << ", \"neither\": " << p.result.neither
-       << ", \"mcnemar_p\": " << num(p.result.p_value) << ", \"both_follower_min_clearance_m\": ["
-       << num(p.result.both_follower_clear_a_m) << ", " << num(p.result.both_follower_clear_b_m)
-       << "], \"both_formation_error_m\": [" << num(p.result.both_formation_err_a_m) << ", "
-       << num(p.result.both_formation_err_b_m) << "]}";
+    os << (i ? ",\n  " : "\n  ");
+    pairedJson(os, paired[i], runs);
   }
   os << (paired.empty() ? "]}\n" : "\n ]}\n");
   return os.str();
