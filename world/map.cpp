@@ -91,23 +91,15 @@ Map parseMap(const std::string& text, const std::string& src) {
 
 namespace {
 
-Map mapFromYaml(const YAML::Node& root, const std::string& src) {
-  if (!root.IsMap()) throw MapError(src + ": not a map file (expected a YAML mapping)");
-  const YAML::Node tag = require(src, root, "format", "the file");
-  if (!tag.IsScalar() || tag.as<std::string>() != kMapFormat)
-    fail(src, tag, std::string("wrong format tag (expected '") + kMapFormat + "')");
-
-  Map m;
-  const YAML::Node name = require(src, root, "name", "the file");
-  if (!name.IsScalar()) fail(src, name, "name must be a string");
-  m.name = name.as<std::string>();
-
+void readBounds(const std::string& src, const YAML::Node& root, Map& m) {
   const YAML::Node bounds = require(src, root, "bounds", "the file");
   m.bounds_min = vec2(src, require(src, bounds, "min", "bounds"), "bounds.min");
   m.bounds_max = vec2(src, require(src, bounds, "max", "bounds"), "bounds.max");
   if (!(m.bounds_min.array() < m.bounds_max.array()).all())
     fail(src, bounds, "bounds.min must be below bounds.max in x and y");
+}
 
+void readObstacles(const std::string& src, const YAML::Node& root, Map& m) {
   const YAML::Node obstacles = require(src, root, "obstacles", "the file");
   if (!obstacles.IsSequence()) fail(src, obstacles, "obstacles must be a list");
   for (size_t i = 0; i < obstacles.size(); ++i) {
@@ -120,7 +112,10 @@ Map mapFromYaml(const YAML::Node& root, const std::string& src) {
     if (b.size.x() <= 0 || b.size.y() <= 0) fail(src, o, w + " size must be positive");
     m.obstacles.push_back(b);
   }
+}
 
+/// The gates, in the order the leader must cross them; each within the bounds (read first).
+void readGates(const std::string& src, const YAML::Node& root, Map& m) {
   const YAML::Node gates = require(src, root, "gates", "the file");
   if (!gates.IsSequence()) fail(src, gates, "gates must be a list");
   for (size_t i = 0; i < gates.size(); ++i) {
@@ -135,7 +130,9 @@ Map mapFromYaml(const YAML::Node& root, const std::string& src) {
     if ((gate.from - gate.to).norm() <= 0.0) fail(src, g, w + " has zero length");
     m.gates.push_back(gate);
   }
+}
 
+void readGoalAndStart(const std::string& src, const YAML::Node& root, Map& m) {
   const YAML::Node goal = require(src, root, "goal", "the file");
   m.goal.position = vec2(src, require(src, goal, "position", "goal"), "goal.position");
   m.goal.tolerance_m = number(src, require(src, goal, "tolerance", "goal"), "goal.tolerance");
@@ -150,6 +147,22 @@ Map mapFromYaml(const YAML::Node& root, const std::string& src) {
   m.start.follower_max_distance_m = number(src, fmax, "start.follower_max_distance");
   if (m.start.follower_max_distance_m <= 0)
     fail(src, fmax, "start.follower_max_distance must be positive");
+}
+
+Map mapFromYaml(const YAML::Node& root, const std::string& src) {
+  if (!root.IsMap()) throw MapError(src + ": not a map file (expected a YAML mapping)");
+  const YAML::Node tag = require(src, root, "format", "the file");
+  if (!tag.IsScalar() || tag.as<std::string>() != kMapFormat)
+    fail(src, tag, std::string("wrong format tag (expected '") + kMapFormat + "')");
+
+  Map m;
+  const YAML::Node name = require(src, root, "name", "the file");
+  if (!name.IsScalar()) fail(src, name, "name must be a string");
+  m.name = name.as<std::string>();
+  readBounds(src, root, m);
+  readObstacles(src, root, m);
+  readGates(src, root, m);
+  readGoalAndStart(src, root, m);
 
   // Semantic checks, reported at the line of the block they concern.
   std::string section;
