@@ -20,11 +20,15 @@ inline std::filesystem::path tempDir(const std::string& name) {
   return p;
 }
 
-inline std::filesystem::path savedModel(const std::filesystem::path& dir) {
-  torch::manual_seed(3);
-  QNetwork net(QNetworkOptions{});
-  ModelInfo info{QNetworkOptions{}, 36, 3, goldenRatioActions(), {}, {{"episodes", "1"}}, "", {}};
-  const auto path = dir / "m.pt";
+/// The model header of the paper's network: 36 features, 3 frames, the golden-ratio table.
+inline ModelInfo paperModelInfo() { return {QNetworkOptions{}, 36, 3, goldenRatioActions(), {}, {{"episodes", "1"}}, "", {}}; }
+
+/// A fresh network of `info.arch`, drawn after torch::manual_seed(seed), saved with `info` as dir/name.
+inline std::filesystem::path savedModel(const std::filesystem::path& dir, const ModelInfo& info = paperModelInfo(),
+                                        const std::string& name = "m.pt", uint64_t seed = 3) {
+  torch::manual_seed(seed);
+  QNetwork net(info.arch);
+  const auto path = dir / name;
   saveModel(path, net, info);
   return path;
 }

@@ -142,11 +142,9 @@ TEST(ModelFile, EveryHeaderFieldIsValidatedBeforeAnythingIsBuilt) {
 
 TEST(ModelFile, CappedActionTableRoundTrips) {
   const auto dir = tempDir("model_capped");
-  torch::manual_seed(3);
-  QNetwork net(QNetworkOptions{});
-  ModelInfo info{QNetworkOptions{}, 36, 3, actionTable("golden@0.4"), {}, {{"episodes", "1"}}, "", {}};
-  const auto path = dir / "capped.pt";
-  saveModel(path, net, info);
+  ModelInfo info = paperModelInfo();
+  info.actions = actionTable("golden@0.4");
+  const auto path = savedModel(dir, info, "capped.pt");
   const LoadedModel m = loadModel(path);
   EXPECT_EQ(m.info.actions.name, "golden@0.4");
   EXPECT_EQ(m.info.actions.actions[39].v, 0.4);
@@ -163,11 +161,9 @@ TEST(ModelFile, CappedActionTableRoundTrips) {
 
 TEST(ModelFile, GuidanceIsRecordedAndValidated) {
   const auto dir = tempDir("model_guidance");
-  torch::manual_seed(3);
-  QNetwork net(QNetworkOptions{});
-  ModelInfo info{QNetworkOptions{}, 36, 3, goldenRatioActions(), {}, {{"episodes", "1"}}, "", {Guidance::kPath, 2.0, 0.25}};
-  const auto path = dir / "path.pt";
-  saveModel(path, net, info);
+  ModelInfo info = paperModelInfo();
+  info.guidance = {Guidance::kPath, 2.0, 0.25};
+  const auto path = savedModel(dir, info, "path.pt");
   const LoadedModel m = loadModel(path);
   EXPECT_EQ(m.info.guidance.mode, Guidance::kPath);
   EXPECT_EQ(m.info.guidance.lookahead_m, 2.0);
@@ -192,13 +188,10 @@ TEST(ModelFile, GuidanceIsRecordedAndValidated) {
 
 TEST(ModelFile, SensingIsRecordedAndFixesTheObservationSize) {
   const auto dir = tempDir("model_sensing");
-  torch::manual_seed(4);
   QNetworkOptions o;
   o.inputs = 57 * 3, o.hidden = 16, o.head = 8;
-  QNetwork net(o);
-  ModelInfo info{o, 57, 3, goldenRatioActions(), {}, {{"episodes", "1"}}, "", {}, Sensing::kFollower};
-  const auto path = dir / "follower.pt";
-  saveModel(path, net, info);
+  const ModelInfo info{o, 57, 3, goldenRatioActions(), {}, {{"episodes", "1"}}, "", {}, Sensing::kFollower};
+  const auto path = savedModel(dir, info, "follower.pt", 4);
   const LoadedModel m = loadModel(path);
   EXPECT_EQ(m.info.sensing, Sensing::kFollower);
   EXPECT_EQ(m.info.observation_size, 57);
