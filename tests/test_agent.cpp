@@ -40,6 +40,13 @@ TEST(QNetwork, DuelingCombinationIsEq5AndSizeMatchesThePaper) {
   EXPECT_LT(parameterCount(s), parameterCount(net));
 }
 
+/// A network small enough to check targets by hand: 4 inputs, widths 8, 3 actions.
+QNetworkOptions tinyNet() {
+  QNetworkOptions o;
+  o.inputs = 4, o.hidden = 8, o.head = 8, o.actions = 3;
+  return o;
+}
+
 /// Before an update: the online network's Q of each sample's action, and the target network's
 /// largest Q at the next state (eq. 6's bootstrap).
 std::pair<torch::Tensor, torch::Tensor> chosenQAndNextMax(DqnAgent& agent, const ReplayBatch& b) {
@@ -50,8 +57,7 @@ std::pair<torch::Tensor, torch::Tensor> chosenQAndNextMax(DqnAgent& agent, const
 
 TEST(Agent, TerminationsCutTheBootstrapTruncationsKeepIt) {
   torch::manual_seed(1);
-  QNetworkOptions o;
-  o.inputs = 4, o.hidden = 8, o.head = 8, o.actions = 3;
+  const QNetworkOptions o = tinyNet();
   AgentSettings s;
   s.gamma = 0.9;
   s.double_dqn = false;  // eq. 6's plain max
@@ -122,8 +128,7 @@ TEST(Agent, PolyakMovesTheTargetByTau) {
 
 TEST(Agent, NStepTargetsBootstrapWithGammaToTheSteps) {
   torch::manual_seed(4);
-  QNetworkOptions o;
-  o.inputs = 4, o.hidden = 8, o.head = 8, o.actions = 3;
+  const QNetworkOptions o = tinyNet();
   AgentSettings s;
   s.gamma = 0.9;
   s.double_dqn = false;
@@ -147,8 +152,7 @@ TEST(Agent, NStepTargetsBootstrapWithGammaToTheSteps) {
 TEST(Agent, HuberDeltaSetsWhereTheLossTurnsLinear) {
   for (double delta : {1.0, 2.0, 10.0}) {
     torch::manual_seed(2);
-    QNetworkOptions o;
-    o.inputs = 4, o.hidden = 8, o.head = 8, o.actions = 3;
+    const QNetworkOptions o = tinyNet();
     AgentSettings s;
     s.huber_delta = delta;
     DqnAgent agent(o, s);
@@ -171,8 +175,7 @@ TEST(Agent, HuberDeltaSetsWhereTheLossTurnsLinear) {
 
 TEST(Agent, LearningRateSetsTheStepSize) {
   torch::manual_seed(3);
-  QNetworkOptions o;
-  o.inputs = 4, o.hidden = 8, o.head = 8, o.actions = 3;
+  const QNetworkOptions o = tinyNet();
   DqnAgent agent(o, AgentSettings{});
   ReplayBatch b;
   b.obs = torch::randn({4, 4});
