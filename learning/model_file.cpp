@@ -47,13 +47,12 @@ std::string fnv1a64(const std::string& bytes) {
   return os.str();
 }
 
-void saveModel(const std::filesystem::path& path, QNetwork& net, const ModelInfo& info) {
-  std::ostringstream weights;
-  torch::save(net, weights);
-  const std::string w = weights.str();
+namespace {
+
+/// The YAML header of a model file whose serialised weights are `w`.
+std::string modelHeader(QNetwork& net, const ModelInfo& info, const std::string& w) {
   const std::vector<float> x = exampleInput(info.arch.inputs);
   const std::vector<float> y = runExample(net, x);
-
   YAML::Emitter h;
   h.SetFloatPrecision(9);
   h.SetDoublePrecision(17);
@@ -87,10 +86,24 @@ void saveModel(const std::filesystem::path& path, QNetwork& net, const ModelInfo
   h << YAML::Key << "example_input" << YAML::Value << YAML::Flow << x;
   h << YAML::Key << "expected_output" << YAML::Value << YAML::Flow << y;
   h << YAML::EndMap;
-  const std::string body = std::string(h.c_str()) + w;
+  return h.c_str();
+}
+
+}  // namespace
+
+std::string modelFileBytes(QNetwork& net, const ModelInfo& info) {
+  std::ostringstream weights;
+  torch::save(net, weights);
+  const std::string w = weights.str();
+  const std::string header = modelHeader(net, info, w);
+  const std::string body = header + w;
   std::ostringstream file;
-  file << kModelFormat << "\n" << std::strlen(h.c_str()) << "\n" << kChecksumPrefix << fnv1a64(body) << "\n" << body;
-  writeFileAtomically(path, file.str());
+  file << kModelFormat << "\n" << header.size() << "\n" << kChecksumPrefix << fnv1a64(body) << "\n" << body;
+  return file.str();
+}
+
+void saveModel(const std::filesystem::path& path, QNetwork& net, const ModelInfo& info) {
+  writeFileAtomically(path, modelFileBytes(net, info));
 }
 
 namespace {

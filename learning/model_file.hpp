@@ -45,6 +45,8 @@ struct LoadedModel {
   QNetwork net{nullptr};
 };
 
+/// The bytes saveModel writes (for writing one network to several files).
+std::string modelFileBytes(QNetwork& net, const ModelInfo& info);
 /// Writes the model atomically; the example input is a fixed pseudo-random vector.
 void saveModel(const std::filesystem::path& path, QNetwork& net, const ModelInfo& info);
 /// Loads and verifies a model; throws ModelError naming the file and the problem.

@@ -408,14 +408,15 @@ void TrainingRun::validateNow() {
   const double hr = double(hard_ok) / ve, gr = double(gen_ok) / ve, score = 0.5 * (hr + gr);
   sum_.last_score = score;
   const bool best = score > sum_.best_score;
+  const std::string model = s_.keep_validated || best ? modelFileBytes(validated, info_) : std::string();
   if (s_.keep_validated) {
     std::filesystem::create_directories(out_ / "validated");
-    saveModel(out_ / "validated" / ("episode-" + std::to_string(completed_) + ".pt"), validated, info_);
+    writeFileAtomically(out_ / "validated" / ("episode-" + std::to_string(completed_) + ".pt"), model);
   }
   if (best) {
     sum_.best_score = score;
     sum_.best_episode = completed_;
-    saveModel(out_ / "model_best.pt", validated, info_);
+    writeFileAtomically(out_ / "model_best.pt", model);
     last_ckpt_ = -1e18;  // checkpoint now, so a resumed run knows this best score
   }
   val_ << completed_ << "," << hr << "," << gr << "," << score << "," << (best ? 1 : 0) << "\n";
