@@ -96,7 +96,7 @@ std::vector<SettingField> settingFields(TrainSettings& s) {
       {"keep-validated", "also save every validated network as validated/episode-N.pt, for model-selection studies (under 1 MB each at the default widths)", &s.keep_validated},
       {"checkpoint-minutes", "checkpoint interval [min]", &s.checkpoint_minutes},
       {"max-minutes", "stop cleanly with a checkpoint after this long [min]; 0: no limit", &s.max_minutes},
-      {"learner", "who computes each update: native (the hand-written update, the default) or torch (LibTorch's autograd and Adam, the path native replaced and is tested against; about 2x slower). The two give runs of equal quality, not the same bytes", &s.learner},
+      {"learner", "who computes each update: native (the hand-written update, the default) or torch (LibTorch's autograd and Adam, the path native replaced and is tested against; its updates about 2x slower, the 40k curriculum about 1.5x). The two give runs of equal quality, not the same bytes", &s.learner},
       {"update-threads", "threads of each gradient update: 1, 2, or 0 for 2 where the machine has two cores (the result is the same)", &s.update_threads},
       {"max-decisions", "episode time limit [decisions]", &s.max_decisions},
   };
