@@ -517,6 +517,20 @@ PY
     python3 scripts/stability.py --reach 1.01 data/models/leader.validation.csv 2>"$work/err" && fail "--reach above 1"
     python3 scripts/stability.py README.md 2>"$work/err" && fail "not a run"
     grep -q "not a training folder" "$work/err" || fail "no reason given" ;;
+  docs_links)
+    # every relative link and #anchor of the README and docs/ resolves; a broken one is reported
+    python3 scripts/check_docs.py README.md docs/*.md >"$work/t" 2>"$work/err" || { cat "$work/t"; fail "broken links in the docs"; }
+    grep -q "^$(ls docs/*.md | wc -l | awk '{print $1 + 1}') files, 0 broken links$" "$work/err" || { cat "$work/err"; fail "files not counted"; }
+    mkdir -p "$work/d/sub"
+    printf '# Top\n\n## A `code` heading (x)\n\n[ok](#a-code-heading-x) [ok](sub/b.md#b) [gone](missing.md)\n[bad](#nowhere) ![img](sub/b.md) `[code](nothing.md)`\n\n```\n[fenced](nothing.md)\n```\n' >"$work/d/a.md"
+    printf '# B\n[up](../a.md#top) [bad](../a.md#b)\n' >"$work/d/sub/b.md"
+    python3 scripts/check_docs.py "$work/d/a.md" "$work/d/sub/b.md" >"$work/t" 2>"$work/err" && fail "broken links passed"
+    [ "$(wc -l <"$work/t")" -eq 3 ] || { cat "$work/t"; fail "expected three broken links"; }
+    grep -q "a.md:5: link to a missing file: missing.md$" "$work/t" || { cat "$work/t"; fail "missing file"; }
+    grep -q "a.md:6: no heading for anchor: #nowhere$" "$work/t" || { cat "$work/t"; fail "missing anchor"; }
+    grep -q "b.md:2: no heading for anchor: ../a.md#b$" "$work/t" || { cat "$work/t"; fail "missing anchor in another file"; }
+    python3 scripts/check_docs.py "$work/none.md" 2>"$work/err" && fail "a missing file passed"
+    grep -q "^error: no such file" "$work/err" || fail "no error line" ;;
   selection_script)
     # scripts/selection.py: a row per validated network (--keep-validated), the trainer's pick is
     # model_best.pt and scores what compare gives that file on the same episodes, the oracle is
