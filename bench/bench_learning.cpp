@@ -27,12 +27,13 @@ std::unique_ptr<fb::ReplayBuffer> filledReplay(bool prioritized, int64_t n = 100
 
 // BM_DqnUpdate is the hand-written update the trainer runs (Arg: its threads, OpenBLAS on one);
 // BM_DqnUpdateTorch the LibTorch autograd path it replaced (Arg: OpenBLAS threads), same batches.
-void dqnUpdate(benchmark::State& state, fb::Learner learner) {
+void dqnUpdate(benchmark::State& state, fb::Learner learner, fb::Gemm gemm = fb::Gemm::kOpenBlas) {
   const int threads = static_cast<int>(state.range(0));
   fb::setBlasThreads(learner == fb::Learner::kTorch ? threads : 1);
   fb::AgentSettings s;
   s.learner = learner;
   s.update_threads = threads;
+  s.gemm = gemm;
   fb::DqnAgent agent(fb::QNetworkOptions{}, s);
   auto replay = filledReplay(true, 20000);
   std::mt19937_64 rng(2);
@@ -46,8 +47,10 @@ void dqnUpdate(benchmark::State& state, fb::Learner learner) {
   fb::setBlasThreads(1);
 }
 void BM_DqnUpdate(benchmark::State& state) { dqnUpdate(state, fb::Learner::kNative); }
+void BM_DqnUpdateOneDnn(benchmark::State& state) { dqnUpdate(state, fb::Learner::kNative, fb::Gemm::kOneDnn); }
 void BM_DqnUpdateTorch(benchmark::State& state) { dqnUpdate(state, fb::Learner::kTorch); }
 BENCHMARK(BM_DqnUpdate)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
+BENCHMARK(BM_DqnUpdateOneDnn)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
 BENCHMARK(BM_DqnUpdateTorch)->Arg(1)->Arg(2)->ArgName("blas_threads")->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
 
 // Acting: the LibTorch-free forward (GreedyNetwork, what the dqn controller and the trainer's

@@ -11,6 +11,7 @@ add_library(fb_learning
   replay.cpp
   dqn_agent.cpp
   native_update.cpp
+  gemm.cpp
   update_kernels.cpp
   diagnostics.cpp
   n_step.cpp
@@ -31,4 +32,9 @@ target_include_directories(fb_learning PUBLIC ${PROJECT_SOURCE_DIR})
 # CBLAS for the native update's matrix products: libblas.so.3, which Debian's alternatives point
 # at OpenBLAS (libopenblas0-pthread), the library LibTorch's own products go to.
 find_library(FB_CBLAS NAMES blas REQUIRED)
-target_link_libraries(fb_learning PUBLIC fb_world ${TORCH_LIBRARIES} Threads::Threads PRIVATE ${FB_CBLAS} fb_warnings)
+# oneDNN (libdnnl-dev), the other library of those products (train_leader --gemm onednn); its
+# threads are OpenMP's, the runtime LibTorch uses too.
+find_library(FB_DNNL NAMES dnnl REQUIRED)
+find_package(OpenMP REQUIRED)
+target_link_libraries(fb_learning PUBLIC fb_world ${TORCH_LIBRARIES} Threads::Threads
+                      PRIVATE ${FB_CBLAS} ${FB_DNNL} OpenMP::OpenMP_CXX fb_warnings)

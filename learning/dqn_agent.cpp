@@ -3,7 +3,7 @@
 namespace fb {
 
 DqnAgent::DqnAgent(const QNetworkOptions& net, const AgentSettings& s)
-    : s_(s), online_(net), target_(net), optim_(online_->parameters(), torch::optim::AdamOptions(s.lr)), native_(net, s.update_threads) {
+    : s_(s), online_(net), target_(net), optim_(online_->parameters(), torch::optim::AdamOptions(s.lr)), native_(net, s.update_threads, s.gemm) {
   copyWeights(online_, target_);
   target_->eval();
 }

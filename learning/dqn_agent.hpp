@@ -27,6 +27,7 @@ struct AgentSettings {
   bool n_step = false;        ///< transitions sum batch.steps rewards: bootstrap with gamma^steps
   Learner learner = Learner::kNative;
   int update_threads = 1;     ///< threads of a native update (1 or 2); its result does not depend on them
+  Gemm gemm = Gemm::kOpenBlas;  ///< the native update's matrix products (learning/gemm.hpp)
 };
 
 struct UpdateStats {

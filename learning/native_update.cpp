@@ -1,7 +1,5 @@
 #include "learning/native_update.hpp"
 
-#include <cblas.h>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -11,6 +9,7 @@
 #include <string>
 
 #include "learning/dqn_agent.hpp"
+#include "learning/gemm.hpp"
 #include "learning/update_kernels.hpp"
 
 namespace fb {
@@ -19,9 +18,9 @@ namespace {
 float* data(const torch::Tensor& t) { return t.data_ptr<float>(); }
 
 /// y[rows, out] = x[rows, in] W^T + b.
-void linearForward(const float* w, const float* b, int in, int out, const float* x, int rows, float* y) {
+void linearForward(Gemm g, const float* w, const float* b, int in, int out, const float* x, int rows, float* y) {
   for (int r = 0; r < rows; ++r) std::copy(b, b + out, y + static_cast<size_t>(r) * out);
-  cblas_sgemm(CblasRowMajor, CblasNoTrans, CblasTrans, rows, out, in, 1.0f, x, in, w, in, 1.0f, y, out);
+  sgemm(g, false, true, rows, out, in, 1.0f, x, in, w, in, 1.0f, y, out);
 }
 
 void relu(std::vector<float>& v) {
@@ -95,24 +94,24 @@ void NativeUpdate::forward(const Net& n, const float* x, int rows, Cache& c) con
     std::vector<float>& h = c.h[l];
     h.resize(static_cast<size_t>(rows) * width);
     c.xhat[l].resize(h.size()), c.rstd[l].resize(rows);
-    linearForward(lin.w, lin.b, lin.in, width, l == 0 ? x : c.h[l - 1].data(), rows, h.data());
+    linearForward(gemm_, lin.w, lin.b, lin.in, width, l == 0 ? x : c.h[l - 1].data(), rows, h.data());
     kernel::layerNormRelu(rows, width, h.data(), c.xhat[l].data(), c.rstd[l].data(), n.norms[l].gamma,
                           n.norms[l].beta);
   }
   const float* f = c.h.back().data();
   const int actions = n.a2.out;
   c.a1.resize(static_cast<size_t>(rows) * n.a1.out);
-  linearForward(n.a1.w, n.a1.b, n.a1.in, n.a1.out, f, rows, c.a1.data());
+  linearForward(gemm_, n.a1.w, n.a1.b, n.a1.in, n.a1.out, f, rows, c.a1.data());
   relu(c.a1);
   c.adv.resize(static_cast<size_t>(rows) * actions);
-  linearForward(n.a2.w, n.a2.b, n.a2.in, actions, c.a1.data(), rows, c.adv.data());
+  linearForward(gemm_, n.a2.w, n.a2.b, n.a2.in, actions, c.a1.data(), rows, c.adv.data());
   c.q = c.adv;
   if (!o_.dueling) return;
   c.v1.resize(static_cast<size_t>(rows) * n.v1.out);
-  linearForward(n.v1.w, n.v1.b, n.v1.in, n.v1.out, f, rows, c.v1.data());
+  linearForward(gemm_, n.v1.w, n.v1.b, n.v1.in, n.v1.out, f, rows, c.v1.data());
   relu(c.v1);
   c.value.resize(rows);
-  linearForward(n.v2.w, n.v2.b, n.v2.in, 1, c.v1.data(), rows, c.value.data());
+  linearForward(gemm_, n.v2.w, n.v2.b, n.v2.in, 1, c.v1.data(), rows, c.value.data());
   for (int r = 0; r < rows; ++r) {  // eq. 5: Q = V + A - mean(A)
     float* q = c.q.data() + static_cast<size_t>(r) * actions;
     float sum = 0.0f;
@@ -146,13 +145,11 @@ void NativeUpdate::lossGradient(const AgentSettings& s, const ReplayBatch& b, Sh
 namespace {
 
 /// gw = dy^T x, gb = column sums of dy; dx = dy W (+ dx when accumulate) unless dx is null.
-void linearBackward(const float* w, float* gw, float* gb, int in, int out, const float* x, const float* dy, int rows,
-                    float* dx, bool accumulate) {
-  cblas_sgemm(CblasRowMajor, CblasTrans, CblasNoTrans, out, in, rows, 1.0f, dy, out, x, in, 0.0f, gw, in);
+void linearBackward(Gemm g, const float* w, float* gw, float* gb, int in, int out, const float* x, const float* dy,
+                    int rows, float* dx, bool accumulate) {
+  sgemm(g, true, false, out, in, rows, 1.0f, dy, out, x, in, 0.0f, gw, in);
   kernel::columnSums(rows, out, dy, gb);
-  if (dx)
-    cblas_sgemm(CblasRowMajor, CblasNoTrans, CblasNoTrans, rows, in, out, 1.0f, dy, out, w, in, accumulate ? 1.0f : 0.0f,
-                dx, in);
+  if (dx) sgemm(g, false, false, rows, in, out, 1.0f, dy, out, w, in, accumulate ? 1.0f : 0.0f, dx, in);
 }
 
 }  // namespace
@@ -168,14 +165,14 @@ void NativeUpdate::backward(const Net& n, const float* x, int rows, const int64_
   }
   sh.da1.resize(static_cast<size_t>(rows) * head);
   sh.dh.resize(static_cast<size_t>(rows) * width);
-  linearBackward(n.a2.w, n.a2.gw, n.a2.gb, head, na, c.a1.data(), sh.dq.data(), rows, sh.da1.data(), false);
+  linearBackward(gemm_, n.a2.w, n.a2.gw, n.a2.gb, head, na, c.a1.data(), sh.dq.data(), rows, sh.da1.data(), false);
   reluBackward(c.a1, sh.da1);
-  linearBackward(n.a1.w, n.a1.gw, n.a1.gb, width, head, c.h.back().data(), sh.da1.data(), rows, sh.dh.data(), false);
+  linearBackward(gemm_, n.a1.w, n.a1.gw, n.a1.gb, width, head, c.h.back().data(), sh.da1.data(), rows, sh.dh.data(), false);
   if (o_.dueling) {  // dL/dV = g
     sh.dv1.resize(sh.da1.size());
-    linearBackward(n.v2.w, n.v2.gw, n.v2.gb, head, 1, c.v1.data(), sh.g.data(), rows, sh.dv1.data(), false);
+    linearBackward(gemm_, n.v2.w, n.v2.gw, n.v2.gb, head, 1, c.v1.data(), sh.g.data(), rows, sh.dv1.data(), false);
     reluBackward(c.v1, sh.dv1);
-    linearBackward(n.v1.w, n.v1.gw, n.v1.gb, width, head, c.h.back().data(), sh.dv1.data(), rows, sh.dh.data(), true);
+    linearBackward(gemm_, n.v1.w, n.v1.gw, n.v1.gb, width, head, c.h.back().data(), sh.dv1.data(), rows, sh.dh.data(), true);
   }
   for (size_t l = n.trunk.size(); l-- > 0;) {
     const Linear& lin = n.trunk[l];
@@ -186,7 +183,7 @@ void NativeUpdate::backward(const Net& n, const float* x, int rows, const int64_
                                   sh.dz.data(), m.ggamma, m.gbeta);
     const float* in = l == 0 ? x : c.h[l - 1].data();
     if (l > 0) sh.dh.resize(static_cast<size_t>(rows) * lin.in);
-    linearBackward(lin.w, lin.gw, lin.gb, lin.in, wl, in, sh.dz.data(), rows, l > 0 ? sh.dh.data() : nullptr, false);
+    linearBackward(gemm_, lin.w, lin.gw, lin.gb, lin.in, wl, in, sh.dz.data(), rows, l > 0 ? sh.dh.data() : nullptr, false);
   }
 }
 

@@ -3,8 +3,9 @@
 // with double DQN, n-step bootstraps and the Huber threshold of AgentSettings), its gradient
 // through the dueling heads and the LayerNorm trunk, the gradient-norm clip, Adam and the Polyak
 // step, on the torch modules' own parameter memory and on Adam's own state tensors. Matrix
-// products go to CBLAS (OpenBLAS, the library LibTorch itself calls), the rest are plain loops;
-// LibTorch's per-operator dispatch, autograd graph and temporaries were about 40% of an update.
+// products go to OpenBLAS (the library LibTorch itself calls) or oneDNN (learning/gemm.hpp), the
+// rest are plain loops; LibTorch's per-operator dispatch, autograd graph and temporaries were
+// about 40% of an update.
 // Checkpoints, model files and the torch path (AgentSettings::learner) see the same tensors.
 #include <torch/torch.h>
 
@@ -14,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "learning/gemm.hpp"
 #include "learning/q_network.hpp"
 #include "learning/replay.hpp"
 #include "learning/worker.hpp"
@@ -25,9 +27,10 @@ struct UpdateStats;
 
 class NativeUpdate {
  public:
-  /// Runs the parts on `threads` threads (1: all on the caller's; more: the caller's and a helper).
-  NativeUpdate(const QNetworkOptions& o, int threads)
-      : o_(o), helper_(threads > 1 ? std::make_unique<Worker>() : nullptr) {}
+  /// Runs the parts on `threads` threads (1: all on the caller's; more: the caller's and a helper),
+  /// the matrix products through `gemm`.
+  NativeUpdate(const QNetworkOptions& o, int threads, Gemm gemm = Gemm::kOpenBlas)
+      : o_(o), gemm_(gemm), helper_(threads > 1 ? std::make_unique<Worker>() : nullptr) {}
   /// One gradient step of `online` on the batch, Adam's state and learning rate from `optim`
   /// (built over online's parameters, in their order), then the Polyak step of `target`.
   UpdateStats update(QNetwork& online, QNetwork& target, torch::optim::Adam& optim, const AgentSettings& s,
@@ -84,6 +87,7 @@ class NativeUpdate {
   static std::pair<size_t, size_t> share(size_t n, int k);
 
   QNetworkOptions o_;
+  Gemm gemm_;
   std::array<Shard, kParts> shards_;
   std::unique_ptr<Worker> helper_;  ///< runs parts 1.. when update_threads > 1
 };

@@ -97,6 +97,7 @@ std::vector<SettingField> settingFields(TrainSettings& s) {
       {"checkpoint-minutes", "checkpoint interval [min]", &s.checkpoint_minutes},
       {"max-minutes", "stop cleanly with a checkpoint after this long [min]; 0: no limit", &s.max_minutes},
       {"learner", "who computes each update: native (the hand-written update, the default) or torch (LibTorch's autograd and Adam, the path native replaced and is tested against; its updates about 2x slower, the 40k curriculum about 1.5x). The two give runs of equal quality, not the same bytes", &s.learner},
+      {"gemm", "the library of the native update's matrix products: openblas (the default) or onednn (oneDNN's sgemm, which runs AVX-512 kernels where the CPU has them). They give runs of equal quality, not the same bytes", &s.gemm},
       {"update-threads", "threads of each gradient update: 1, 2, or 0 for 2 where the machine has two cores (the result is the same)", &s.update_threads},
       {"max-decisions", "episode time limit [decisions]", &s.max_decisions},
   };
@@ -192,6 +193,7 @@ void validate(const TrainSettings& s) {
   need(s.checkpoint_minutes > 0, "--checkpoint-minutes must be positive");
   need(s.max_minutes >= 0, "--max-minutes must be non-negative");
   need(s.learner == "native" || s.learner == "torch", "--learner must be native or torch");
+  need(s.gemm == "openblas" || s.gemm == "onednn", "--gemm must be openblas or onednn");
   need(s.update_threads >= 0 && s.update_threads <= 2, "--update-threads must be 0, 1 or 2");
   need(s.max_decisions >= 1, "--max-decisions must be at least 1");
   CurriculumSettings c;

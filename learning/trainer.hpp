@@ -92,6 +92,7 @@ struct TrainSettings {
   double checkpoint_minutes = 5.0; ///< checkpoint interval
   double max_minutes = 0.0;        ///< stop cleanly (with a checkpoint) after this long; 0 = no limit
   std::string learner = "native";  ///< who computes each update: native (hand-written) or torch (LibTorch autograd)
+  std::string gemm = "openblas";   ///< the native update's matrix products: openblas or onednn (learning/gemm.hpp)
   int64_t update_threads = 0;      ///< threads of each update (1, 2; 0: 2 where there are two cores); same result
   int64_t max_decisions = 400;     ///< episode time limit in decisions
 };

@@ -15,6 +15,7 @@
 #include "learning/diagnostics.hpp"
 #include "learning/n_step.hpp"
 #include "learning/frame_stack.hpp"
+#include "learning/gemm.hpp"
 #include "learning/greedy_network.hpp"
 #include "learning/model_file.hpp"
 #include "learning/trainer.hpp"
@@ -245,6 +246,7 @@ AgentSettings agentSettings(const TrainSettings& s) {
   a.update_threads = s.update_threads > 0 ? static_cast<int>(s.update_threads)
                                           : (std::thread::hardware_concurrency() > 1 ? 2 : 1);
   a.learner = s.learner == "torch" ? Learner::kTorch : Learner::kNative;
+  a.gemm = parseGemm(s.gemm);
   return a;
 }
 

@@ -9,7 +9,7 @@ PACKAGES=(
   libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libboost-program-options-dev
   libbullet-dev libfcl-dev libccd-dev libeigen3-dev
-  libtorch-dev libopenblas0-pthread libblas-dev
+  libtorch-dev libopenblas0-pthread libblas-dev libdnnl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev libcairo2-dev
   python3

@@ -367,6 +367,28 @@ PY
       cmp -s "$work/t1/$f" "$work/t2/$f" || fail "$f of the torch learner differs between two runs"
     done
     expect_error "--learner must be native or torch" "$bin/train_leader" --learner autograd --out "$work/x" ;;
+  train_leader_gemm)
+    # --gemm onednn: oneDNN's sgemm computes the native update's products. The switch reaches the
+    # update (another run than OpenBLAS's), is recorded, repeats byte for byte on one thread or two,
+    # and a checkpoint resumes on it.
+    args=(--maps easy --episodes 120 --envs 4 --hidden 32 --head 16 --buffer 4000 --batch 32
+          --learning-starts 64 --validate-every 60 --validation-episodes 4)
+    "$bin/train_leader" "${args[@]}" --out "$work/blas" >/dev/null 2>&1 || fail "openblas run"
+    "$bin/train_leader" "${args[@]}" --gemm onednn --update-threads 2 --out "$work/d1" >/dev/null 2>&1 || fail "onednn run"
+    "$bin/train_leader" "${args[@]}" --gemm onednn --update-threads 1 --out "$work/d2" >/dev/null 2>&1 || fail "onednn rerun"
+    grep -q '^gemm: "onednn"$' "$work/d1/settings.yaml" || fail "settings.yaml lacks gemm: onednn"
+    grep -q '^gemm: "openblas"$' "$work/blas/settings.yaml" || fail "settings.yaml lacks gemm: openblas"
+    cmp -s "$work/d1/diagnostics.csv" "$work/blas/diagnostics.csv" && fail "--gemm onednn trained as openblas"
+    for f in training.csv validation.csv diagnostics.csv model_last.pt; do
+      cmp -s "$work/d1/$f" "$work/d2/$f" || fail "$f of --gemm onednn differs between two runs"
+    done
+    "$bin/train_leader" "${args[@]}" --gemm onednn --max-minutes 0.01 --out "$work/r" >/dev/null 2>&1 || fail "interrupted run"
+    [ "$(wc -l <"$work/r/training.csv")" -lt "$(wc -l <"$work/d1/training.csv")" ] || fail "the run was not interrupted"
+    "$bin/train_leader" "${args[@]}" --gemm onednn --resume --out "$work/r" >/dev/null 2>&1 || fail "resumed run"
+    for f in training.csv validation.csv model_last.pt; do
+      cmp -s "$work/r/$f" "$work/d1/$f" || fail "$f of the resumed onednn run differs from the uninterrupted one"
+    done
+    expect_error "--gemm must be openblas or onednn" "$bin/train_leader" --gemm mkl --out "$work/x" ;;
   compare_ompl_log)
     # OMPL benchmark logs -> Debian's ompl_benchmark_statistics -> the SQLite database of
     # Planner Arena: one experiment per map set and delay, one planner config per controller,

@@ -55,6 +55,7 @@ struct Case {
   double huber_delta, grad_clip;
   int threads = 1;
   bool paper_size = false;  ///< the shipped network (108 inputs, 256 wide, 40 actions), batch 128
+  Gemm gemm = Gemm::kOpenBlas;
 };
 
 void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
@@ -70,6 +71,7 @@ TEST_P(NativeUpdateMatchesTorch, OverTenUpdates) {
   s.double_dqn = c.double_dqn, s.n_step = c.n_step, s.huber_delta = c.huber_delta, s.grad_clip = c.grad_clip;
   s.gamma = 0.97, s.lr = 1e-3, s.tau = 0.05;
   s.update_threads = c.threads;
+  s.gemm = c.gemm;
   AgentSettings st = s;
   st.learner = Learner::kTorch;
   torch::manual_seed(7);
@@ -129,13 +131,20 @@ INSTANTIATE_TEST_SUITE_P(Switches, NativeUpdateMatchesTorch,
                                            Case{"nstep_huber2", true, true, true, 2.0, 10.0},
                                            Case{"clipped", true, true, false, 1.0, 0.05},
                                            Case{"paper_two_threads", true, true, false, 1.0, 10.0, 2},
-                                           Case{"paper_network", true, true, false, 1.0, 10.0, 2, true}),
+                                           Case{"paper_network", true, true, false, 1.0, 10.0, 2, true},
+                                           Case{"onednn_paper", true, true, false, 1.0, 10.0, 1, false, Gemm::kOneDnn},
+                                           Case{"onednn_nstep_huber2", true, true, true, 2.0, 10.0, 2, false, Gemm::kOneDnn},
+                                           Case{"onednn_clipped", true, true, false, 1.0, 0.05, 1, false, Gemm::kOneDnn},
+                                           Case{"onednn_paper_network", true, true, false, 1.0, 10.0, 2, true, Gemm::kOneDnn}),
                          [](const ::testing::TestParamInfo<Case>& i) { return std::string(i.param.name); });
 
-TEST(NativeUpdate, TwoThreadsGiveTheOneThreadUpdateBitForBit) {
+class NativeUpdateThreads : public ::testing::TestWithParam<Gemm> {};
+
+TEST_P(NativeUpdateThreads, TwoThreadsGiveTheOneThreadUpdateBitForBit) {
   QNetworkOptions o;
   o.inputs = 16, o.hidden = 32, o.layers = 2, o.head = 16, o.actions = 6;
   AgentSettings s1;
+  s1.gemm = GetParam();
   AgentSettings s2 = s1;
   s2.update_threads = 2;
   torch::manual_seed(9);
@@ -154,6 +163,27 @@ TEST(NativeUpdate, TwoThreadsGiveTheOneThreadUpdateBitForBit) {
   for (size_t i = 0; i < pa.size(); ++i) EXPECT_TRUE(torch::equal(pa[i], pc[i])) << i;
   const auto ta = one.target()->parameters(), tc = two.target()->parameters();
   for (size_t i = 0; i < ta.size(); ++i) EXPECT_TRUE(torch::equal(ta[i], tc[i])) << i;
+}
+
+INSTANTIATE_TEST_SUITE_P(Gemms, NativeUpdateThreads, ::testing::Values(Gemm::kOpenBlas, Gemm::kOneDnn),
+                         [](const ::testing::TestParamInfo<Gemm>& i) { return gemmName(i.param); });
+
+TEST(NativeUpdate, TheTwoGemmsGiveTheSameUpdateToRounding) {
+  // Only the products' summation order differs: one update from the same weights and batch.
+  QNetworkOptions o;
+  AgentSettings sb, sd;
+  sd.gemm = Gemm::kOneDnn;
+  torch::manual_seed(12);
+  DqnAgent blas(o, sb), dnnl(o, sd);
+  copyWeights(blas.online(), dnnl.online());
+  copyWeights(blas.target(), dnnl.target());
+  std::mt19937 rng(8);
+  const ReplayBatch b = randomBatch(128, o, rng);
+  const UpdateStats a = blas.update(b), c = dnnl.update(b);
+  EXPECT_NEAR(a.loss, c.loss, 1e-5 * a.loss);
+  EXPECT_NEAR(a.grad_norm, c.grad_norm, 1e-5 * a.grad_norm);
+  EXPECT_NE(a.grad_norm, 0.0);
+  EXPECT_LT(worst(blas.target()->parameters(), dnnl.target()->parameters(), 1e-2), 1e-5);
 }
 
 TEST(NativeUpdate, CheckpointedAdamStateResumesEitherPath) {
