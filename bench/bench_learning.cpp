@@ -26,6 +26,7 @@ std::unique_ptr<fb::ReplayBuffer> filledReplay(bool prioritized, int64_t n = 100
 }
 
 // BM_DqnUpdate is the hand-written update the trainer runs (Arg: its threads, OpenBLAS on one);
+// BM_DqnUpdateOneDnn the same with oneDNN's products (train_leader --gemm onednn);
 // BM_DqnUpdateTorch the LibTorch autograd path it replaced (Arg: OpenBLAS threads), same batches.
 void dqnUpdate(benchmark::State& state, fb::Learner learner, fb::Gemm gemm = fb::Gemm::kOpenBlas) {
   const int threads = static_cast<int>(state.range(0));
