@@ -23,6 +23,26 @@ expect_error() {
   return 0
 }
 
+# A small training run, and update_switch FLAG VALUE DEFAULT "ARGS1" "ARGS2": runs it with the
+# default (switch-0) and twice with --FLAG VALUE (switch-1 with ARGS1, switch-2 with ARGS2); the
+# switch is recorded in settings.yaml, changes the run, and the two runs with it are the same bytes.
+small_run=(--maps easy --episodes 120 --envs 4 --hidden 32 --head 16 --buffer 4000 --batch 32
+           --learning-starts 64 --validate-every 60 --validation-episodes 4)
+update_switch() {
+  local flag=$1 value=$2 default=$3
+  "$bin/train_leader" "${small_run[@]}" --out "$work/switch-0" >/dev/null 2>&1 || fail "run with --$flag $default"
+  # shellcheck disable=SC2086  # ARGS1 and ARGS2 are lists of words
+  "$bin/train_leader" "${small_run[@]}" --$flag "$value" $4 --out "$work/switch-1" >/dev/null 2>&1 || fail "run with --$flag $value"
+  # shellcheck disable=SC2086
+  "$bin/train_leader" "${small_run[@]}" --$flag "$value" $5 --out "$work/switch-2" >/dev/null 2>&1 || fail "rerun with --$flag $value"
+  grep -q "^$flag: \"$value\"\$" "$work/switch-1/settings.yaml" || fail "settings.yaml lacks $flag: $value"
+  grep -q "^$flag: \"$default\"\$" "$work/switch-0/settings.yaml" || fail "settings.yaml lacks $flag: $default"
+  cmp -s "$work/switch-1/diagnostics.csv" "$work/switch-0/diagnostics.csv" && fail "--$flag $value trained as $default"
+  for f in training.csv validation.csv diagnostics.csv model_last.pt; do
+    cmp -s "$work/switch-1/$f" "$work/switch-2/$f" || fail "$f of --$flag $value differs between two runs"
+  done
+}
+
 case "$case_name" in
   compare_unknown_controller)
     expect_error "unknown controller 'mpc'" "$bin/compare" --controllers apf,mpc --episodes 2 --out "$work/o" ;;
@@ -355,38 +375,18 @@ PY
   train_leader_learner)
     # --learner torch: LibTorch's autograd and Adam compute the updates. The switch reaches the
     # update (the run differs from the native one in its losses), is recorded, and repeats.
-    args=(--maps easy --episodes 120 --envs 4 --hidden 32 --head 16 --buffer 4000 --batch 32
-          --learning-starts 64 --validate-every 60 --validation-episodes 4)
-    "$bin/train_leader" "${args[@]}" --out "$work/native" >/dev/null 2>&1 || fail "native run"
-    "$bin/train_leader" "${args[@]}" --learner torch --out "$work/t1" >/dev/null 2>&1 || fail "torch run"
-    "$bin/train_leader" "${args[@]}" --learner torch --out "$work/t2" >/dev/null 2>&1 || fail "torch rerun"
-    grep -q '^learner: "torch"$' "$work/t1/settings.yaml" || fail "settings.yaml lacks learner: torch"
-    grep -q '^learner: "native"$' "$work/native/settings.yaml" || fail "settings.yaml lacks learner: native"
-    cmp -s "$work/t1/diagnostics.csv" "$work/native/diagnostics.csv" && fail "--learner torch trained as native"
-    for f in training.csv validation.csv diagnostics.csv model_last.pt; do
-      cmp -s "$work/t1/$f" "$work/t2/$f" || fail "$f of the torch learner differs between two runs"
-    done
+    update_switch learner torch native "" ""
     expect_error "--learner must be native or torch" "$bin/train_leader" --learner autograd --out "$work/x" ;;
   train_leader_gemm)
     # --gemm onednn: oneDNN's sgemm computes the native update's products. The switch reaches the
     # update (another run than OpenBLAS's), is recorded, repeats byte for byte on one thread or two,
     # and a checkpoint resumes on it.
-    args=(--maps easy --episodes 120 --envs 4 --hidden 32 --head 16 --buffer 4000 --batch 32
-          --learning-starts 64 --validate-every 60 --validation-episodes 4)
-    "$bin/train_leader" "${args[@]}" --out "$work/blas" >/dev/null 2>&1 || fail "openblas run"
-    "$bin/train_leader" "${args[@]}" --gemm onednn --update-threads 2 --out "$work/d1" >/dev/null 2>&1 || fail "onednn run"
-    "$bin/train_leader" "${args[@]}" --gemm onednn --update-threads 1 --out "$work/d2" >/dev/null 2>&1 || fail "onednn rerun"
-    grep -q '^gemm: "onednn"$' "$work/d1/settings.yaml" || fail "settings.yaml lacks gemm: onednn"
-    grep -q '^gemm: "openblas"$' "$work/blas/settings.yaml" || fail "settings.yaml lacks gemm: openblas"
-    cmp -s "$work/d1/diagnostics.csv" "$work/blas/diagnostics.csv" && fail "--gemm onednn trained as openblas"
-    for f in training.csv validation.csv diagnostics.csv model_last.pt; do
-      cmp -s "$work/d1/$f" "$work/d2/$f" || fail "$f of --gemm onednn differs between two runs"
-    done
-    "$bin/train_leader" "${args[@]}" --gemm onednn --max-minutes 0.01 --out "$work/r" >/dev/null 2>&1 || fail "interrupted run"
-    [ "$(wc -l <"$work/r/training.csv")" -lt "$(wc -l <"$work/d1/training.csv")" ] || fail "the run was not interrupted"
-    "$bin/train_leader" "${args[@]}" --gemm onednn --resume --out "$work/r" >/dev/null 2>&1 || fail "resumed run"
+    update_switch gemm onednn openblas "--update-threads 2" "--update-threads 1"
+    "$bin/train_leader" "${small_run[@]}" --gemm onednn --max-minutes 0.01 --out "$work/r" >/dev/null 2>&1 || fail "interrupted run"
+    [ "$(wc -l <"$work/r/training.csv")" -lt "$(wc -l <"$work/switch-1/training.csv")" ] || fail "the run was not interrupted"
+    "$bin/train_leader" "${small_run[@]}" --gemm onednn --resume --out "$work/r" >/dev/null 2>&1 || fail "resumed run"
     for f in training.csv validation.csv model_last.pt; do
-      cmp -s "$work/r/$f" "$work/d1/$f" || fail "$f of the resumed onednn run differs from the uninterrupted one"
+      cmp -s "$work/r/$f" "$work/switch-1/$f" || fail "$f of the resumed onednn run differs from the uninterrupted one"
     done
     expect_error "--gemm must be openblas or onednn" "$bin/train_leader" --gemm mkl --out "$work/x" ;;
   compare_ompl_log)
