@@ -388,7 +388,8 @@ PY
     for f in training.csv validation.csv model_last.pt; do
       cmp -s "$work/r/$f" "$work/switch-1/$f" || fail "$f of the resumed onednn run differs from the uninterrupted one"
     done
-    expect_error "--gemm must be openblas or onednn" "$bin/train_leader" --gemm mkl --out "$work/x" ;;
+    expect_error "--gemm must be openblas or onednn" "$bin/train_leader" --gemm mkl --out "$work/x"
+    expect_error "--gemm onednn needs --learner native" "$bin/train_leader" --gemm onednn --learner torch --out "$work/x" ;;
   compare_ompl_log)
     # OMPL benchmark logs -> Debian's ompl_benchmark_statistics -> the SQLite database of
     # Planner Arena: one experiment per map set and delay, one planner config per controller,
