@@ -32,9 +32,8 @@ target_include_directories(fb_learning PUBLIC ${PROJECT_SOURCE_DIR})
 # CBLAS for the native update's matrix products: libblas.so.3, which Debian's alternatives point
 # at OpenBLAS (libopenblas0-pthread), the library LibTorch's own products go to.
 find_library(FB_CBLAS NAMES blas REQUIRED)
-# oneDNN (libdnnl-dev), the other library of those products (train_leader --gemm onednn); its
-# threads are OpenMP's, the runtime LibTorch uses too.
+# oneDNN (libdnnl-dev), the other library of those products (train_leader --gemm onednn); it
+# brings its own OpenMP runtime (libgomp, LibTorch's too), which gemm.cpp finds at run time.
 find_library(FB_DNNL NAMES dnnl REQUIRED)
-find_package(OpenMP REQUIRED)
 target_link_libraries(fb_learning PUBLIC fb_world ${TORCH_LIBRARIES} Threads::Threads
-                      PRIVATE ${FB_CBLAS} ${FB_DNNL} OpenMP::OpenMP_CXX fb_warnings)
+                      PRIVATE ${FB_CBLAS} ${FB_DNNL} ${CMAKE_DL_LIBS} fb_warnings)
