@@ -33,7 +33,7 @@ target_include_directories(fb_learning PUBLIC ${PROJECT_SOURCE_DIR})
 # at OpenBLAS (libopenblas0-pthread), the library LibTorch's own products go to.
 find_library(FB_CBLAS NAMES blas REQUIRED)
 # oneDNN (libdnnl-dev), the other library of those products (train_leader --gemm onednn); it
-# brings its own OpenMP runtime (libgomp, LibTorch's too), which gemm.cpp finds at run time.
+# brings its own OpenMP runtime (libgomp, LibTorch's too), which runtime.cpp finds at run time.
 find_library(FB_DNNL NAMES dnnl REQUIRED)
 target_link_libraries(fb_learning PUBLIC fb_world ${TORCH_LIBRARIES} Threads::Threads
-                      PRIVATE ${FB_CBLAS} ${FB_DNNL} ${CMAKE_DL_LIBS} fb_warnings)
+                      PRIVATE ${FB_CBLAS} ${FB_DNNL} fb_warnings)

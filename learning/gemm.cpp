@@ -1,10 +1,11 @@
 #include "learning/gemm.hpp"
 
 #include <cblas.h>
-#include <dlfcn.h>
 #include <dnnl.h>
 
 #include <stdexcept>
+
+#include "learning/runtime.hpp"
 
 namespace fb {
 
@@ -20,14 +21,10 @@ namespace {
 
 /// oneDNN threads its products with OpenMP (libgomp, which libdnnl and LibTorch load): a team of
 /// one on every thread that calls it, since the update's helper thread is not an OpenMP thread and
-/// starts with a team of all cores. Found at run time, so that no compiler needs OpenMP's header
-/// (clang, which builds the fuzz targets, has none without libomp-dev).
+/// starts with a team of all cores.
 void oneOpenMpThread() {
-  using SetThreads = void (*)(int);
-  static const auto set_threads = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "omp_set_num_threads"));
   thread_local bool set = false;
-  if (!set && set_threads) set_threads(1);
-  set = true;
+  if (!set) setOpenMpThreads(1), set = true;
 }
 
 }  // namespace

@@ -8,4 +8,7 @@ void configureTorchRuntime();
 /// pool stays at 1: at the learner's sizes it does not split work, and beside a second OpenBLAS
 /// thread it makes an update three times slower, BM_DqnUpdate).
 void setBlasThreads(int threads);
+/// Threads of the calling thread's OpenMP teams (libgomp's, which oneDNN and LibTorch use); found
+/// at run time, so that no compiler needs OpenMP's header. Nothing when no OpenMP runtime is loaded.
+void setOpenMpThreads(int threads);
 }  // namespace fb

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "learning/frame_stack.hpp"
+#include "learning/gemm.hpp"
 #include "learning/greedy_network.hpp"
 
 namespace fb {
@@ -193,7 +194,7 @@ void validate(const TrainSettings& s) {
   need(s.checkpoint_minutes > 0, "--checkpoint-minutes must be positive");
   need(s.max_minutes >= 0, "--max-minutes must be non-negative");
   need(s.learner == "native" || s.learner == "torch", "--learner must be native or torch");
-  need(s.gemm == "openblas" || s.gemm == "onednn", "--gemm must be openblas or onednn");
+  parseGemm(s.gemm);  // "--gemm must be openblas or onednn"
   need(s.gemm == "openblas" || s.learner == "native", "--gemm onednn needs --learner native (LibTorch's update makes its own products)");
   need(s.update_threads >= 0 && s.update_threads <= 2, "--update-threads must be 0, 1 or 2");
   need(s.max_decisions >= 1, "--max-decisions must be at least 1");
