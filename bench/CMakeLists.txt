@@ -1,6 +1,6 @@
 add_executable(bench_world bench_world.cpp)
 target_link_libraries(bench_world PRIVATE fb_world benchmark::benchmark fb_warnings)
-add_executable(bench_learning bench_learning.cpp)
+add_executable(bench_learning bench_machine.cpp bench_learning.cpp)
 target_link_libraries(bench_learning PRIVATE fb_learning benchmark::benchmark fb_warnings)
 add_executable(bench_planning bench_planning.cpp)
 target_link_libraries(bench_planning PRIVATE fb_planners benchmark::benchmark fb_warnings)

@@ -6,6 +6,7 @@
 
 #include "learning/dqn_agent.hpp"
 #include "learning/greedy_network.hpp"
+#include "learning/native_update.hpp"
 #include "learning/runtime.hpp"
 
 namespace {
@@ -28,6 +29,8 @@ std::unique_ptr<fb::ReplayBuffer> filledReplay(bool prioritized, int64_t n = 100
 // BM_DqnUpdate is the hand-written update the trainer runs (Arg: its threads, OpenBLAS on one);
 // BM_DqnUpdateOneDnn the same with oneDNN's products (train_leader --gemm onednn);
 // BM_DqnUpdateTorch the LibTorch autograd path it replaced (Arg: OpenBLAS threads), same batches.
+// Their FLOPs counter is the rate of the update's matrix products (NativeUpdate::productFlops per
+// update), to be read against one core's BM_FmaPeak (bench_machine.cpp).
 void dqnUpdate(benchmark::State& state, fb::Learner learner, fb::Gemm gemm = fb::Gemm::kOpenBlas) {
   const int threads = static_cast<int>(state.range(0));
   fb::setBlasThreads(learner == fb::Learner::kTorch ? threads : 1);
@@ -45,6 +48,9 @@ void dqnUpdate(benchmark::State& state, fb::Learner learner, fb::Gemm gemm = fb:
     benchmark::DoNotOptimize(st.loss);
   }
   state.SetItemsProcessed(state.iterations());
+  // The rate of the update's matrix products (the same for every path), beside BM_FmaPeak's.
+  const double flops = fb::NativeUpdate::productFlops(fb::QNetworkOptions{}, 128, s.double_dqn);
+  state.counters["FLOPs"] = benchmark::Counter(flops, benchmark::Counter::kIsIterationInvariantRate);
   fb::setBlasThreads(1);
 }
 void BM_DqnUpdate(benchmark::State& state) { dqnUpdate(state, fb::Learner::kNative); }

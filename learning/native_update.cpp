@@ -237,6 +237,16 @@ void NativeUpdate::shardPass(const AgentSettings& s, const ReplayBatch& b, const
   backward(on, obs, rows, b.actions.data_ptr<int64_t>() + sh.begin, sh);
 }
 
+double NativeUpdate::productFlops(const QNetworkOptions& o, int batch, bool double_dqn) {
+  const double in = static_cast<double>(o.inputs), h = static_cast<double>(o.hidden);
+  const double head = static_cast<double>(o.head), actions = static_cast<double>(o.actions);
+  const double first = in * h, trunk = first + static_cast<double>(o.layers - 1) * h * h;
+  const double heads = o.dueling ? 2.0 * h * head + head * (actions + 1.0) : h * head + head * actions;
+  const double row = trunk + heads;  // multiply-adds of one row's forward pass
+  const double forward_rows = (double_dqn ? 2.0 : 1.0) * batch + batch;
+  return 2.0 * (forward_rows * row + batch * (2.0 * row - first));
+}
+
 /// Elements [k n / parts, (k + 1) n / parts) of an array of n: part k's share of a parameter.
 std::pair<size_t, size_t> NativeUpdate::share(size_t n, int k) { return {n * k / kParts, n * (k + 1) / kParts}; }
 

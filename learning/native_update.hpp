@@ -36,6 +36,12 @@ class NativeUpdate {
   UpdateStats update(QNetwork& online, QNetwork& target, torch::optim::Adam& optim, const AgentSettings& s,
                      const ReplayBatch& b);
 
+  /// Floating-point operations (2 m n k per product) of one update's matrix products on a batch:
+  /// the online network forward over the batch (and its next states under double DQN), the target
+  /// network over the next states, and the backward pass's weight and input gradients (none into
+  /// the observations). The rest of an update is elementwise work of a few percent of this.
+  static double productFlops(const QNetworkOptions& o, int batch, bool double_dqn);
+
   /// The batch is always cut in this many parts (rows [k B / parts, (k + 1) B / parts)), each
   /// with its own forward, backward and gradient, summed in part order: the result does not depend
   /// on how many threads run the parts.

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "learning/dqn_agent.hpp"
+#include "learning/native_update.hpp"
 
 namespace fb {
 namespace {
@@ -184,6 +185,33 @@ TEST(NativeUpdate, TheTwoGemmsGiveTheSameUpdateToRounding) {
   EXPECT_NEAR(a.grad_norm, c.grad_norm, 1e-5 * a.grad_norm);
   EXPECT_NE(a.grad_norm, 0.0);
   EXPECT_LT(worst(blas.target()->parameters(), dnnl.target()->parameters(), 1e-2), 1e-5);
+}
+
+TEST(NativeUpdate, ProductFlopsCountEveryLinearLayer) {
+  // The paper's network at batch 128 with double DQN, counted by hand: 229,504 multiply-adds per
+  // row's forward pass; 384 rows forward (online over the batch and its next states, target over
+  // the next states) and 128 rows backward (weight gradients, and input gradients but into the
+  // observations' 108 x 256): 2 x (384 x 229,504 + 128 x (2 x 229,504 - 27,648)).
+  EXPECT_EQ(NativeUpdate::productFlops(QNetworkOptions{}, 128, true), 286687232.0);
+  // Other shapes against the weights of the network itself: every weight matrix is one product
+  // per forward row and two per backward row, the first layer's input gradient left out.
+  for (const bool dueling : {true, false}) {
+    for (const bool double_dqn : {true, false}) {
+      QNetworkOptions o;
+      o.inputs = 12, o.hidden = 24, o.layers = 2, o.head = 10, o.actions = 5, o.dueling = dueling;
+      QNetwork net(o);
+      double row = 0.0, first = 0.0;
+      for (const auto& p : net->named_parameters()) {
+        if (p.value().dim() != 2) continue;
+        if (first == 0.0) first = static_cast<double>(p.value().numel());
+        row += static_cast<double>(p.value().numel());
+      }
+      EXPECT_EQ(first, 12.0 * 24.0);
+      const double rows = double_dqn ? 3.0 * 16 : 2.0 * 16;
+      EXPECT_EQ(NativeUpdate::productFlops(o, 16, double_dqn), 2.0 * (rows * row + 16 * (2.0 * row - first)))
+          << dueling << double_dqn;
+    }
+  }
 }
 
 TEST(NativeUpdate, CheckpointedAdamStateResumesEitherPath) {
