@@ -32,6 +32,11 @@ foreach(case compare_unknown_controller compare_unknown_parameter compare_bad_nu
            $<TARGET_FILE_DIR:compare> ${PROJECT_SOURCE_DIR})
 endforeach()
 
+if(FB_BUILD_BENCH)  # the benchmark programs are built: the machine probes run and report
+  add_test(NAME cli.bench_machine_probes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh bench_machine_probes
+           $<TARGET_FILE_DIR:compare> ${PROJECT_SOURCE_DIR})
+endif()
+
 # The study on a real single-node Slurm cluster (munged, slurmctld, slurmd started by the test).
 add_test(NAME slurm.tiny_study COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh
          $<TARGET_FILE_DIR:compare> ${PROJECT_SOURCE_DIR})

@@ -605,6 +605,30 @@ PY
     expect_error "no column generalization_success" "$bin/plot_training" --out "$work/x" "$work/val-only" "$work/bad" --label a --label b
     expect_error "1 labels for 2 runs" "$bin/plot_training" --out "$work/x" "$work/val-only" "$work/val-only" --label a
     [ ! -e "$work/x.png" ] || fail "figure written after an error" ;;
+  bench_machine_probes)
+    # the machine probes and the update's FLOPs counter run and report (no speed is asserted): a
+    # rate for each probe the CPU has, the reason for each it has not, and the update's products
+    "$bin/bench_learning" --benchmark_filter='BM_FmaPeak|BM_CoreRoundTrip|BM_DqnUpdate/threads:1' \
+      --benchmark_min_time=0.01 --benchmark_format=json >"$work/b.json" 2>"$work/err" || { cat "$work/err"; fail "bench_learning"; }
+    python3 - "$work/b.json" <<'PY' || fail "the probes' report"
+import json, re, sys
+runs = {re.sub(r"/min_time:[^/]*", "", b["name"]): b for b in json.load(open(sys.argv[1]))["benchmarks"]}
+def rate(name):
+    b = runs[name]
+    if b.get("error_occurred"):
+        assert b["error_message"].startswith("this CPU has no"), b["error_message"]
+        return None
+    assert b["FLOPs"] > 0, b
+    return b["FLOPs"]
+avx2, avx512 = rate("BM_FmaPeak/floats:8"), rate("BM_FmaPeak/floats:16")
+assert avx2 is not None or avx512 is None, "AVX-512 without AVX2"
+trip = runs["BM_CoreRoundTrip/real_time"]
+assert trip.get("error_occurred") or trip["real_time"] > 0, trip
+update = runs["BM_DqnUpdate/threads:1/real_time"]
+flops = update["FLOPs"] * update["real_time"] / 1e3  # per update: the counter is a rate, time in ms
+assert abs(flops - 286687232) < 1e-3 * 286687232, flops
+PY
+    ;;
   help)
     for c in compare train_leader make_maps plot_runs plot_training; do "$bin/$c" --help | grep -q "usage:" || fail "$c --help"; done ;;
   *) fail "unknown case $case_name" ;;
