@@ -3,6 +3,7 @@
 // its difficulty descriptors (--describe).
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -20,6 +21,7 @@ namespace {
 struct Args {
   int count = 0;
   int64_t seed = 1;
+  double scale = 1.0;
   std::string out, fixed, family = "paper", layout, describe, csv;
 };
 
@@ -35,11 +37,13 @@ Args parseArgs(int argc, char** argv) {
       ("layout", po::value<std::string>(&a.layout), "older name of --family (spec = paper, varied)")
       ("seed", po::value<int64_t>(&a.seed)->default_value(1), "seed of the first map; map i uses seed + i")
       ("fixed", po::value<std::string>(&a.fixed)->default_value(""), "also write fixed maps, e.g. easy,medium,hard")
+      ("scale", po::value<double>(&a.scale)->default_value(1.0),
+       "enlarge every map written this many times (rooms, obstacles, doors, gates; robot-sized things stay), in [0.25, 8]")
       ("out", po::value<std::string>(&a.out), "output folder (created if missing)")
       ("describe", po::value<std::string>(&a.describe), "print the difficulty descriptors of a map FILE or of every map in a DIR")
       ("csv", po::value<std::string>(&a.csv), "with --describe: also write them to this CSV file");
   fb::cli::parse(argc, argv, desc,
-                 "usage: make_maps --count N [--seed S] [--family paper|varied|suite] [--fixed easy,medium,hard] --out DIR\n"
+                 "usage: make_maps --count N [--seed S] [--family paper|varied|suite] [--fixed easy,medium,hard] [--scale K] --out DIR\n"
                  "       make_maps --describe FILE|DIR [--csv FILE]");
   if (!a.layout.empty()) a.family = a.layout == "spec" ? "paper" : a.layout;
   if (a.family != "paper" && a.family != "varied" && a.family != "suite")
@@ -50,6 +54,8 @@ Args parseArgs(int argc, char** argv) {
   if (a.describe.empty() && a.count == 0 && a.fixed.empty())
     throw fb::cli::UsageError("nothing to write: give --count N or --fixed");
   if (!a.csv.empty() && a.describe.empty()) throw fb::cli::UsageError("--csv goes with --describe");
+  if (!(std::isfinite(a.scale) && a.scale >= 0.25 && a.scale <= 8.0))
+    throw fb::cli::UsageError("--scale must be in [0.25, 8]");
   return a;
 }
 
@@ -105,6 +111,24 @@ int describe(const Args& a) {
   return 0;
 }
 
+/// The map as written: enlarged by --scale, and refused when that leaves it infeasible.
+fb::Map scaled(const Args& a, const fb::Map& m) {
+  if (a.scale == 1.0) return m;
+  fb::Map out = fb::scaleMap(m, a.scale);
+  fb::ReferencePath path;
+  const std::string why = fb::mapInfeasibility(out, &path);
+  if (!why.empty()) throw std::runtime_error("--scale " + num(a.scale, 2) + " leaves a map infeasible: " + why);
+  return out;
+}
+
+/// A suite room enlarged by --scale, its lengths in the index with it.
+fb::SuiteRoom scaled(const Args& a, fb::SuiteRoom room) {
+  room.map = scaled(a, room.map);
+  fb::SuiteFeatures& f = room.features;
+  f.width_m *= a.scale, f.height_m *= a.scale, f.door_m *= a.scale, f.narrowest_gap_m *= a.scale;
+  return room;
+}
+
 /// Writes the suite rooms and index.csv (every descriptor and feature, ordered by difficulty).
 void writeSuite(const Args& a) {
   struct Row {
@@ -113,15 +137,16 @@ void writeSuite(const Args& a) {
     fb::MapDescriptors d;
   };
   std::vector<Row> rows;
-  for (int i = 0; i < a.count; ++i) {
+  for (int i = 0; i < a.count; ++i) {  // every room first: a refused scale writes nothing
     const uint64_t s = static_cast<uint64_t>(a.seed) + static_cast<uint64_t>(i);
-    fb::SuiteRoom room = fb::suiteRoom(s);
-    const std::string file = room.map.name + ".yaml";
-    fb::saveMap(room.map, fs::path(a.out) / file);
+    fb::SuiteRoom room = scaled(a, fb::suiteRoom(s));
+    rows.push_back({room.map.name + ".yaml", std::move(room), {}});
+  }
+  for (Row& r : rows) {
+    fb::saveMap(r.room.map, fs::path(a.out) / r.file);
     // Described as written (numbers rounded by the YAML), so the index matches what every
     // command computes from the file.
-    const fb::MapDescriptors d = fb::describeMap(fb::loadMap(fs::path(a.out) / file));
-    rows.push_back({file, std::move(room), d});
+    r.d = fb::describeMap(fb::loadMap(fs::path(a.out) / r.file));
   }
   std::stable_sort(rows.begin(), rows.end(), [](const Row& x, const Row& y) { return x.d.difficulty < y.d.difficulty; });
   std::ostringstream csv;
@@ -151,16 +176,18 @@ int write(const Args& a) {
   fs::create_directories(a.out, ec);
   if (ec || !fs::is_directory(a.out)) throw std::runtime_error(a.out + ": cannot create the output folder");
   const auto t0 = std::chrono::steady_clock::now();
-  for (const auto& n : fixed_names) fb::saveMap(fb::buildRoom(fb::fixedRoom(n)), fs::path(a.out) / (n + ".yaml"));
-  if (a.family == "suite") {
-    writeSuite(a);
-  } else {
-    for (int i = 0; i < a.count; ++i) {
-      const uint64_t s = static_cast<uint64_t>(a.seed) + static_cast<uint64_t>(i);
-      const fb::Map m = a.family == "varied" ? fb::variedMap(s) : fb::generalizationMap(s);
-      fb::saveMap(m, fs::path(a.out) / (m.name + ".yaml"));
-    }
+  std::vector<std::pair<std::string, fb::Map>> maps;  // file, map; every map first: a refused scale writes nothing
+  for (const auto& n : fixed_names) {
+    fb::Map m = scaled(a, fb::buildRoom(fb::fixedRoom(n)));
+    maps.emplace_back(a.scale == 1.0 ? n : m.name, std::move(m));
   }
+  for (int i = 0; a.family != "suite" && i < a.count; ++i) {
+    const uint64_t s = static_cast<uint64_t>(a.seed) + static_cast<uint64_t>(i);
+    fb::Map m = scaled(a, a.family == "varied" ? fb::variedMap(s) : fb::generalizationMap(s));
+    maps.emplace_back(m.name, std::move(m));
+  }
+  if (a.family == "suite") writeSuite(a);
+  for (const auto& [file, m] : maps) fb::saveMap(m, fs::path(a.out) / (file + ".yaml"));
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::cerr << "make_maps: wrote " << a.count + fixed_names.size() << " maps to " << a.out << " in " << num(s, 2) << " s\n";
   return 0;

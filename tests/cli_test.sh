@@ -157,6 +157,40 @@ case "$case_name" in
     expect_error "malformed YAML" "$bin/make_maps" --describe "$work/bad.yaml"
     expect_error "no such map" "$bin/make_maps" --describe "$work/none.yaml"
     expect_error "--csv" "$bin/make_maps" --count 2 --csv "$work/x.csv" --out "$work/d" ;;
+  make_maps_scale)
+    # --scale enlarges every map written: names, positions, sizes and the index's lengths scale,
+    # robot-sized numbers stay; a scale that leaves a map infeasible writes nothing
+    "$bin/make_maps" --family suite --count 3 --seed 11 --out "$work/s1" 2>/dev/null || fail "make_maps --family suite"
+    "$bin/make_maps" --family suite --count 3 --seed 11 --scale 1.5 --fixed hard --out "$work/s2" 2>/dev/null || fail "make_maps --scale 1.5"
+    python3 - "$work/s1" "$work/s2" <<'PY' || fail "scaled maps"
+import csv, re, sys
+one, big = sys.argv[1:]
+NUM = r"-?\d+\.?\d*(?:e-?\d+)?"
+def numbers(path):  # the map's lengths and positions up to its start region, and what stays
+    body = "\n".join(l for l in open(path).read().split("start:")[0].splitlines() if not l.startswith(("format:", "name:")))
+    body = re.sub(r"name: [^,}]*", "", body)  # gate names
+    kept = r"(?:yaw|bonus|tolerance): (" + NUM + ")"  # angles, rewards and the robot-sized tolerance
+    return [float(x) for x in re.findall(NUM, re.sub(kept, "", body))], re.findall(kept, body)
+for name in ("suite-00011", "suite-00012", "suite-00013"):
+    text = open(f"{big}/{name}-x1.5.yaml").read()
+    assert f"name: {name}-x1.5" in text, name
+    (a, yaw_a), (b, yaw_b) = numbers(f"{one}/{name}.yaml"), numbers(f"{big}/{name}-x1.5.yaml")
+    assert len(a) == len(b) > 20 and yaw_a == yaw_b, name
+    for x, y in zip(a, b):
+        assert abs(y - 1.5 * x) < 1e-6 * max(1, abs(x)), (name, x, y)
+    assert "tolerance: 0.3" in text and "follower_max_distance: 0.8" in text, name
+rows = {r["file"]: r for r in csv.DictReader(open(f"{one}/index.csv"))}
+for r in csv.DictReader(open(f"{big}/index.csv")):
+    small = rows[r["file"].replace("-x1.5", "")]
+    for k in ("width_m", "height_m", "door_m"):
+        assert abs(float(r[k]) - 1.5 * float(small[k])) < 2e-3, (k, r[k], small[k])
+    assert float(r["path_length_m"]) > 1.4 * float(small["path_length_m"]), r["file"]
+PY
+    [ -s "$work/s2/hard-x1.5.yaml" ] || fail "no scaled fixed map"
+    expect_error "leaves a map infeasible" "$bin/make_maps" --family suite --count 3 --seed 11 --scale 0.25 --out "$work/s3"
+    [ -z "$(ls "$work/s3")" ] || fail "maps written under a refused scale"
+    expect_error "--scale must be in" "$bin/make_maps" --count 2 --scale nan --out "$work/s4"
+    expect_error "--scale must be in" "$bin/make_maps" --count 2 --scale 9 --out "$work/s4" ;;
   compare_suite)
     # the committed suite: descriptors and score per episode, success by difficulty, its figure
     "$bin/compare" --controllers apf:waypoints=1,apf --maps suite --episodes 12 --out "$work/o" --quiet >/dev/null || fail "compare --maps suite"

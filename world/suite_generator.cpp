@@ -7,6 +7,7 @@
 #include <functional>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 
 #include "world/formation_env.hpp"
 #include "world/map_generator.hpp"
@@ -22,6 +23,21 @@ Map translateMap(const Map& m, const Vec2& d) {
   out.goal.position += d;
   out.start.x = {m.start.x[0] + d.x(), m.start.x[1] + d.x()};
   out.start.y = {m.start.y[0] + d.y(), m.start.y[1] + d.y()};
+  return out;
+}
+
+Map scaleMap(const Map& m, double k) {
+  if (!(std::isfinite(k) && k >= 0.25 && k <= 8.0)) throw std::invalid_argument("the scale factor must be in [0.25, 8]");
+  Map out = m;
+  std::ostringstream name;
+  name << m.name << "-x" << k;
+  out.name = name.str();
+  out.bounds_min *= k, out.bounds_max *= k;
+  for (Box& b : out.obstacles) b.center *= k, b.size *= k;
+  for (Gate& g : out.gates) g.from *= k, g.to *= k;
+  out.goal.position *= k;
+  out.start.x = {k * m.start.x[0], k * m.start.x[1]};
+  out.start.y = {k * m.start.y[0], k * m.start.y[1]};
   return out;
 }
 
