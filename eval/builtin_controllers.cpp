@@ -98,9 +98,10 @@ ControllerRegistry builtinControllers() {
           {"berth", {"0.3", "with berth_q > 0: the follower's rim clearance beyond which candidates are not told apart [m]"}},
           {"berth_pair", {"0", "with berth_q > 0, 1: the berth is the least rim clearance of both robots, not of the follower alone"}},
           {"hurry", {"0", "with wait or berth_q > 0, > 0: once this fraction of the episode's time limit has passed, the wait and the berth window are off"}},
-          {"pace", {"0", "with wait > 0, 1: instead of trying slower actions first, slow the chosen action along its own arc (v and w scaled) to no faster than wait_speed, in the predictions as well"}}},
+          {"pace", {"0", "with wait > 0, 1: instead of trying slower actions first, slow the chosen action along its own arc (v and w scaled) to no faster than wait_speed, in the predictions as well"}},
+          {"reach", {"0", "> 0: the network sees a waypoint or goal farther than this as this far, in the same direction [m] (for rooms larger than its training rooms); 0: as it is"}}},
          [](const Params& p, const ControllerContext& ctx) -> std::unique_ptr<Controller> {
-           return std::make_unique<DqnController>(dqnModelPath(p, ctx), shieldSettings(p));
+           return std::make_unique<DqnController>(dqnModelPath(p, ctx), shieldSettings(p), paramDouble(p, "dqn", "reach", 0, 100));
          }});
   r.add({"apf", "Artificial Potential Field: pull to the goal, push from LiDAR returns and clearance",
          {{"waypoints", {"0", "1: pull toward the next gate instead of the goal"}},

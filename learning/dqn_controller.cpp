@@ -8,12 +8,23 @@
 
 namespace fb {
 
-DqnController::DqnController(const std::filesystem::path& path, ShieldSettings shield)
-    : DqnController(loadModel(path), shield) {}
+void limitReach(Observation& o, double reach) {
+  const double e = std::hypot(o[0], o[1]);
+  if (e > reach) {
+    const double k = reach / e;
+    o[0] = static_cast<float>(o[0] * k), o[1] = static_cast<float>(o[1] * k);
+  }
+  o[2] = static_cast<float>(std::min<double>(o[2], reach));
+}
 
-DqnController::DqnController(const LoadedModel& m, ShieldSettings shield)
-    : info_(m.info), net_(m.info.arch), stack_(m.info.stack, m.info.observation_size), shield_(shield),
+DqnController::DqnController(const std::filesystem::path& path, ShieldSettings shield, double reach_m)
+    : DqnController(loadModel(path), shield, reach_m) {}
+
+DqnController::DqnController(const LoadedModel& m, ShieldSettings shield, double reach_m)
+    : info_(m.info), reach_m_(reach_m), net_(m.info.arch), stack_(m.info.stack, m.info.observation_size), shield_(shield),
       sim_stack_(stack_), recovery_(shield.recovery) {
+  if (!(std::isfinite(reach_m) && reach_m >= 0)) throw std::invalid_argument("dqn: reach must be finite and non-negative");
+  reach_ = reach_m / EnvSettings{}.position_scale_m;
   if (shield_.on && (shield_.horizon < 1 || shield_.candidates < 1 || shield_.hold < 1))
     throw std::invalid_argument("dqn: the shield's horizon, candidates and hold must be at least 1");
   if (shield_.recovery.on && (shield_.recovery.after < 1 || shield_.recovery.drive < 1))
@@ -39,18 +50,26 @@ void DqnController::reset(const Map&, const Pose2&, uint64_t) {
 
 void DqnController::resetInWorld(const FormationEnv& env, uint64_t seed) {
   reset(env.map(), env.leader(), seed);
+  reach_ = reach_m_ / env.settings().position_scale_m;  // the units this world observes in
   if (!shield_.on) return;
   mirror_ = env.copy();
   sim_ = env.copy();  // the world's settings, delay included; each prediction restores its state
   recovery_.reset(env.map(), env.leader(), shield_.margin_lag_m > 0);
 }
 
+const Observation& DqnController::seen(const Observation& features) {
+  if (reach_ <= 0.0) return features;
+  seen_ = features;
+  limitReach(seen_, reach_);
+  return seen_;
+}
+
 ControlOutput DqnController::command(const LeaderView& view) {
   if (fresh_) {
-    stack_.reset(view.features);
+    stack_.reset(seen(view.features));
     fresh_ = false;
   } else {
-    stack_.push(view.features);
+    stack_.push(seen(view.features));
   }
   const bool shielding = mirror_ && mirror_->outcome() == Outcome::kRunning;
   if (!shielding) return {info_.actions.actions[fast_.greedy(stack_.values().data())], ControlStatus::kOk};
@@ -74,7 +93,7 @@ DqnController::Lasting DqnController::predict(const std::vector<double>& from, N
     follower_clear = std::min(follower_clear, sim_->followerClearance());
     leader_clear = std::min(leader_clear, sim_->leaderClearance());
     if (clear == lasting && std::min(sim_->leaderClearance(), sim_->followerClearance()) < shield_.margin_m) clear = d;
-    sim_stack_.push(r.observation);
+    sim_stack_.push(seen(r.observation));
   }
   // The leader moves under 0.1 m a decision: the window reaches as far as the horizon can.
   const double reach = 0.1 * shield_.horizon + 0.5;

@@ -55,12 +55,20 @@ struct ShieldSettings {
   RecoverySettings recovery;    ///< on a stall, the path tracker drives while its prediction lasts
 };
 
+/// A leader of limited reach (`dqn:reach=R`): the waypoint's offset (features 0 and 1) is shortened
+/// to at most `reach`, its direction kept, and the distance to the goal (feature 2) capped at it,
+/// all three in the observation's units (metres over EnvSettings::position_scale_m). A waypoint or
+/// goal farther than any in the rooms a network was trained in is then seen as one at the reach,
+/// in the same direction; nearer ones are seen as they are.
+void limitReach(Observation& features, double reach);
+
 class DqnController final : public Controller {
  public:
-  /// Loads and verifies the model (throws ModelError).
-  explicit DqnController(const std::filesystem::path& model_path, ShieldSettings shield = {});
+  /// Loads and verifies the model (throws ModelError). `reach_m` > 0: limitReach at this many
+  /// metres (0: off, the network sees every distance).
+  explicit DqnController(const std::filesystem::path& model_path, ShieldSettings shield = {}, double reach_m = 0.0);
   /// Shares an already loaded model (its network is copied, so threads do not share state).
-  explicit DqnController(const LoadedModel& model, ShieldSettings shield = {});
+  explicit DqnController(const LoadedModel& model, ShieldSettings shield = {}, double reach_m = 0.0);
   void reset(const Map& map, const Pose2& leader_start, uint64_t seed) override;
   /// With the shield: keeps a mirror of the world, stepped with every command.
   void resetInWorld(const FormationEnv& env, uint64_t seed) override;
@@ -101,6 +109,8 @@ class DqnController final : public Controller {
   /// prediction (the tracker, then the network once the recovery would end) lasts the horizon,
   /// else the shield's action.
   Command shieldedCommand();
+  /// `features` as the network is given them: limited to the reach when there is one.
+  const Observation& seen(const Observation& features);
   /// Whether `env`'s episode has run past the hurry fraction of its time limit.
   bool hurrying(const FormationEnv& env) const;
   /// The shield's speed limit while the pair in `env` is beyond the wait distance; 0 outside it.
@@ -109,6 +119,9 @@ class DqnController final : public Controller {
   Command paced(const Command& c, const FormationEnv& env) const;
 
   ModelInfo info_;
+  double reach_m_ = 0.0;
+  double reach_ = 0.0;  ///< the reach in the observation's units (0: none)
+  Observation seen_;    ///< the last features limited to the reach
   QNetwork net_{nullptr};
   GreedyNetwork fast_;  ///< the decisions: LibTorch-free forward of net_
   FrameStack stack_;

@@ -232,16 +232,17 @@ struct Decision {
   Command cmd;
 };
 
-/// `m` behind the shield `s` through one episode of hard (seed 5), in a world that observes as
-/// the model was trained to; the episode's outcome into `outcome`.
-std::vector<Decision> driveHard(const LoadedModel& m, const ShieldSettings& s, Outcome& outcome) {
+/// `m` behind the shield `s` (with the reach `reach_m`) through one episode of `map` from `seed`,
+/// in a world that observes as the model was trained to; the episode's outcome into `outcome`.
+std::vector<Decision> drive(const LoadedModel& m, const ShieldSettings& s, const Map& map, uint64_t seed,
+                            Outcome& outcome, double reach_m = 0.0) {
   const double apart_m = FollowerSettings{}.d_des_m + s.wait_m;
-  DqnController c(m, s);
+  DqnController c(m, s, reach_m);
   EnvSettings es;
   es.guidance = m.info.guidance, es.sensing = m.info.sensing;
   FormationEnv env(es);
-  env.reset(buildRoom(fixedRoom("hard")), 5);
-  c.resetInWorld(env, 5);
+  env.reset(map, seed);
+  c.resetInWorld(env, seed);
   std::vector<Decision> out;
   StepResult r;
   do {
@@ -250,6 +251,69 @@ std::vector<Decision> driveHard(const LoadedModel& m, const ShieldSettings& s, O
   } while (!r.terminated && !r.truncated);
   outcome = r.outcome;
   return out;
+}
+
+/// The same through hard, seed 5.
+std::vector<Decision> driveHard(const LoadedModel& m, const ShieldSettings& s, Outcome& outcome) {
+  return drive(m, s, buildRoom(fixedRoom("hard")), 5, outcome);
+}
+
+TEST(LimitReach, ShortensFarOffsetsAndGoalsKeepingTheirDirection) {
+  Observation o(36);
+  for (size_t i = 0; i < o.size(); ++i) o[i] = 0.01f * static_cast<float>(i);
+  o[0] = 0.6f, o[1] = -0.8f, o[2] = 1.5f;  // the waypoint 1.0 away, the goal 1.5
+  Observation near = o;
+  limitReach(near, 2.0);
+  EXPECT_EQ(near, o);
+  Observation far = o;
+  limitReach(far, 0.5);
+  EXPECT_FLOAT_EQ(far[0], 0.3f);
+  EXPECT_FLOAT_EQ(far[1], -0.4f);
+  EXPECT_FLOAT_EQ(far[2], 0.5f);
+  for (size_t i = 3; i < o.size(); ++i) EXPECT_EQ(far[i], o[i]) << i;
+  Observation between = o;
+  limitReach(between, 1.2);  // the waypoint within reach, the goal beyond it
+  EXPECT_EQ(between[0], o[0]);
+  EXPECT_EQ(between[1], o[1]);
+  EXPECT_FLOAT_EQ(between[2], 1.2f);
+}
+
+TEST(DqnController, ReachChangesOnlyWhatLiesBeyondIt) {
+  // On hard (9.5 x 8 m) every waypoint and the goal lie within 30 m: the shipped leader with
+  // reach=30 drives as without one, decision for decision; with reach=2 it drives otherwise.
+  LoadedModel m = loadModel("data/models/leader.pt");
+  const ShieldSettings off;
+  const Map hard = buildRoom(fixedRoom("hard"));
+  Outcome a, b, c;
+  const auto plain = drive(m, off, hard, 5, a), far = drive(m, off, hard, 5, b, 30.0), near = drive(m, off, hard, 5, c, 2.0);
+  ASSERT_EQ(plain.size(), far.size());
+  for (size_t k = 0; k < plain.size(); ++k) {
+    EXPECT_EQ(plain[k].cmd.v, far[k].cmd.v) << k;
+    EXPECT_EQ(plain[k].cmd.w, far[k].cmd.w) << k;
+  }
+  EXPECT_EQ(a, b);
+  bool differs = plain.size() != near.size();
+  for (size_t k = 0; !differs && k < plain.size(); ++k) differs = plain[k].cmd.v != near[k].cmd.v || plain[k].cmd.w != near[k].cmd.w;
+  EXPECT_TRUE(differs);
+  EXPECT_THROW(DqnController(m, off, -1.0), std::invalid_argument);
+  EXPECT_THROW(DqnController(m, off, std::nan("")), std::invalid_argument);
+}
+
+TEST(DqnController, ReachCarriesTheShippedLeaderAcrossARoomLargerThanItsTraining) {
+  // data/maps/large (24 x 16 m, the goal 23 m along the reference path; no training room is
+  // wider than 14 m): the network alone mostly times out, following the walls; seen at most 6 m
+  // away, the gate and the goal draw it straight through.
+  LoadedModel m = loadModel("data/models/leader.pt");
+  const Map large = loadMap("data/maps/large/two_rooms_24x16.yaml");
+  int plain = 0, reached = 0;
+  for (uint64_t seed = 1; seed <= 10; ++seed) {
+    Outcome a, b;
+    drive(m, ShieldSettings{}, large, seed, a);
+    drive(m, ShieldSettings{}, large, seed, b, 6.0);
+    plain += a == Outcome::kSuccess, reached += b == Outcome::kSuccess;
+  }
+  EXPECT_LE(plain, 4);
+  EXPECT_GE(reached, 9);
 }
 
 TEST(DqnController, ShieldThatPacesSlowsTheChosenActionAlongItsOwnArc) {
