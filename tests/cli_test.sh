@@ -648,7 +648,9 @@ PY
 import json, re, sys
 runs = {re.sub(r"/min_time:[^/]*", "", b["name"]): b for b in json.load(open(sys.argv[1]))["benchmarks"]}
 def rate(name):
-    b = runs[name]
+    b = runs.get(name)
+    if b is None:  # not an x86-64 build: the probes are not compiled
+        return None
     if b.get("error_occurred"):
         assert b["error_message"].startswith("this CPU has no"), b["error_message"]
         return None
