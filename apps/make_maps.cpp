@@ -3,7 +3,6 @@
 // its difficulty descriptors (--describe).
 #include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -54,8 +53,7 @@ Args parseArgs(int argc, char** argv) {
   if (a.describe.empty() && a.count == 0 && a.fixed.empty())
     throw fb::cli::UsageError("nothing to write: give --count N or --fixed");
   if (!a.csv.empty() && a.describe.empty()) throw fb::cli::UsageError("--csv goes with --describe");
-  if (!(std::isfinite(a.scale) && a.scale >= 0.25 && a.scale <= 8.0))
-    throw fb::cli::UsageError("--scale must be in [0.25, 8]");
+  if (!fb::validMapScale(a.scale)) throw fb::cli::UsageError("--scale must be in [0.25, 8]");
   return a;
 }
 

@@ -38,18 +38,20 @@ void dqnUpdate(benchmark::State& state, fb::Learner learner, fb::Gemm gemm = fb:
   s.learner = learner;
   s.update_threads = threads;
   s.gemm = gemm;
-  fb::DqnAgent agent(fb::QNetworkOptions{}, s);
+  const fb::QNetworkOptions net;
+  constexpr int kBatch = 128;
+  fb::DqnAgent agent(net, s);
   auto replay = filledReplay(true, 20000);
   std::mt19937_64 rng(2);
   for (auto _ : state) {
-    fb::ReplayBatch b = replay->sample(128, rng, 0.4);
+    fb::ReplayBatch b = replay->sample(kBatch, rng, 0.4);
     fb::UpdateStats st = agent.update(b);
     replay->updatePriorities(b.indices, st.td_abs);
     benchmark::DoNotOptimize(st.loss);
   }
   state.SetItemsProcessed(state.iterations());
   // The rate of the update's matrix products (the same for every path), beside BM_FmaPeak's.
-  const double flops = fb::NativeUpdate::productFlops(fb::QNetworkOptions{}, 128, s.double_dqn);
+  const double flops = fb::NativeUpdate::productFlops(net, kBatch, s.double_dqn);
   state.counters["FLOPs"] = benchmark::Counter(flops, benchmark::Counter::kIsIterationInvariantRate);
   fb::setBlasThreads(1);
 }

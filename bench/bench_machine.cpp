@@ -51,9 +51,7 @@ __attribute__((target("avx512f"))) float fmaChainsAvx512() {
   __m512 s = acc[0];
 #pragma GCC unroll 12
   for (int c = 1; c < kChains; ++c) s = _mm512_add_ps(s, acc[c]);
-  alignas(64) float lanes[16];
-  _mm512_store_ps(lanes, s);
-  return lanes[0];
+  return _mm512_cvtss_f32(s);
 }
 
 /// Arg: vector width in floats (8: AVX2, 16: AVX-512).

@@ -26,8 +26,10 @@ Map translateMap(const Map& m, const Vec2& d) {
   return out;
 }
 
+bool validMapScale(double k) { return std::isfinite(k) && k >= 0.25 && k <= 8.0; }
+
 Map scaleMap(const Map& m, double k) {
-  if (!(std::isfinite(k) && k >= 0.25 && k <= 8.0)) throw std::invalid_argument("the scale factor must be in [0.25, 8]");
+  if (!validMapScale(k)) throw std::invalid_argument("the scale factor must be in [0.25, 8]");
   Map out = m;
   std::ostringstream name;
   name << m.name << "-x" << k;

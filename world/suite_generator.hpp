@@ -64,9 +64,11 @@ Map translateMap(const Map& map, const Vec2& offset);
 /// A map enlarged `factor` times about the origin (the same building, larger): bounds, the
 /// obstacles' centres and sizes, the gates, the goal and the start region's position ranges. What
 /// is robot-sized stays: the goal's tolerance, the start headings and the follower's start
-/// distance. Its name gains "-x" and the factor. Throws std::invalid_argument unless the factor
-/// is finite and in [0.25, 8].
+/// distance. Its name gains "-x" and the factor. Throws std::invalid_argument unless
+/// validMapScale(factor).
 Map scaleMap(const Map& map, double factor);
+/// Whether scaleMap takes `factor`: finite and in [0.25, 8].
+bool validMapScale(double factor);
 
 }  // namespace fb
 
