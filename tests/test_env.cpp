@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include <algorithm>
 #include <cmath>
 
@@ -396,6 +398,56 @@ TEST(Env, CommandsAreSaturatedByTheWorld) {
 
 namespace fb {
 namespace {
+
+TEST(Seeding, Mix63IsABijectionWithItsInverse) {
+  std::mt19937_64 r(3);
+  for (int i = 0; i < 100000; ++i) {
+    const uint64_t x = r() >> 1;
+    ASSERT_EQ(mix63(x) >> 63, 0u);
+    ASSERT_EQ(unmix63(mix63(x)), x);
+  }
+}
+
+/// The old training starts were splitmix64(seed * 0x10001 + index): seed s, episode 65,537 + k
+/// met seed s + 1, episode k. In tagged streams no two (stream, seed, index) triples meet.
+TEST(Seeding, TaggedStreamsNeverMeet) {
+  for (uint64_t s : {0ull, 1ull, 7ull, 268435454ull})
+    for (uint64_t k : {0ull, 1ull, 99ull}) {
+      EXPECT_NE(streamSeed(Stream::kTrainingStart, s, 65537 + k), streamSeed(Stream::kTrainingStart, s + 1, k));
+      EXPECT_NE(streamSeed(Stream::kValidationMap, 0, k), streamSeed(Stream::kValidationStart, 0, k));
+    }
+  std::set<uint64_t> seen;
+  for (auto st : {Stream::kTrainingStart, Stream::kTrainingRng, Stream::kValidationHard, Stream::kValidationMap,
+                  Stream::kValidationStart})
+    for (uint64_t s = 0; s < 4; ++s)
+      for (uint64_t i = 0; i < 3000; ++i) {
+        const uint64_t v = streamSeed(st, s, i);
+        ASSERT_EQ(v >> 63, 1u);
+        ASSERT_TRUE(seen.insert(v).second);
+      }
+  // the validation sets are their own streams: 100,000 episodes of one do not reach the next
+  EXPECT_NE(streamSeed(Stream::kValidationHard, 0, 100000), streamSeed(Stream::kValidationMap, 0, 0));
+  EXPECT_THROW(streamSeed(Stream::kTrainingStart, kMaxStreamSeed + 1, 0), std::out_of_range);
+  EXPECT_THROW(streamSeed(Stream::kTrainingStart, 0, kMaxStreamIndex + 1), std::out_of_range);
+}
+
+/// A damaged environment state is refused before any of it is cast.
+TEST(Env, RestoreStateRefusesNumbersOutOfRange) {
+  FormationEnv env;
+  const Map map = buildRoom(fixedRoom("hard"));
+  env.reset(map, 4);
+  const std::vector<double> good = env.saveState();
+  FormationEnv other;
+  other.restoreState(map, good);
+  EXPECT_EQ(other.saveState(), good);
+  for (size_t i : {8, 9, 10, 15}) {
+    for (double bad : {-1.0, 0.5, 1e12, std::nan("")}) {
+      std::vector<double> v = good;
+      v[i] = bad;
+      EXPECT_THROW(other.restoreState(map, v), std::invalid_argument) << "field " << i << " = " << bad;
+    }
+  }
+}
 
 TEST(Seeding, EvaluationAndValidationStreamsAreDisjointByTheirTopBit) {
   for (uint64_t run : {0ull, 1ull, 7ull, 123456789ull})
