@@ -36,14 +36,14 @@ test-sanitize: deps
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:suppressions=$(CURDIR)/tests/ubsan.supp \
 	  ctest --output-on-failure -j $(JOBS)
 
-# libFuzzer on the map and model-file loaders (clang), FUZZ_SECONDS each, from the committed
+# libFuzzer on the map and model-file loaders and the checkpoint resume (clang), FUZZ_SECONDS each, from the committed
 # corpus in fuzz/corpus/; new inputs go to build-fuzz/corpus/, crashes to build-fuzz/findings/.
 FUZZ_DIR ?= build-fuzz
 FUZZ_SECONDS ?= 60
 fuzz: deps
 	@CXX=clang++ cmake -S . -B $(FUZZ_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFB_FUZZ=ON -DFB_WERROR=OFF \
 	  -DFB_BUILD_TESTS=OFF -DFB_BUILD_BENCH=OFF > $(FUZZ_DIR).configure.log 2>&1 || (cat $(FUZZ_DIR).configure.log; exit 1)
-	@cmake --build $(FUZZ_DIR) -j $(JOBS) --target fuzz_map fuzz_model
+	@cmake --build $(FUZZ_DIR) -j $(JOBS) --target fuzz_map fuzz_model fuzz_checkpoint
 	@bash scripts/fuzz.sh $(FUZZ_DIR) $(FUZZ_SECONDS)
 
 # The paper's study (scripts/study.py): every compare run of docs/RESULTS.md, merged into

@@ -41,6 +41,10 @@ class ApfController final : public Controller {
  public:
   explicit ApfController(ApfSettings s = {}) : s_(s) {}
   void reset(const Map& map, const Pose2& leader_start, uint64_t seed) override;
+  /// Builds its obstacle world with the episode's collision backend.
+  void resetInWorld(const FormationEnv& env, uint64_t seed) override;
+  /// The backend its next reset() builds (the world's, after resetInWorld).
+  const std::string& backend() const { return backend_; }
   ControlOutput command(const LeaderView& view) override;
   std::optional<GuidanceSettings> guidance() const override {
     if (!s_.path) return std::nullopt;
@@ -49,6 +53,7 @@ class ApfController final : public Controller {
 
  private:
   ApfSettings s_;
+  std::string backend_ = EnvSettings{}.collision_backend;
   std::unique_ptr<CollisionWorld> world_;
   std::deque<Vec2> history_;
 };

@@ -6,20 +6,64 @@
 
 namespace fb {
 
+namespace {
+
+/// Where `ch` stands in `t` outside double quotes and not behind a backslash, from `from`.
+size_t findBare(const std::string& t, char ch, size_t from = 0) {
+  bool quoted = false;
+  for (size_t i = from; i < t.size(); ++i) {
+    if (t[i] == '\\') ++i;
+    else if (t[i] == '"') quoted = !quoted;
+    else if (!quoted && t[i] == ch) return i;
+  }
+  return std::string::npos;
+}
+
+/// `t` split at its bare `ch` (the pieces keep their quotes and escapes).
+std::vector<std::string> splitBare(const std::string& t, char ch) {
+  std::vector<std::string> out;
+  size_t from = 0;
+  for (size_t at; (at = findBare(t, ch, from)) != std::string::npos; from = at + 1) out.push_back(t.substr(from, at - from));
+  out.push_back(t.substr(from));
+  return out;
+}
+
+/// `t` without its quotes and escapes; throws for an open quote or a backslash at the end.
+std::string unquote(const std::string& t, const std::string& whole) {
+  std::string out;
+  bool quoted = false;
+  for (size_t i = 0; i < t.size(); ++i) {
+    if (t[i] == '\\') {
+      if (++i == t.size()) throw std::invalid_argument("a backslash ends '" + whole + "' (write \\\\ for one)");
+      out += t[i];
+    } else if (t[i] == '"') {
+      quoted = !quoted;
+    } else {
+      out += t[i];
+    }
+  }
+  if (quoted) throw std::invalid_argument("a quote is left open in '" + whole + "'");
+  return out;
+}
+
+}  // namespace
+
 ControllerSpec parseControllerSpec(const std::string& text) {
   ControllerSpec s;
   s.text = text;
-  const auto colon = text.find(':');
-  s.name = text.substr(0, colon);
+  const auto colon = findBare(text, ':');
+  s.name = unquote(text.substr(0, colon), text);
   if (s.name.empty()) throw std::invalid_argument("empty controller name in '" + text + "'");
   if (colon == std::string::npos) return s;
-  std::stringstream ss(text.substr(colon + 1));
-  for (std::string kv; std::getline(ss, kv, ',');) {
+  for (const std::string& kv : splitBare(text.substr(colon + 1), ',')) {
     if (kv.empty()) continue;
-    const auto eq = kv.find('=');
+    const auto eq = findBare(kv, '=');
     if (eq == std::string::npos || eq == 0)
       throw std::invalid_argument("controller parameter '" + kv + "' in '" + text + "' is not key=value");
-    s.params[kv.substr(0, eq)] = kv.substr(eq + 1);
+    const std::string key = unquote(kv.substr(0, eq), text);
+    if (s.params.count(key)) throw std::invalid_argument("controller parameter '" + key + "' is given twice in '" + text + "'");
+    s.params[key] = unquote(kv.substr(eq + 1), text);
+    s.order.push_back(kv);
   }
   return s;
 }
@@ -27,18 +71,16 @@ ControllerSpec parseControllerSpec(const std::string& text) {
 std::string figureLabel(const ControllerSpec& spec) {
   if (spec.name != "dqn" || !spec.params.count("model")) return spec.text;
   std::string rest;  // the other parameters, in the order given, so that two settings of one model stay apart
-  std::stringstream ss(spec.text.substr(spec.text.find(':') + 1));
-  for (std::string kv; std::getline(ss, kv, ',');)
+  for (const std::string& kv : spec.order)
     if (kv.rfind("model=", 0) != 0) rest += (rest.empty() ? ":" : ",") + kv;
   return "dqn " + std::filesystem::path(spec.params.at("model")).stem().string() + rest;
 }
 
 std::vector<ControllerSpec> parseControllerList(const std::string& list) {
   std::vector<std::string> items;
-  std::stringstream ss(list);
-  for (std::string tok; std::getline(ss, tok, ',');) {
+  for (const std::string& tok : splitBare(list, ',')) {
     if (tok.empty()) continue;
-    if (tok.find(':') == std::string::npos && tok.find('=') != std::string::npos && !items.empty())
+    if (findBare(tok, ':') == std::string::npos && findBare(tok, '=') != std::string::npos && !items.empty())
       items.back() += "," + tok;
     else
       items.push_back(tok);

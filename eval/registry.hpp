@@ -21,9 +21,12 @@ struct ControllerSpec {
   std::string name;  ///< registry name, e.g. "ompl"
   Params params;     ///< as given
   std::string text;  ///< the original text, e.g. "ompl:follower_aware=1"
+  std::vector<std::string> order;  ///< the k=v texts as written, in their order
 };
 
-/// Parses NAME[:k=v,k=v].
+/// Parses NAME[:k=v,k=v]. A value may hold `,`, `:` or `=` inside double quotes
+/// (`dqn:model="runs/a,b/x.pt"`) or behind a backslash (`model=runs/a\,b/x.pt`); `\\` is one
+/// backslash, `\"` one quote. A key given twice is an error naming it.
 ControllerSpec parseControllerSpec(const std::string& text);
 /// A controller's name in figures: a dqn's model by its file name, not its path.
 std::string figureLabel(const ControllerSpec& spec);

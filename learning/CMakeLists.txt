@@ -16,6 +16,7 @@ add_library(fb_learning
   diagnostics.cpp
   n_step.cpp
   model_file.cpp
+  checkpoint_io.cpp
   curriculum.cpp
   trainer.cpp
   training_run.cpp

@@ -1,5 +1,7 @@
 #include "learning/model_file.hpp"
 
+#include "learning/checkpoint_io.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -253,12 +255,16 @@ QNetwork buildNetwork(const YAML::Node& h, const ModelInfo& info, const std::str
   QNetwork net(info.arch);
   if (parameterCount(net) != intField(h["parameters"], "parameters", 1, int64_t{1} << 40, bad))
     throw bad("model parameter count does not match its architecture");
+  const ModuleLayout layout = layoutOf(*net);
   try {
     std::istringstream ws(weights);
     torch::load(net, ws);
   } catch (const c10::Error&) {
     throw bad("weights do not fit the recorded architecture");
   }
+  // LibTorch's load keeps each loaded tensor's own type and shape: a sealed file from a buggy
+  // writer could hand a float layer a byte tensor, which the forward pass would read past its end.
+  if (!hasLayout(*net, layout)) throw bad("weights of another shape or type than the recorded architecture");
   return net;
 }
 

@@ -35,7 +35,7 @@ class NStepQueue {
   /// The queued steps as numbers, for a checkpoint; restore() takes them back.
   std::vector<double> state() const;
   /// Throws std::invalid_argument when `state` is not one of state()'s for this `dim`.
-  void restore(const std::vector<double>& state, int dim);
+  void restore(const std::vector<double>& state, int dim, int actions);
 
  private:
   struct Step {

@@ -1,5 +1,7 @@
 #include "learning/replay.hpp"
 
+#include "learning/checkpoint_io.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -101,10 +103,18 @@ template <class T>
 torch::Tensor blob(const std::vector<T>& v, torch::Dtype t) {
   return torch::from_blob(const_cast<T*>(v.data()), {static_cast<int64_t>(v.size())}, t).clone();
 }
+/// Reads the entry `key` into `v`, checked for type and length first.
 template <class T>
-void unblob(const torch::Tensor& t, std::vector<T>& v) {
-  if (t.numel() != static_cast<int64_t>(v.size())) throw std::runtime_error("checkpoint replay size mismatch");
+bool unblob(torch::serialize::InputArchive& ar, const std::string& key, torch::Dtype type, std::vector<T>& v,
+            bool optional = false) {
+  torch::Tensor t;
+  if (optional) {
+    if (!tryReadChecked(ar, key, type, t, static_cast<int64_t>(v.size()))) return false;
+  } else {
+    t = readChecked(ar, key, type, static_cast<int64_t>(v.size()));
+  }
   std::memcpy(v.data(), t.data_ptr(), v.size() * sizeof(T));
+  return true;
 }
 }  // namespace
 
@@ -119,19 +129,26 @@ void ReplayBuffer::save(torch::serialize::OutputArchive& ar) const {
 }
 
 void ReplayBuffer::load(torch::serialize::InputArchive& ar) {
-  torch::Tensor meta, t;
-  ar.read("replay_meta", meta);
+  const torch::Tensor meta = readChecked(ar, "replay_meta", torch::kInt64, 4);
   auto m = meta.accessor<int64_t, 1>();
-  if (m[0] != capacity_ || m[1] != dim_) throw std::runtime_error("checkpoint replay buffer has another capacity or size");
+  if (m[0] != capacity_ || m[1] != dim_) throw CheckpointError("checkpoint replay buffer has another capacity or size");
+  if (m[2] < 0 || m[2] > capacity_ || m[3] < 0 || m[3] >= capacity_ || (m[2] < capacity_ && m[3] != m[2]))
+    throw CheckpointError("checkpoint replay buffer's fill and write position are out of range");
+  unblob(ar, "replay_obs", torch::kFloat32, obs_);
+  unblob(ar, "replay_next_obs", torch::kFloat32, next_obs_);
+  unblob(ar, "replay_rewards", torch::kFloat32, rewards_);
+  unblob(ar, "replay_actions", torch::kInt64, actions_);
+  unblob(ar, "replay_terminated", torch::kUInt8, terminated_);
+  if (!unblob(ar, "replay_steps", torch::kUInt8, steps_, true))  // a checkpoint from before n-step returns: all 1
+    std::fill(steps_.begin(), steps_.end(), uint8_t{1});
   size_ = m[2];
   next_ = m[3];
-  ar.read("replay_obs", t), unblob(t, obs_);
-  ar.read("replay_next_obs", t), unblob(t, next_obs_);
-  ar.read("replay_rewards", t), unblob(t, rewards_);
-  ar.read("replay_actions", t), unblob(t, actions_);
-  ar.read("replay_terminated", t), unblob(t, terminated_);
-  if (ar.try_read("replay_steps", t)) unblob(t, steps_);  // a checkpoint from before n-step returns: all 1
-  else std::fill(steps_.begin(), steps_.end(), uint8_t{1});
+}
+
+bool ReplayBuffer::validContents(int64_t actions, int max_steps) const {
+  for (int64_t i = 0; i < size_; ++i)
+    if (actions_[i] < 0 || actions_[i] >= actions || steps_[i] < 1 || steps_[i] > max_steps || terminated_[i] > 1) return false;
+  return true;
 }
 
 ReplayBatch UniformReplay::sample(int batch, std::mt19937_64& rng, double) {
@@ -204,11 +221,13 @@ void PrioritizedReplay::save(torch::serialize::OutputArchive& ar) const {
 
 void PrioritizedReplay::load(torch::serialize::InputArchive& ar) {
   ReplayBuffer::load(ar);
-  torch::Tensor leaves;
-  ar.read("per_leaves", leaves);
+  const torch::Tensor leaves = readChecked(ar, "per_leaves", torch::kFloat64, capacity_);
   const double* l = leaves.data_ptr<double>();
   tree_ = SumTree(capacity_);
-  for (int64_t i = 0; i < size_; ++i) tree_.set(i, l[i]);
+  for (int64_t i = 0; i < size_; ++i) {
+    if (!(l[i] >= 0) || !std::isfinite(l[i])) throw CheckpointError("checkpoint priority " + std::to_string(i) + " is not a finite non-negative number");
+    tree_.set(i, l[i]);
+  }
 }
 
 }  // namespace fb

@@ -53,6 +53,9 @@ class ReplayBuffer {
   /// Checkpointing: the stored transitions and the buffer's own state.
   virtual void save(torch::serialize::OutputArchive& ar) const;
   virtual void load(torch::serialize::InputArchive& ar);
+  /// Whether every stored transition has an action in [0, actions), a step count in [1, max_steps]
+  /// and a 0/1 terminal flag (a loaded buffer is checked with this before it is sampled).
+  bool validContents(int64_t actions, int max_steps) const;
 
  protected:
   virtual void onAdd(int64_t /*index*/) {}

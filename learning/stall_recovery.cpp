@@ -9,7 +9,7 @@ bool StallRecovery::reset(const Map& map, const Pose2& leader, bool track) {
   s_now_ = mark_ = target_ = 0.0;
   since_ = left_ = 0;
   guide_ = PathGuide();
-  if (!(s_.on || track) || !guide_.build(map, s_.margin_m)) return false;
+  if (!(s_.on || track) || !guide_.buildFrom(map, {leader.x, leader.y}, s_.margin_m)) return false;
   s_now_ = mark_ = guide_.project({leader.x, leader.y}, 0.0, 1.0);
   return true;
 }

@@ -97,6 +97,8 @@ std::vector<SettingField> settingFields(TrainSettings& s) {
       {"keep-validated", "also save every validated network as validated/episode-N.pt, for model-selection studies (under 1 MB each at the default widths)", &s.keep_validated},
       {"checkpoint-minutes", "checkpoint interval [min]", &s.checkpoint_minutes},
       {"max-minutes", "stop cleanly with a checkpoint after this long [min]; 0: no limit", &s.max_minutes},
+      {"stop-after", "stop cleanly with a checkpoint at the first step with this many episodes done; 0: no such stop (tests stop runs at a defined point with it)", &s.stop_after},
+      {"hold-at-stop", "at --stop-after, write the checkpoint, say 'holding' and wait for SIGINT or SIGTERM before stopping", &s.hold_at_stop},
       {"learner", "who computes each update: native (the hand-written update, the default) or torch (LibTorch's autograd and Adam, the path native replaced and is tested against; its updates about 2x slower, the 40k curriculum about 1.5x). The two give runs of equal quality, not the same bytes", &s.learner},
       {"gemm", "the library of the native update's matrix products: openblas (the default) or onednn (oneDNN's sgemm, which runs AVX-512 kernels where the CPU has them). They give runs of equal quality, not the same bytes", &s.gemm},
       {"update-threads", "threads of each gradient update: 1, 2, or 0 for 2 where the machine has two cores (the result is the same)", &s.update_threads},
@@ -168,9 +170,9 @@ void validate(const TrainSettings& s) {
   for (auto& f : settingFields(copy))
     if (auto* d = std::get_if<double*>(&f.value)) need(std::isfinite(**d), "--" + f.name + " must be a finite number");
   need(findPreset(s.preset) != nullptr, unknownPreset(s.preset));
-  need(s.episodes >= 1, "--episodes must be at least 1");
+  need(s.episodes >= 1 && s.episodes <= kMaxEpisodes, "--episodes must be in [1, 100000000]");
   need(s.envs >= 1 && s.envs <= 256, "--envs must be in [1, 256]");
-  need(s.seed >= 0, "--seed must be non-negative");
+  need(s.seed >= 0 && static_cast<uint64_t>(s.seed) <= kMaxStreamSeed, "--seed must be in [0, 268435455]");
   need(s.gamma >= 0 && s.gamma <= 1, "--gamma must be in [0, 1]");
   need(s.lr > 0, "--lr must be positive");
   need(s.lr_end <= s.lr, "--lr-end must not exceed --lr (negative: constant --lr)");
@@ -190,9 +192,13 @@ void validate(const TrainSettings& s) {
   need(s.learning_starts >= s.batch, "--learning-starts must be at least --batch");
   need(s.updates_per_step >= 0, "--updates-per-step must be non-negative");
   need(s.hidden >= 1 && s.head >= 1, "--hidden and --head must be positive");
-  need(s.validate_every >= 0 && s.validation_episodes >= 1, "--validate-every must be >= 0 and --validation-episodes >= 1");
+  need(s.validate_every >= 0, "--validate-every must be >= 0");
+  need(s.validation_episodes >= 1 && s.validation_episodes <= kMaxValidationEpisodes,
+       "--validation-episodes must be in [1, 1000000]");
   need(s.checkpoint_minutes > 0, "--checkpoint-minutes must be positive");
   need(s.max_minutes >= 0, "--max-minutes must be non-negative");
+  need(s.stop_after >= 0 && s.stop_after <= kMaxEpisodes, "--stop-after must be in [0, 100000000]");
+  need(!s.hold_at_stop || s.stop_after > 0, "--hold-at-stop needs --stop-after");
   need(s.learner == "native" || s.learner == "torch", "--learner must be native or torch");
   parseGemm(s.gemm);  // "--gemm must be openblas or onednn"
   need(s.gemm == "openblas" || s.learner == "native", "--gemm onednn needs --learner native (LibTorch's update makes its own products)");

@@ -30,6 +30,11 @@ inline const std::vector<std::string> kAblations{"no-dueling", "no-per", "no-sta
 /// Parses "a,b" into known ablation names; throws std::invalid_argument listing the known ones.
 std::vector<std::string> parseAblations(const std::string& csv);
 
+/// Caps of the run's counts, so that every episode and validation index stays inside its seed
+/// stream's field (world/seeding.hpp) and the validation sets cannot meet.
+constexpr int64_t kMaxEpisodes = 100000000;
+constexpr int64_t kMaxValidationEpisodes = 1000000;
+
 struct TrainSettings {
   /// A named set of learner settings beyond the paper's (trainingPresets()); "paper": none.
   std::string preset = "paper";
@@ -91,6 +96,8 @@ struct TrainSettings {
   bool keep_validated = false;     ///< also save every validated network (validated/episode-N.pt)
   double checkpoint_minutes = 5.0; ///< checkpoint interval
   double max_minutes = 0.0;        ///< stop cleanly (with a checkpoint) after this long; 0 = no limit
+  int64_t stop_after = 0;          ///< stop cleanly at the first step with this many episodes done; 0 = never
+  bool hold_at_stop = false;       ///< at stop_after: checkpoint, say so, wait for a signal, then stop
   std::string learner = "native";  ///< who computes each update: native (hand-written) or torch (LibTorch autograd)
   std::string gemm = "openblas";   ///< the native update's matrix products: openblas or onednn (learning/gemm.hpp)
   int64_t update_threads = 0;      ///< threads of each update (1, 2; 0: 2 where there are two cores); same result
@@ -170,6 +177,9 @@ class Trainer {
   Trainer(TrainSettings s, std::filesystem::path out, bool resume);
   /// Trains until done, the time limit, or a stop request; writes checkpoints, CSVs and models.
   TrainSummary run();
+  /// Reads the folder's checkpoint as --resume does and stops before any log is touched; throws
+  /// CheckpointError (one line) for a checkpoint that cannot be used. The fuzz target calls it.
+  void checkCheckpoint();
   /// Asks run() to checkpoint and return at the next vector step (signal-safe).
   static void requestStop();
 

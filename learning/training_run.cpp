@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cmath>
 #include <chrono>
 #include <deque>
 #include <fstream>
@@ -12,6 +13,7 @@
 #include <sstream>
 #include <thread>
 
+#include "learning/checkpoint_io.hpp"
 #include "learning/diagnostics.hpp"
 #include "learning/n_step.hpp"
 #include "learning/frame_stack.hpp"
@@ -39,14 +41,21 @@ torch::Tensor textTensor(const std::string& s) {
 }
 
 std::string readText(torch::serialize::InputArchive& ar, const std::string& key) {
-  torch::Tensor t;
-  ar.read(key, t);
+  const torch::Tensor t = readChecked(ar, key, torch::kUInt8);
   return std::string(reinterpret_cast<const char*>(t.data_ptr<uint8_t>()), t.numel());
 }
 
 torch::Tensor rngTensor(const std::mt19937_64& r) { return textTensor(rngText(r)); }
 void readRng(torch::serialize::InputArchive& ar, const std::string& key, std::mt19937_64& r) {
-  std::istringstream(readText(ar, key)) >> r;
+  std::istringstream in(readText(ar, key));
+  in >> r;
+  if (!in) throw CheckpointError("checkpoint entry '" + key + "' is not a generator state");
+}
+
+/// A float64 entry as a vector.
+std::vector<double> readDoubles(torch::serialize::InputArchive& ar, const std::string& key, int64_t numel = -1) {
+  const torch::Tensor t = readChecked(ar, key, torch::kFloat64, numel);
+  return std::vector<double>(t.data_ptr<double>(), t.data_ptr<double>() + t.numel());
 }
 
 Map resolveTrainingMap(const std::string& spec) {
@@ -109,25 +118,26 @@ void writeSlot(torch::serialize::OutputArchive& ar, int i, const Slot& sl) {
 }
 
 /// Reads what writeSlot wrote; `map_of` re-derives the episode's map from the slot.
-void readSlot(torch::serialize::InputArchive& ar, int i, Slot& sl, const std::function<Map(Slot&)>& map_of) {
+void readSlot(torch::serialize::InputArchive& ar, int i, Slot& sl, int actions, const std::function<Map(Slot&)>& map_of) {
   const std::string k = "slot" + std::to_string(i) + "_";
-  torch::Tensor env, st, meta, acc;
-  ar.read(k + "env", env);
-  ar.read(k + "stack", st);
-  ar.read(k + "meta", meta);
-  ar.read(k + "acc", acc);
+  const std::vector<double> env = readDoubles(ar, k + "env");
+  const torch::Tensor st = readChecked(ar, k + "stack", torch::kFloat32, sl.stack.size());
+  const torch::Tensor meta = readChecked(ar, k + "meta", torch::kInt64, 3);
+  const std::vector<double> acc = readDoubles(ar, k + "acc", 2);
   sl.curriculum_rng = readText(ar, k + "crng");
   auto m = meta.accessor<int64_t, 1>();
-  sl.index = m[0], sl.phase = static_cast<int>(m[1]), sl.length = static_cast<int>(m[2]);
-  auto a = acc.accessor<double, 1>();
-  sl.eps = a[0], sl.ret = a[1];
+  sl.index = wholeIn(static_cast<double>(m[0]), 0, kMaxStreamIndex, k + "index");
+  sl.phase = static_cast<int>(wholeIn(static_cast<double>(m[1]), 0, 3, k + "phase"));
+  sl.length = static_cast<int>(wholeIn(static_cast<double>(m[2]), 0, 1 << 30, k + "length"));
+  sl.eps = acc[0], sl.ret = acc[1];
+  if (!(sl.eps >= 0 && sl.eps <= 1) || !std::isfinite(sl.ret)) throw CheckpointError("checkpoint: " + k + " epsilon or return out of range");
   const Map map = map_of(sl);
   sl.map_name = map.name;
-  sl.env->restoreState(map, std::vector<double>(env.data_ptr<double>(), env.data_ptr<double>() + env.numel()));
+  sl.env->restoreState(map, env);
   sl.stack.restore(std::vector<float>(st.data_ptr<float>(), st.data_ptr<float>() + st.numel()));
   torch::Tensor q;
-  if (ar.try_read(k + "nstep", q))  // absent from checkpoints before n-step returns: nothing queued
-    sl.nstep.restore(std::vector<double>(q.data_ptr<double>(), q.data_ptr<double>() + q.numel()), sl.stack.size());
+  if (tryReadChecked(ar, k + "nstep", torch::kFloat64, q))  // absent from checkpoints before n-step returns: nothing queued
+    sl.nstep.restore(std::vector<double>(q.data_ptr<double>(), q.data_ptr<double>() + q.numel()), sl.stack.size(), actions);
 }
 
 /// The training settings a model file records: all but the session controls (time limits, threads,
@@ -137,6 +147,8 @@ std::map<std::string, std::string> modelSettings(const TrainSettings& s) {
   auto m = settingsAsText(s);
   m.erase("max-minutes");
   m.erase("checkpoint-minutes");
+  m.erase("stop-after");
+  m.erase("hold-at-stop");
   m.erase("update-threads");
   m.erase("keep-validated");
   return m;
@@ -148,6 +160,8 @@ class TrainingRun {
  public:
   TrainingRun(const TrainSettings& s, const std::filesystem::path& out, bool resume);
   TrainSummary run();
+  /// Reads the checkpoint and restores the run and its episodes in flight; throws CheckpointError.
+  void resumeState(torch::serialize::InputArchive& saved);
 
  private:
   using Clock = std::chrono::steady_clock;
@@ -175,6 +189,8 @@ class TrainingRun {
   bool endEpisodes(const std::vector<std::pair<int, Outcome>>& ended);
   void validateNow();
   void checkpoint();
+  /// --hold-at-stop: checkpoint, say so on stderr, and wait until a signal asks the run to stop.
+  void holdForSignal();
   void progressLine(double now);
   TrainSummary finish();
 
@@ -260,8 +276,9 @@ TrainingRun::TrainingRun(const TrainSettings& s, const std::filesystem::path& ou
     : s_(s), out_(out), resume_(resume), ckpt_(out / "checkpoint.pt"), csv_path_(out / "training.csv"),
       val_path_(out / "validation.csv"), diag_path_(out / "diagnostics.csv"), d_(seededDesign(s)), es_(envSettingsFor(s, d_)),
       agent_(d_.net, agentSettings(s)), helper_(d_.net), average_(d_.net),
-      replay_(makeReplay(s, d_)), base_(static_cast<uint64_t>(s.seed)), sample_rng_(splitmix64(base_ * 4 + 1)),
-      action_rng_(splitmix64(base_ * 4 + 2)), curriculum_rng_(splitmix64(base_ * 4 + 3)), cs_(curriculumOf(s)),
+      replay_(makeReplay(s, d_)), base_(static_cast<uint64_t>(s.seed)), sample_rng_(streamSeed(Stream::kTrainingRng, base_, 1)),
+      action_rng_(streamSeed(Stream::kTrainingRng, base_, 2)),
+      curriculum_rng_(streamSeed(Stream::kTrainingRng, base_, 3)), cs_(curriculumOf(s)),
       fixed_map_(s.curriculum ? Map{} : resolveTrainingMap(s.maps)),
       info_{d_.net, d_.features, d_.stack, d_.actions, parseAblations(s.ablation), modelSettings(s), "", es_.guidance,
             es_.sensing} {
@@ -272,44 +289,82 @@ TrainingRun::TrainingRun(const TrainSettings& s, const std::filesystem::path& ou
   obs_batch_.resize(n * in), stepping_.next.resize(n * in), pending_.next.resize(n * in);
 }
 
+/// A network's or optimizer's archive inside the checkpoint as one byte tensor, so that the
+/// checkpoint is a flat table of tensors (each checked as it is read).
+template <class F>
+torch::Tensor archiveBytes(F&& save) {
+  torch::serialize::OutputArchive a;
+  save(a);
+  std::ostringstream os;
+  a.save_to(os);
+  return textTensor(os.str());
+}
+void readArchive(torch::serialize::InputArchive& saved, const std::string& key, torch::serialize::InputArchive& a) {
+  std::istringstream in(readText(saved, key));
+  a.load_from(in);
+}
+
+/// Loads a network's archive into `m`, refusing a loaded tensor of another layout.
+template <class M>
+void loadModule(torch::serialize::InputArchive& saved, const std::string& key, M& m) {
+  torch::serialize::InputArchive a;
+  readArchive(saved, key, a);
+  const ModuleLayout before = layoutOf(*m);
+  m->load(a);
+  if (!hasLayout(*m, before)) throw CheckpointError("checkpoint network '" + key + "' has another shape or type");
+}
+
 void TrainingRun::restore(torch::serialize::InputArchive& saved) {
   namespace fs = std::filesystem;
-  torch::serialize::InputArchive a_online, a_target, a_opt;
-  saved.read("online", a_online);
-  saved.read("target", a_target);
-  saved.read("optimizer", a_opt);
-  agent_.online()->load(a_online);
-  agent_.target()->load(a_target);
+  loadModule(saved, "online", agent_.online());
+  loadModule(saved, "target", agent_.target());
+  torch::serialize::InputArchive a_opt;
+  readArchive(saved, "optimizer", a_opt);
   agent_.optimizer().load(a_opt);
+  if (!adamStateFits(agent_.optimizer())) throw CheckpointError("checkpoint optimizer state does not fit the network");
   replay_->load(saved);
-  torch::Tensor c, sc, rc;
-  saved.read("counters", c);
-  saved.read("scores", sc);
-  saved.read("recent", rc);
+  if (!replay_->validContents(static_cast<int64_t>(d_.actions.size()), static_cast<int>(s_.n_step)))
+    throw CheckpointError("checkpoint replay buffer holds an action, step count or flag out of range");
+  const torch::Tensor c = readChecked(saved, "counters", torch::kInt64, 7);
+  const std::vector<double> sa = readDoubles(saved, "scores", 3);
+  const torch::Tensor rc = readChecked(saved, "recent", torch::kUInt8);
   auto ca = c.accessor<int64_t, 1>();
+  for (int i = 0; i < 7; ++i)
+    if (ca[i] < (i == 6 ? -1 : 0)) throw CheckpointError("checkpoint: a negative counter");
   completed_ = ca[0], vector_steps_ = ca[1], updates_ = ca[2], transitions_ = ca[3];
   csv_bytes_ = ca[4], val_bytes_ = ca[5], sum_.best_episode = ca[6];
-  auto sa = sc.accessor<double, 1>();
+  if (completed_ > kMaxEpisodes || sum_.best_episode > completed_) throw CheckpointError("checkpoint: episode counters out of range");
+  std::error_code ec;
+  if (completed_ > 0 && (csv_bytes_ > static_cast<int64_t>(fs::file_size(csv_path_, ec)) ||
+                         val_bytes_ > static_cast<int64_t>(fs::file_size(val_path_, ec))))
+    throw CheckpointError("checkpoint: its logs are shorter than it recorded (training.csv or validation.csv)");
   sum_.best_score = sa[0], sum_.last_score = sa[1], prior_wall_ = sa[2];
-  for (int64_t i = 0; i < rc.numel(); ++i) recent_.push_back(rc.data_ptr<uint8_t>()[i]);
+  if (!(prior_wall_ >= 0) || !std::isfinite(prior_wall_)) throw CheckpointError("checkpoint: a wall time out of range");
+  if (rc.numel() > 500) throw CheckpointError("checkpoint: more than 500 recent outcomes");
+  for (int64_t i = 0; i < rc.numel(); ++i) recent_.push_back(rc.data_ptr<uint8_t>()[i] != 0);
   readRng(saved, "rng_sample", sample_rng_);
   readRng(saved, "rng_action", action_rng_);
   readRng(saved, "rng_curriculum", curriculum_rng_);
   actor_fast_.load(agent_.online());
-  torch::serialize::InputArchive a_average;
-  if (s_.average_tau > 0 && saved.try_read("average", a_average)) average_->load(a_average);
+  const std::vector<std::string> keys = saved.keys();
+  if (s_.average_tau > 0 && std::count(keys.begin(), keys.end(), "average"))
+    loadModule(saved, "average", average_);
   else copyWeights(agent_.online(), average_);  // a checkpoint without it: the average starts here
   torch::Tensor shape, st;
-  resumed_slots_ = saved.try_read("shape", shape) && shape[0].item<int64_t>() == s_.envs &&
+  resumed_slots_ = tryReadChecked(saved, "shape", torch::kInt64, shape, 2) && shape[0].item<int64_t>() == s_.envs &&
                    shape[1].item<int64_t>() == s_.episodes;
-  resumed_started_ = saved.try_read("started", st) ? st.item<int64_t>() : completed_;
+  resumed_started_ = tryReadChecked(saved, "started", torch::kInt64, st, 1) ? st.item<int64_t>() : completed_;
+  if (resumed_started_ < completed_ || static_cast<uint64_t>(resumed_started_) > kMaxStreamIndex) throw CheckpointError("checkpoint: started episodes out of range");
   if (!resumed_slots_)
     std::cerr << "train_leader: --envs or --episodes differs from the checkpoint's run; new episodes start from index "
               << resumed_started_ << " (a continuation, not an exact replay)\n";
   torch::Tensor db, ds;
-  if (saved.try_read("diagnostics_bytes", db) && saved.try_read("diagnostics", ds) && fs::exists(diag_path_)) {
+  if (tryReadChecked(saved, "diagnostics_bytes", torch::kInt64, db, 1) && tryReadChecked(saved, "diagnostics", torch::kFloat64, ds) &&
+      fs::exists(diag_path_)) {
     diag_.restore(std::vector<double>(ds.data_ptr<double>(), ds.data_ptr<double>() + ds.numel()));
     diag_bytes_ = db.item<int64_t>();
+    if (diag_bytes_ < 0 || diag_bytes_ > static_cast<int64_t>(fs::file_size(diag_path_, ec)))
+      throw CheckpointError("checkpoint: diagnostics.csv is shorter than it recorded");
     diag_resumed_ = true;
   }
   std::cerr << "train_leader: resuming " << out_.string() << " from its checkpoint at episode " << completed_ << " ("
@@ -354,7 +409,7 @@ void TrainingRun::startEpisode(Slot& sl) {
   }
   sl.env->setPairCollisionDistance(d_coll);
   sl.map_name = map.name;
-  sl.stack.reset(sl.env->reset(map, splitmix64(base_ * 0x10001ull + static_cast<uint64_t>(sl.index))));
+  sl.stack.reset(sl.env->reset(map, streamSeed(Stream::kTrainingStart, base_, static_cast<uint64_t>(sl.index))));
   sl.eps = epsilonForEpisode(s_, sl.index);
   sl.ret = 0.0;
   sl.length = 0;
@@ -383,7 +438,7 @@ void TrainingRun::startSlots(torch::serialize::InputArchive& saved) {
     return;
   }
   for (size_t i = 0; i < slots_.size(); ++i) {
-    readSlot(saved, static_cast<int>(i), slots_[i], [this](Slot& sl) { return mapOf(sl); });
+    readSlot(saved, static_cast<int>(i), slots_[i], static_cast<int>(d_.actions.size()), [this](Slot& sl) { return mapOf(sl); });
     if (slots_[i].env->outcome() != Outcome::kRunning) startEpisode(slots_[i]);  // ended with the run
   }
 }
@@ -401,8 +456,8 @@ void TrainingRun::validateNow() {
                               [](int i) { return validationSeed(i); }, ve);
   });
   gen_out = greedyEpisodes(validated, d_.stack, d_.actions, es_, s_.gamma,
-                           [&](int i) { return validationMap(cs_.family, validationSeed(100000 + i)); },
-                           [](int i) { return validationSeed(200000 + i); }, ve);
+                           [&](int i) { return validationMap(cs_.family, streamSeed(Stream::kValidationMap, 0, static_cast<uint64_t>(i))); },
+                           [](int i) { return streamSeed(Stream::kValidationStart, 0, static_cast<uint64_t>(i)); }, ve);
   side.wait();
   last_validation_ = completed_;
   const int hard_ok = hard_out.outcomes[static_cast<size_t>(Outcome::kSuccess)];
@@ -439,18 +494,11 @@ void TrainingRun::checkpoint() {
   csv_.flush();
   val_.flush();
   diag_csv_.flush();
-  torch::serialize::OutputArchive ar, a_online, a_target, a_opt;
-  agent_.online()->save(a_online);
-  agent_.target()->save(a_target);
-  agent_.optimizer().save(a_opt);
-  ar.write("online", a_online);
-  ar.write("target", a_target);
-  ar.write("optimizer", a_opt);
-  if (s_.average_tau > 0) {
-    torch::serialize::OutputArchive a_average;
-    average_->save(a_average);
-    ar.write("average", a_average);
-  }
+  torch::serialize::OutputArchive ar;
+  ar.write("online", archiveBytes([&](auto& a) { agent_.online()->save(a); }));
+  ar.write("target", archiveBytes([&](auto& a) { agent_.target()->save(a); }));
+  ar.write("optimizer", archiveBytes([&](auto& a) { agent_.optimizer().save(a); }));
+  if (s_.average_tau > 0) ar.write("average", archiveBytes([&](auto& a) { average_->save(a); }));
   replay_->save(ar);
   ar.write("counters", torch::tensor({completed_, vector_steps_, updates_, transitions_,
                                       static_cast<int64_t>(fs::file_size(csv_path_)),
@@ -468,9 +516,7 @@ void TrainingRun::checkpoint() {
   ar.write("diagnostics", torch::tensor(ds, torch::kFloat64));
   ar.write("shape", torch::tensor({static_cast<int64_t>(slots_.size()), s_.episodes}, torch::kInt64));
   for (size_t i = 0; i < slots_.size(); ++i) writeSlot(ar, static_cast<int>(i), slots_[i]);
-  const fs::path tmp = ckpt_.string() + ".tmp";
-  ar.save_to(tmp.string());
-  fs::rename(tmp, ckpt_);
+  saveCheckpoint(ar, ckpt_);
 }
 
 void TrainingRun::addPending() {
@@ -596,17 +642,18 @@ TrainSummary TrainingRun::finish() {
 TrainSummary TrainingRun::run() {
   namespace fs = std::filesystem;
   torch::serialize::InputArchive saved;  // the checkpoint, read once; its slots are restored below
-  if (resume_ && fs::exists(ckpt_)) {
-    saved.load_from(ckpt_.string());
-    restore(saved);
-  } else if (resume_) {
-    std::cerr << "train_leader: no checkpoint in " << out_.string() << "; starting a new run\n";
-  }
+  const bool from_checkpoint = resume_ && fs::exists(ckpt_);
+  if (resume_ && !from_checkpoint) std::cerr << "train_leader: no checkpoint in " << out_.string() << "; starting a new run\n";
+  if (from_checkpoint) resumeState(saved);
+  else startSlots(saved);
   openLogs();
-  startSlots(saved);
   start_updates_ = updates_, start_completed_ = completed_;
   while (completed_ < s_.episodes) {
     if (g_stop || (s_.max_minutes > 0 && seconds() >= 60.0 * s_.max_minutes)) break;
+    if (s_.stop_after > 0 && completed_ >= s_.stop_after) {
+      if (s_.hold_at_stop) holdForSignal();
+      break;
+    }
     if (endEpisodes(vectorStep())) validateNow();
     const double now = seconds();
     progressLine(now);
@@ -616,6 +663,21 @@ TrainSummary TrainingRun::run() {
     }
   }
   return finish();
+}
+
+void TrainingRun::resumeState(torch::serialize::InputArchive& saved) {
+  // Everything the checkpoint holds is read and checked before a log is touched.
+  asCheckpointError(ckpt_.string(), [&] {
+    loadCheckpoint(ckpt_, saved);
+    restore(saved);
+    startSlots(saved);
+  });
+}
+
+void TrainingRun::holdForSignal() {
+  checkpoint();
+  std::cerr << "\ntrain_leader: holding at episode " << completed_ << " with its checkpoint written; waiting for a signal\n";
+  while (!g_stop) std::this_thread::sleep_for(std::chrono::milliseconds(10));
 }
 
 }  // namespace
@@ -632,6 +694,12 @@ Trainer::Trainer(TrainSettings s, std::filesystem::path out, bool resume)
   }
 }
 
+
+void Trainer::checkCheckpoint() {
+  TrainingRun r(s_, out_, true);
+  torch::serialize::InputArchive saved;
+  r.resumeState(saved);
+}
 
 TrainSummary Trainer::run() {
   namespace fs = std::filesystem;

@@ -5,11 +5,17 @@
 // many OMPL generators the process had made before it (LBKPIECE1 gave another plan from the same
 // seed in about one process in four). The generator is private; an explicit instantiation may
 // name a private member ([temp.spec.general]/6), which is how MemberOf below reaches it.
+#include <ompl/config.h>
 #include <ompl/geometric/planners/kpiece/BKPIECE1.h>
 #include <ompl/geometric/planners/kpiece/KPIECE1.h>
 #include <ompl/geometric/planners/kpiece/LBKPIECE1.h>
 
 #include <cstdint>
+
+// The layout this reaches into is OMPL 1.5's; another OMPL must be checked before it builds
+// (tests: SeededKpiece.ReachesTheGridGeneratorOfThisOmpl).
+static_assert(OMPL_MAJOR_VERSION == 1 && OMPL_MINOR_VERSION == 5,
+              "planners/seeded_kpiece.hpp reaches OMPL 1.5's private Discretization::rng_: check it against this OMPL");
 
 namespace fb::kpiece {
 

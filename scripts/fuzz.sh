@@ -9,7 +9,7 @@ seconds=$2
 root=$(cd "$(dirname "$0")/.." && pwd)
 export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:detect_odr_violation=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:suppressions=$root/tests/ubsan.supp
-for name in map model; do
+for name in map model checkpoint; do
   bin="$build/bin/fuzz_$name"
   mkdir -p "$build/corpus/$name" "$build/findings/$name"
   if [ -d "$root/fuzz/regressions/$name" ] && [ -n "$(ls -A "$root/fuzz/regressions/$name")" ]; then

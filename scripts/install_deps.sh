@@ -16,6 +16,7 @@ PACKAGES=(
   clang libclang-rt-14-dev
   ompl-demos sqlite3 libsqlite3-dev
   slurm-wlm munge
+  strace
 )
 
 missing=()

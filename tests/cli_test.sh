@@ -46,6 +46,47 @@ update_switch() {
 case "$case_name" in
   compare_unknown_controller)
     expect_error "unknown controller 'mpc'" "$bin/compare" --controllers apf,mpc --episodes 2 --out "$work/o" ;;
+  compare_controller_text)
+    # a key given twice is refused naming it; a model path with ',' or ':' goes through quoted or escaped
+    expect_error "'wait' is given twice" "$bin/compare" --controllers dqn:shield=1,wait=0.5,wait=0.8 --episodes 2 --out "$work/o"
+    expect_error "quote is left open" "$bin/compare" --controllers 'dqn:model="data/models/leader.pt' --episodes 2 --out "$work/o"
+    mkdir -p "$work/a,b:c"
+    cp data/models/leader.pt "$work/a,b:c/m.pt"
+    "$bin/compare" --controllers "dqn:model=\"$work/a,b:c/m.pt\",apf" --maps hard --episodes 2 --out "$work/q" --quiet >/dev/null 2>"$work/err" ||
+      { cat "$work/err"; fail "a quoted model path with ',' and ':'"; }
+    grep -q '"episodes": 2' "$work/q/summary.json" || fail "summary of the quoted run"
+    esc=$(printf '%s' "$work/a,b:c/m.pt" | sed 's/[,:]/\\&/g')
+    "$bin/compare" --controllers "dqn:model=$esc" --maps hard --episodes 2 --out "$work/e" --quiet >/dev/null 2>"$work/err" ||
+      { cat "$work/err"; fail "an escaped model path with ',' and ':'"; }
+    expect_error "--episodes" "$bin/compare" --controllers apf --episodes 1000001 --out "$work/o" ;;
+  atomic_writes_sync)
+    # every atomic write flushes the file before its rename and the folder after it
+    command -v strace >/dev/null || fail "strace not found (scripts/install_deps.sh installs it)"
+    strace -f -e trace=fsync,rename,renameat,renameat2 -o "$work/trace" "$bin/make_maps" --family varied --count 1 --seed 3 --out "$work/m" >/dev/null 2>&1 ||
+      fail "make_maps under strace"
+    awk '/fsync/ { f++ } /rename/ { if (f < 1) exit 1; r++ } END { if (r < 1 || f < 2) exit 1 }' "$work/trace" ||
+      { cat "$work/trace"; fail "no fsync before the rename, or none of the folder after it"; }
+    grep -v 'exited with' "$work/trace" | tail -1 | grep -q fsync || { cat "$work/trace"; fail "the folder is not fsync'd after the last rename"; } ;;
+  train_leader_damaged_checkpoint)
+    # a damaged or truncated checkpoint: one error line, no backtrace, logs untouched
+    args=(--maps easy --episodes 40 --envs 2 --hidden 16 --head 8 --buffer 1000 --batch 16 --learning-starts 32
+          --validate-every 0)
+    "$bin/train_leader" "${args[@]}" --out "$work/r" --stop-after 20 >/dev/null 2>&1 || fail "stopped run"
+    cp "$work/r/checkpoint.pt" "$work/good.pt"
+    before=$(md5sum <"$work/r/training.csv")
+    size=$(stat -c %s "$work/good.pt")
+    python3 - "$work/r/checkpoint.pt" <<'PY'
+import sys
+p = sys.argv[1]; b = bytearray(open(p, 'rb').read())
+for k in range(5): b[len(b) // 4 + (k * 7919) % (3 * len(b) // 4)] ^= 0x5A
+open(p, 'wb').write(bytes(b))
+PY
+    expect_error "checkpoint" "$bin/train_leader" "${args[@]}" --out "$work/r" --resume
+    [ "$(md5sum <"$work/r/training.csv")" = "$before" ] || fail "a refused resume touched training.csv"
+    head -c $((size / 2)) "$work/good.pt" >"$work/r/checkpoint.pt"
+    expect_error "truncated" "$bin/train_leader" "${args[@]}" --out "$work/r" --resume
+    cp "$work/good.pt" "$work/r/checkpoint.pt"
+    "$bin/train_leader" "${args[@]}" --out "$work/r" --resume >/dev/null 2>&1 || fail "the sound checkpoint does not resume" ;;
   compare_unknown_parameter)
     expect_error "no parameter 'speeed'" "$bin/compare" --controllers ompl:speeed=2 --episodes 2 --out "$work/o" ;;
   compare_bad_numbers)
@@ -237,6 +278,10 @@ PY
     rm -rf "$work/o"
     expect_error "cannot open" "$bin/compare" --controllers dqn:model=/no/such.pt --episodes 2 --out "$work/o" ;;
   train_leader_bad_input)
+    expect_error "--episodes must be in" "$bin/train_leader" --episodes 100000001 --out "$work/t"
+    expect_error "--validation-episodes must be in" "$bin/train_leader" --validation-episodes 1000001 --out "$work/t"
+    expect_error "--seed must be in" "$bin/train_leader" --seed 268435456 --out "$work/t"
+    expect_error "--hold-at-stop needs --stop-after" "$bin/train_leader" --hold-at-stop --out "$work/t"
     expect_error "--lr" "$bin/train_leader" --lr nan --out "$work/t"
     expect_error "unknown ablation" "$bin/train_leader" --ablation no-brain --out "$work/t"
     expect_error "--envs" "$bin/train_leader" --envs 0 --out "$work/t"
@@ -269,7 +314,7 @@ PY
     "$bin/compare" --controllers dqn:model="$work/ref/model_last.pt" --maps suite --episodes 2 --out "$work/c" --quiet >/dev/null 2>&1 ||
       fail "compare with a follower-sensing model"
     grep -q '"episodes": 2' "$work/c/summary.json" || fail "compare summary of the follower-sensing model"
-    "$bin/train_leader" "${args[@]}" --out "$work/a" --max-minutes 0.01 --update-threads 2 >/dev/null 2>&1 || fail "max-minutes run"
+    "$bin/train_leader" "${args[@]}" --out "$work/a" --stop-after 60 --update-threads 2 >/dev/null 2>&1 || fail "stopped run"
     [ "$(wc -l <"$work/a/training.csv")" -lt "$(wc -l <"$work/ref/training.csv")" ] || fail "the run was not interrupted"
     "$bin/train_leader" "${args[@]}" --out "$work/a" --resume --update-threads 2 >/dev/null 2>&1 || fail "resume"
     for f in training.csv validation.csv model_last.pt; do
@@ -292,7 +337,7 @@ PY
     cmp -s "$work/plain/training.csv" "$work/avg/training.csv" || fail "averaging changed the training"
     cmp -s "$work/avg/model_last.pt" "$work/avg/model_last_online.pt" && fail "the average is the online network"
     grep -aq '^  average-tau: 0.050000000000000003$' "$work/avg/model_last.pt" || fail "the model does not record its averaging"
-    "$bin/train_leader" "${args[@]}" --average-tau 0.05 --out "$work/cut" --max-minutes 0.005 >/dev/null 2>&1 || fail "max-minutes run"
+    "$bin/train_leader" "${args[@]}" --average-tau 0.05 --out "$work/cut" --stop-after 40 >/dev/null 2>&1 || fail "stopped run"
     [ "$(wc -l <"$work/cut/training.csv")" -lt "$(wc -l <"$work/avg/training.csv")" ] || fail "the run was not interrupted"
     "$bin/train_leader" "${args[@]}" --average-tau 0.05 --out "$work/cut" --resume >/dev/null 2>&1 || fail "resume"
     for f in training.csv validation.csv model_last.pt model_best.pt model_last_online.pt; do
@@ -350,26 +395,28 @@ PY
     stopped_early() {  # $1: run folder, $2: how
       [ "$(wc -l <"$1/training.csv")" -lt "$full" ] || fail "$2: the run was not interrupted (too fast a machine?)"
     }
-    # 1. --max-minutes (0.6 s of training, about a third of this run on the development machine)
-    "$bin/train_leader" "${args[@]}" --out "$work/a" --max-minutes 0.01 >/dev/null 2>&1 || fail "max-minutes run"
+    # 1. --stop-after: a clean stop at a defined point, whatever the machine's speed
+    "$bin/train_leader" "${args[@]}" --out "$work/a" --stop-after 60 >/dev/null 2>&1 || fail "stopped run"
     stopped_early "$work/a" "--max-minutes"
     "$bin/train_leader" "${args[@]}" --out "$work/a" --resume >/dev/null 2>"$work/err" || { cat "$work/err"; fail "resume"; }
     grep -q "resuming" "$work/err" || fail "resume did not say so"
     same_as_ref "$work/a" "--max-minutes"
-    # 2. SIGTERM
-    "$bin/train_leader" "${args[@]}" --out "$work/b" >/dev/null 2>&1 &
-    pid=$!
-    for _ in $(seq 1 100); do [ "$({ wc -l <"$work/b/training.csv"; } 2>/dev/null || echo 0)" -gt 20 ] && break; sleep 0.1; done
-    kill -TERM $pid; wait $pid || fail "SIGTERM: no clean stop"
+    # 2. SIGTERM, sent while the run holds at a defined point (--hold-at-stop)
+    hold_then() {  # $1: folder, $2: signal; the run holds at episode 100 until the signal comes
+      "$bin/train_leader" "${args[@]}" --out "$1" --stop-after 100 --hold-at-stop >/dev/null 2>"$1.err" &
+      pid=$!
+      for _ in $(seq 1 600); do grep -q "holding at episode" "$1.err" 2>/dev/null && break; sleep 0.1; done
+      grep -q "holding at episode" "$1.err" || fail "$2: the run never held"
+      kill "-$2" $pid
+    }
+    hold_then "$work/b" TERM
+    wait $pid || fail "SIGTERM: no clean stop"
     stopped_early "$work/b" "SIGTERM"
     "$bin/train_leader" "${args[@]}" --out "$work/b" --resume >/dev/null 2>&1 || fail "resume after SIGTERM"
     same_as_ref "$work/b" "SIGTERM"
-    # 3. kill -9 after a checkpoint
-    "$bin/train_leader" "${args[@]}" --out "$work/c" --checkpoint-minutes 0.01 >/dev/null 2>&1 &
-    pid=$!
-    for _ in $(seq 1 100); do [ -s "$work/c/checkpoint.pt" ] && break; sleep 0.1; done
-    sleep 0.5
-    kill -9 $pid; wait $pid 2>/dev/null
+    # 3. kill -9 while it holds, after its checkpoint
+    hold_then "$work/c" KILL
+    wait $pid 2>/dev/null
     [ -s "$work/c/checkpoint.pt" ] || fail "no checkpoint before the kill"
     stopped_early "$work/c" "kill -9"
     "$bin/train_leader" "${args[@]}" --out "$work/c" --resume >/dev/null 2>&1 || fail "resume after kill -9"
@@ -398,7 +445,7 @@ PY
     "$bin/train_leader" "${args[@]}" --out "$work/ref" --update-threads 1 >/dev/null 2>&1 || fail "uninterrupted run"
     grep -q '^n-step: "3"$' "$work/ref/settings.yaml" || fail "settings.yaml lacks n-step"
     cmp -s "$work/ref/training.csv" "$work/one/training.csv" && fail "--n-step 3 trained as --n-step 1"
-    "$bin/train_leader" "${args[@]}" --out "$work/a" --max-minutes 0.01 --update-threads 2 >/dev/null 2>&1 || fail "max-minutes run"
+    "$bin/train_leader" "${args[@]}" --out "$work/a" --stop-after 60 --update-threads 2 >/dev/null 2>&1 || fail "stopped run"
     [ "$(wc -l <"$work/a/training.csv")" -lt "$(wc -l <"$work/ref/training.csv")" ] || fail "the run was not interrupted"
     "$bin/train_leader" "${args[@]}" --out "$work/a" --resume --update-threads 2 >/dev/null 2>&1 || fail "resume"
     for f in training.csv validation.csv diagnostics.csv model_last.pt model_best.pt; do
@@ -416,7 +463,7 @@ PY
     # update (another run than OpenBLAS's), is recorded, repeats byte for byte on one thread or two,
     # and a checkpoint resumes on it.
     update_switch gemm onednn openblas "--update-threads 2" "--update-threads 1"
-    "$bin/train_leader" "${small_run[@]}" --gemm onednn --max-minutes 0.01 --out "$work/r" >/dev/null 2>&1 || fail "interrupted run"
+    "$bin/train_leader" "${small_run[@]}" --gemm onednn --stop-after 60 --out "$work/r" >/dev/null 2>&1 || fail "interrupted run"
     [ "$(wc -l <"$work/r/training.csv")" -lt "$(wc -l <"$work/switch-1/training.csv")" ] || fail "the run was not interrupted"
     "$bin/train_leader" "${small_run[@]}" --gemm onednn --resume --out "$work/r" >/dev/null 2>&1 || fail "resumed run"
     for f in training.csv validation.csv model_last.pt; do

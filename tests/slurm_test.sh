@@ -12,10 +12,17 @@ bin=$(cd "$1" && pwd) src=$(cd "$2" && pwd)
 work=$(mktemp -d)
 fail() { echo "FAIL: $*"; for f in "$work"/slurm/*.log; do [ -f "$f" ] && { echo "== $f"; tail -20 "$f"; }; done; exit 1; }
 
+# Where Slurm cannot run (no packages, not root) the test is skipped (CTest: exit 77), except in CI
+# (CI=true), where it must run.
+skip() {
+  [ "${CI:-}" = "true" ] && fail "$* (CI must run this test)"
+  echo "SKIP: $*"
+  exit 77
+}
 for p in munged slurmctld slurmd sbatch scancel scontrol sinfo; do
-  command -v "$p" >/dev/null || fail "$p not found: install slurm-wlm and munge (scripts/install_deps.sh)"
+  command -v "$p" >/dev/null || skip "$p not found: install slurm-wlm and munge (scripts/install_deps.sh)"
 done
-[ "$(id -u)" -eq 0 ] || fail "slurmd must run as root here (SlurmdUser=root); run the test as root"
+[ "$(id -u)" -eq 0 ] || skip "slurmd must run as root here (SlurmdUser=root)"
 
 stop() {
   for d in slurmd slurmctld munged; do

@@ -13,10 +13,12 @@
 #include "collision/collision_world.hpp"
 #include "planners/ompl_controller.hpp"
 #include "planners/path_tracker.hpp"
+#include "planners/seeded_kpiece.hpp"
 #include "planners/reeds_shepp_distance.hpp"
 #include "planners/reeds_shepp_planner.hpp"
 #include "planners/se2_nearest_neighbors.hpp"
 #include "world/formation_env.hpp"
+#include "world/path_guide.hpp"
 #include "world/map_generator.hpp"
 #include "world/suite_generator.hpp"
 
@@ -436,6 +438,47 @@ TEST(ReedsShepp, KpieceGridsDrawTheSameInEveryPlan) {
       }
     }
   }
+}
+
+/// APF builds its obstacle world with the evaluator's backend, not a fixed one.
+TEST(Apf, UsesTheWorldsCollisionBackend) {
+  const Map map = buildRoom(fixedRoom("hard"));
+  for (const std::string backend : {"fcl", "bullet"}) {
+    EnvSettings es;
+    es.collision_backend = backend;
+    FormationEnv env(es);
+    env.reset(map, 3);
+    ApfController apf;
+    apf.resetInWorld(env, 3);
+    EXPECT_EQ(apf.backend(), backend);
+  }
+}
+
+/// A route from a point of the start region begins at that point, not at the region's centre.
+TEST(PathGuide, BuildFromStartsWhereTheRobotStands) {
+  const Map map = buildRoom(fixedRoom("hard"));
+  const Vec2 at{map.start.x[0] + 0.1, map.start.y[0] + 0.1};
+  PathGuide g;
+  ASSERT_TRUE(g.buildFrom(map, at, 0.1));
+  EXPECT_LT((g.at(0.0) - at).norm(), 1e-6);
+}
+
+/// The member that seedGrid seeds is the grid's own generator: inside the grid object, of OMPL's
+/// RNG type, and seeded with the salted seed (fails loudly if OMPL's layout moves it).
+TEST(SeededKpiece, ReachesTheGridGeneratorOfThisOmpl) {
+  using Grid = fb::kpiece::Open<ompl::geometric::KPIECE1>::Grid;
+  Grid a([](auto*) {});
+  Grid b([](auto*) {});
+  fb::kpiece::seedGrid<kpiece::Kpiece1Rng>(a, 1234, 1);
+  fb::kpiece::seedGrid<kpiece::Kpiece1Rng>(b, 1234, 1);
+  ompl::RNG& ra = a.*get(fb::kpiece::Kpiece1Rng{});
+  ompl::RNG& rb = b.*get(fb::kpiece::Kpiece1Rng{});
+  const char* p = reinterpret_cast<const char*>(&ra);
+  const char* g = reinterpret_cast<const char*>(&a);
+  EXPECT_GE(p, g);
+  EXPECT_LE(p + sizeof(ompl::RNG), g + sizeof(Grid));
+  EXPECT_EQ(ra.getLocalSeed(), 1234u ^ 0x9e3779b9u);
+  for (int i = 0; i < 8; ++i) EXPECT_EQ(ra.uniform01(), rb.uniform01());
 }
 
 TEST(ReedsShepp, UnknownPlannerIsAnErrorListingTheKnownOnes) {

@@ -52,6 +52,28 @@ TEST(Registry, ParsesListsWithParameters) {
   EXPECT_THROW(parseControllerSpec("apf:oops"), std::invalid_argument);
 }
 
+TEST(Registry, AKeyGivenTwiceIsRefusedNamingIt) {
+  try {
+    parseControllerList("dqn:shield=1,wait=0.5,wait=0.8");
+    FAIL() << "a key given twice was taken";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'wait' is given twice"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Registry, QuotesAndEscapesCarryCommasAndColonsInValues) {
+  auto l = parseControllerList(R"(dqn:model="runs/a,b:c/x.pt",shield=1,apf,dqn:model=runs/d\,e\:f/y.pt)");
+  ASSERT_EQ(l.size(), 3u);
+  EXPECT_EQ(l[0].params.at("model"), "runs/a,b:c/x.pt");
+  EXPECT_EQ(l[0].params.at("shield"), "1");
+  EXPECT_EQ(l[1].name, "apf");
+  EXPECT_EQ(l[2].params.at("model"), "runs/d,e:f/y.pt");
+  EXPECT_EQ(figureLabel(l[0]), "dqn x:shield=1");
+  EXPECT_EQ(parseControllerSpec(R"(dqn:model=a\\b)").params.at("model"), "a\\b");
+  EXPECT_THROW(parseControllerList(R"(dqn:model="open)"), std::invalid_argument);
+  EXPECT_THROW(parseControllerList("dqn:model=end\\"), std::invalid_argument);
+}
+
 TEST(Registry, FigureLabelsNameTheModelAndKeepTheOtherParameters) {
   EXPECT_EQ(figureLabel(parseControllerSpec("ompl:predict=1")), "ompl:predict=1");
   EXPECT_EQ(figureLabel(parseControllerSpec("dqn:shield=1")), "dqn:shield=1");

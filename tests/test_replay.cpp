@@ -8,6 +8,7 @@
 #include <sstream>
 #include <vector>
 
+#include "learning/checkpoint_io.hpp"
 #include "learning/frame_stack.hpp"
 #include "learning/n_step.hpp"
 #include "learning/replay.hpp"
@@ -157,6 +158,46 @@ TEST(UniformReplay, KeepsEachTransitionsStepsThroughACheckpoint) {
   }
 }
 
+namespace {
+/// A prioritized buffer of 4 with two transitions, saved; `edit` changes one entry before loading.
+void loadEdited(const std::string& key, const torch::Tensor& value) {
+  PrioritizedReplay r(4, 2, 0.6, 1e-3, 1.0);
+  const float o[2] = {1, 2}, n[2] = {3, 4};
+  r.add(o, 0, 1.0f, n, false, 1);
+  r.add(o, 1, 2.0f, n, true, 1);
+  torch::serialize::OutputArchive ar;
+  r.save(ar);
+  ar.write(key, value);
+  std::stringstream buf;
+  ar.save_to(buf);
+  torch::serialize::InputArchive in;
+  in.load_from(buf);
+  PrioritizedReplay back(4, 2, 0.6, 1e-3, 1.0);
+  back.load(in);
+}
+}  // namespace
+
+/// The fill and write position, the arrays and the priorities are checked before use.
+TEST(PrioritizedReplay, ADamagedCheckpointIsRefusedBeforeUse) {
+  EXPECT_NO_THROW(loadEdited("replay_meta", torch::tensor({int64_t{4}, int64_t{2}, int64_t{2}, int64_t{2}})));
+  for (auto meta : {std::vector<int64_t>{4, 2, 5, 1}, {4, 2, 2, 4}, {4, 2, -1, 0}, {4, 2, 2, 3}, {4, 3, 2, 2}})
+    EXPECT_THROW(loadEdited("replay_meta", torch::tensor(meta)), CheckpointError) << meta[2] << ", " << meta[3];
+  EXPECT_THROW(loadEdited("replay_meta", torch::tensor({4.0, 2.0, 2.0, 2.0})), CheckpointError);  // another type
+  EXPECT_THROW(loadEdited("replay_obs", torch::zeros({7})), CheckpointError);                      // another length
+  EXPECT_THROW(loadEdited("replay_actions", torch::zeros({4}, torch::kUInt8)), CheckpointError);
+  EXPECT_THROW(loadEdited("per_leaves", torch::tensor({1.0, -1.0, 0.0, 0.0}, torch::kFloat64)), CheckpointError);
+  EXPECT_THROW(loadEdited("per_leaves", torch::zeros({3}, torch::kFloat64)), CheckpointError);
+}
+
+TEST(UniformReplay, ContentsOutOfRangeAreFound) {
+  UniformReplay r(4, 2);
+  const float o[2] = {1, 2}, n[2] = {3, 4};
+  r.add(o, 3, 1.0f, n, false, 2);
+  EXPECT_TRUE(r.validContents(4, 2));
+  EXPECT_FALSE(r.validContents(3, 2));  // action 3 of 3
+  EXPECT_FALSE(r.validContents(4, 1));  // two steps where one is the most
+}
+
 TEST(NStep, SumsDiscountedRewardsAndFlushesAtTheEpisodesEnd) {
   NStepQueue q(3, 0.5);
   std::vector<NStepQueue::Ready> out;
@@ -176,7 +217,7 @@ TEST(NStep, SumsDiscountedRewardsAndFlushesAtTheEpisodesEnd) {
   EXPECT_FLOAT_EQ(out[1].reward, 2 + 0.5 * 3 + 0.25 * 4);
   // a checkpoint between steps: a copy restored from the state continues the same way
   NStepQueue copy(3, 0.5);
-  copy.restore(q.state(), 1);
+  copy.restore(q.state(), 1, 8);
   EXPECT_EQ(copy.pending(), 2u);
   push(5, 5.0, true, true);  // the episode ends: everything queued comes out, terminal
   ASSERT_EQ(out.size(), 5u);
@@ -195,8 +236,8 @@ TEST(NStep, SumsDiscountedRewardsAndFlushesAtTheEpisodesEnd) {
     EXPECT_FLOAT_EQ(out2[k].reward, want[k]);
     EXPECT_FALSE(out2[k].terminated);
   }
-  EXPECT_THROW(copy.restore({5.0}, 1), std::invalid_argument);  // more queued than n - 1
-  EXPECT_THROW(copy.restore({1.0, 0.0, 1.0}, 1), std::invalid_argument);  // a step without its observation
+  EXPECT_THROW(copy.restore({5.0}, 1, 8), std::invalid_argument);  // more queued than n - 1
+  EXPECT_THROW(copy.restore({1.0, 0.0, 1.0}, 1, 8), std::invalid_argument);  // a step without its observation
   EXPECT_THROW(NStepQueue(0, 0.9), std::invalid_argument);
 }
 

@@ -3,8 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <thread>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <random>
 #include <set>
@@ -13,12 +17,14 @@
 #include <vector>
 
 #include "learning/action_table.hpp"
+#include "learning/checkpoint_io.hpp"
 #include "learning/curriculum.hpp"
 #include "learning/frame_stack.hpp"
 #include "learning/greedy_network.hpp"
 #include "learning/model_file.hpp"
 #include "learning/q_network.hpp"
 #include "learning/trainer.hpp"
+#include "learning/worker.hpp"
 #include "world/formation_env.hpp"
 #include "world/seeding.hpp"
 #include "tests/learning_test_helpers.hpp"
@@ -192,6 +198,118 @@ TEST(Trainer, CheckpointRoundTripAndResume) {
   EXPECT_EQ(last, 40);
   EXPECT_NO_THROW(loadModel(out / "model_last.pt"));
   std::filesystem::remove_all(dir);
+}
+
+namespace {
+std::string fileBytes(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+void writeBytes(const std::filesystem::path& p, const std::string& b) {
+  std::ofstream(p, std::ios::binary | std::ios::trunc) << b;
+}
+}  // namespace
+
+/// A checkpoint flipped, truncated or padded anywhere is refused with one line, before a log is
+/// touched; the sealed original still resumes.
+TEST(Trainer, ADamagedCheckpointIsRefusedWithOneLine) {
+  const auto dir = tempDir("damaged");
+  TrainSettings s = tinySettings(openMapFile(dir));
+  s.stop_after = 10;
+  const auto out = dir / "run";
+  Trainer(s, out, false).run();
+  const std::string good = fileBytes(out / "checkpoint.pt"), log = fileBytes(out / "training.csv");
+  s.stop_after = 0;
+  std::mt19937_64 r(5);
+  for (int k = 0; k < 12; ++k) {
+    std::string bad = good;
+    if (k == 0) bad.resize(bad.size() / 2);
+    else if (k == 1) bad += "x";
+    else for (int f = 0; f < 5; ++f) bad[good.size() / 4 + r() % (3 * good.size() / 4)] ^= static_cast<char>(1 + r() % 255);
+    writeBytes(out / "checkpoint.pt", bad);
+    try {
+      Trainer(s, out, true).run();
+      ADD_FAILURE() << "damage " << k << " was taken";
+    } catch (const CheckpointError& e) {
+      EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(fileBytes(out / "training.csv"), log) << "damage " << k << " touched the log";
+  }
+  writeBytes(out / "checkpoint.pt", good);
+  EXPECT_NO_THROW(Trainer(s, out, true).checkCheckpoint());
+  // a well-sealed file that holds the wrong thing is refused by the checks beneath the seal
+  writeBytes(out / "checkpoint.pt", sealCheckpoint("not an archive"));
+  EXPECT_THROW(Trainer(s, out, true).checkCheckpoint(), CheckpointError);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CheckpointIo, SealAndWholeNumbers) {
+  const std::string sealed = sealCheckpoint("abc");
+  EXPECT_EQ(unsealCheckpoint(sealed, "x"), "abc");
+  EXPECT_THROW(unsealCheckpoint(sealed.substr(0, sealed.size() - 1), "x"), CheckpointError);
+  std::string flipped = sealed;
+  flipped.back() ^= 1;
+  EXPECT_THROW(unsealCheckpoint(flipped, "x"), CheckpointError);
+  EXPECT_EQ(wholeIn(3.0, 0, 5, "n"), 3);
+  for (double bad : {-1.0, 6.0, 2.5, std::nan("")}) EXPECT_THROW(wholeIn(bad, 0, 5, "n"), CheckpointError);
+}
+
+/// LibTorch's load keeps a loaded tensor's type: the layout check sees a byte tensor under a
+/// float parameter, and a moment of another shape in Adam's state.
+TEST(CheckpointIo, LayoutChecksSeeAnotherTypeOrShape) {
+  QNetwork net(QNetworkOptions{8, 16, 2, 8, 4, true});
+  const ModuleLayout layout = layoutOf(*net);
+  EXPECT_TRUE(hasLayout(*net, layout));
+  {
+    torch::NoGradGuard g;
+    net->named_parameters()[0].value().set_(torch::zeros(net->named_parameters()[0].value().sizes(), torch::kUInt8));
+  }
+  EXPECT_FALSE(hasLayout(*net, layout));
+  QNetwork other(QNetworkOptions{8, 16, 2, 8, 4, true});
+  torch::optim::Adam adam(other->parameters(), torch::optim::AdamOptions(1e-3));
+  EXPECT_TRUE(adamStateFits(adam));
+  auto loss = other->forward(torch::ones({1, 8})).sum();
+  loss.backward();
+  adam.step();
+  EXPECT_TRUE(adamStateFits(adam));
+  auto& st = static_cast<torch::optim::AdamParamState&>(
+      *adam.state().at(c10::guts::to_string(other->parameters()[0].unsafeGetTensorImpl())));
+  st.exp_avg(torch::zeros({3}));
+  EXPECT_FALSE(adamStateFits(adam));
+}
+
+TEST(Worker, ASecondPostBeforeAWaitIsRefusedAndTheDestructorFinishesAPostedJob) {
+  std::atomic<int> ran{0};
+  {
+    Worker w;
+    w.post([&] { ++ran; });
+    EXPECT_THROW(w.post([&] { ran += 10; }), std::logic_error);
+    w.wait();
+    EXPECT_EQ(ran, 1);
+    w.post([&] {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      ++ran;
+    });
+  }  // destroyed with a posted job that was not waited for: it still runs to its end
+  EXPECT_EQ(ran, 2);
+}
+
+TEST(Trainer, CountsAndSeedsAreCappedInsideTheirStreams) {
+  for (auto edit : std::vector<std::function<void(TrainSettings&)>>{
+           [](TrainSettings& s) { s.episodes = kMaxEpisodes + 1; },
+           [](TrainSettings& s) { s.validation_episodes = kMaxValidationEpisodes + 1; },
+           [](TrainSettings& s) { s.seed = static_cast<int64_t>(kMaxStreamSeed) + 1; },
+           [](TrainSettings& s) { s.hold_at_stop = true; }}) {
+    TrainSettings s;
+    edit(s);
+    EXPECT_THROW(validate(s), std::invalid_argument);
+  }
+  TrainSettings ok;
+  ok.episodes = kMaxEpisodes;
+  ok.seed = static_cast<int64_t>(kMaxStreamSeed);
+  EXPECT_NO_THROW(validate(ok));
 }
 
 /// Column `k` (from 0) of each data row of a CSV file.

@@ -239,14 +239,26 @@ void FormationEnv::restoreState(const Map& map, const std::vector<double>& v) {
   if (v.size() < head + 3 || (v.size() - head) % 3 != 0) throw std::invalid_argument("not a saved environment state");
   if (path && v[22] != s_.guidance.lookahead_m)
     throw std::invalid_argument("not a saved environment state of these guidance settings");
-  setFollowerDelay(static_cast<int>(v[15]));
+  for (double x : v)
+    if (!std::isfinite(x)) throw std::invalid_argument("a saved environment state holds a number that is not finite");
+  auto whole = [&](size_t i, double lo, double hi, const char* what) {
+    if (!(v[i] >= lo && v[i] <= hi) || v[i] != std::floor(v[i]))
+      throw std::invalid_argument(std::string("a saved environment state's ") + what + " is out of range");
+    return static_cast<int>(v[i]);
+  };
+  setFollowerDelay(whole(15, 0, 1000, "follower delay"));
+  const int decision = whole(8, 0, 1e9, "decision count");
+  const int gate = whole(9, 0, static_cast<double>(map.gates.size()), "next gate");
+  const int outcome = whole(10, 0, static_cast<double>(Outcome::kTimeout), "outcome");
+  if (v[14] < 0) throw std::invalid_argument("a saved environment state's pair-collision distance is negative");
+  if (path && v[19] < 0) throw std::invalid_argument("a saved environment state's guide progress is negative");
   setMap(map);
   leader_ = {v[0], v[1], v[2]};
   follower_ = {v[3], v[4], v[5]};
   last_cmd_ = {v[6], v[7]};
-  decision_ = static_cast<int>(v[8]);
-  next_gate_ = static_cast<int>(v[9]);
-  outcome_ = static_cast<Outcome>(static_cast<int>(v[10]));
+  decision_ = decision;
+  next_gate_ = gate;
+  outcome_ = static_cast<Outcome>(outcome);
   follower_obs_m_ = v[11], leader_clear_m_ = v[12], follower_clear_m_ = v[13];
   setPairCollisionDistance(v[14]);
   pd_.setState({v[16], v[17], v[18]});
@@ -270,12 +282,7 @@ std::unique_ptr<FormationEnv> FormationEnv::copy() const {
 
 void FormationEnv::buildGuide(const Vec2& start) {
   if (s_.guidance.mode != Guidance::kPath) return;
-  // The route from where the leader starts, not from the start region's centre: in a wide start
-  // region the two may lie on opposite sides of a box.
-  Map from_start = map_;
-  from_start.start.x = {start.x(), start.x()};
-  from_start.start.y = {start.y(), start.y()};
-  guide_.build(from_start, s_.guidance.margin_m);
+  guide_.buildFrom(map_, start, s_.guidance.margin_m);  // from where the leader starts
   guide_start_ = start;
 }
 

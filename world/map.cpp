@@ -5,7 +5,10 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <fcntl.h>
 #include <unistd.h>
+
+#include <cerrno>
 
 namespace fb {
 namespace {
@@ -267,24 +270,45 @@ std::string mapToYaml(const Map& m) {
   return std::string(out.c_str()) + "\n";
 }
 
+namespace {
+/// Writes all of `text` to a new file `tmp` and flushes it to the disk; false on any failure.
+bool writeSynced(const std::filesystem::path& tmp, const std::string& text) {
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) return false;
+  size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    done += static_cast<size_t>(n);
+  }
+  const bool ok = done == text.size() && ::fsync(fd) == 0;
+  return ::close(fd) == 0 && ok;
+}
+
+/// Flushes a folder's entries (a rename into it) to the disk.
+void syncFolder(const std::filesystem::path& folder) {
+  const int fd = ::open(folder.empty() ? "." : folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return;
+  ::fsync(fd);
+  ::close(fd);
+}
+}  // namespace
+
 void writeFileAtomically(const std::filesystem::path& path, const std::string& text) {
   const std::filesystem::path tmp = path.string() + ".tmp" + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(path.string() + ": cannot write (is the folder writable?)");
-    out << text;
-    out.flush();
-    if (!out) {
-      std::filesystem::remove(tmp);
-      throw std::runtime_error(path.string() + ": write failed");
-    }
+  if (!writeSynced(tmp, text)) {
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    throw std::runtime_error(path.string() + ": cannot write (is the folder writable, the disk not full?)");
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
   if (ec) {
-    std::filesystem::remove(tmp);
+    std::filesystem::remove(tmp, ec);
     throw std::runtime_error(path.string() + ": cannot rename into place: " + ec.message());
   }
+  syncFolder(path.parent_path());
 }
 
 void saveMap(const Map& m, const std::filesystem::path& path) { writeFileAtomically(path, mapToYaml(m)); }

@@ -67,7 +67,8 @@ std::string mapToYaml(const Map& map);
 void saveMap(const Map& map, const std::filesystem::path& path);
 
 /// Writes `text` to `path` through a temporary file in the same folder and a rename, so a reader
-/// never sees half a file. Throws std::runtime_error on failure.
+/// never sees half a file; the file is fsync'd before the rename and its folder after it, so a crash
+/// right after leaves the old file or the whole new one. Throws std::runtime_error on failure.
 void writeFileAtomically(const std::filesystem::path& path, const std::string& text);
 
 }  // namespace fb

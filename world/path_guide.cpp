@@ -7,6 +7,13 @@
 
 namespace fb {
 
+bool PathGuide::buildFrom(const Map& map, const Vec2& start, double margin_m) {
+  Map from = map;
+  from.start.x = {start.x(), start.x()};
+  from.start.y = {start.y(), start.y()};
+  return build(from, margin_m);
+}
+
 bool PathGuide::build(const Map& map, double margin_m) {
   points_.clear();
   arc_.clear();

@@ -17,6 +17,9 @@ class PathGuide {
   /// where no such path exists, the descriptors' 0.1 m. Returns false, and leaves the guide
   /// inactive, when the map has no path even then.
   bool build(const Map& map, double margin_m = 0.1);
+  /// The same path, but from `start` instead of the start region's centre (the route of a robot
+  /// standing there: in a wide start region the centre may lie on the other side of a box).
+  bool buildFrom(const Map& map, const Vec2& start, double margin_m = 0.1);
   bool active() const { return !points_.empty(); }
   double length() const { return arc_.empty() ? 0.0 : arc_.back(); }
   /// The arc length of the point of the path within arc lengths [lo, hi] nearest to p.
