@@ -87,6 +87,21 @@ PY
     expect_error "truncated" "$bin/train_leader" "${args[@]}" --out "$work/r" --resume
     cp "$work/good.pt" "$work/r/checkpoint.pt"
     "$bin/train_leader" "${args[@]}" --out "$work/r" --resume >/dev/null 2>&1 || fail "the sound checkpoint does not resume" ;;
+  readme_blocks)
+    # every shell command of the README runs as written, with the small counts of its block's
+    # "# test:" line, from this build's programs; the README stays within 300 lines
+    [ "$(wc -l <README.md)" -le 300 ] || fail "README.md has more than 300 lines"
+    # the headline table is the committed runs' (scripts/headline.py prints it from summary.json)
+    python3 scripts/headline.py >"$work/table" || fail "headline.py"
+    while IFS= read -r line; do
+      grep -qxF -- "$line" README.md || fail "README's headline table lacks: $line"
+    done <"$work/table"
+    python3 scripts/readme_blocks.py README.md "$work/rb" >"$work/cmds" || fail "readme_blocks.py"
+    [ "$(wc -l <"$work/cmds")" -ge 3 ] || fail "too few README commands found: $(cat "$work/cmds")"
+    while IFS= read -r cmd; do
+      cmd=${cmd/#build\/bin\//$bin/}
+      bash -c "$cmd" >"$work/out" 2>&1 || { tail -5 "$work/out"; fail "README command failed: $cmd"; }
+    done <"$work/cmds" ;;
   compare_unknown_parameter)
     expect_error "no parameter 'speeed'" "$bin/compare" --controllers ompl:speeed=2 --episodes 2 --out "$work/o" ;;
   compare_bad_numbers)
@@ -623,8 +638,8 @@ PY
     grep -q "not a training folder" "$work/err" || fail "no reason given" ;;
   docs_links)
     # every relative link and #anchor of the README and docs/ resolves; a broken one is reported
-    python3 scripts/check_docs.py README.md docs/*.md >"$work/t" 2>"$work/err" || { cat "$work/t"; fail "broken links in the docs"; }
-    grep -q "^$(ls docs/*.md | wc -l | awk '{print $1 + 1}') files, 0 broken links$" "$work/err" || { cat "$work/err"; fail "files not counted"; }
+    python3 scripts/check_docs.py README.md docs/*.md docs/notebook/*.md >"$work/t" 2>"$work/err" || { cat "$work/t"; fail "broken links in the docs"; }
+    grep -q "^$(ls docs/*.md docs/notebook/*.md | wc -l | awk '{print $1 + 1}') files, 0 broken links$" "$work/err" || { cat "$work/err"; fail "files not counted"; }
     mkdir -p "$work/d/sub"
     printf '# Top\n\n## A `code` heading (x)\n\n[ok](#a-code-heading-x) [ok](sub/b.md#b) [gone](missing.md)\n[bad](#nowhere) ![img](sub/b.md) `[code](nothing.md)`\n\n```\n[fenced](nothing.md)\n```\n' >"$work/d/a.md"
     printf '# B\n[up](../a.md#top) [bad](../a.md#b)\n' >"$work/d/sub/b.md"
