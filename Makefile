@@ -46,7 +46,7 @@ fuzz: deps
 	@cmake --build $(FUZZ_DIR) -j $(JOBS) --target fuzz_map fuzz_model fuzz_checkpoint
 	@bash scripts/fuzz.sh $(FUZZ_DIR) $(FUZZ_SECONDS)
 
-# The paper's study (scripts/study.py): every compare run of docs/RESULTS.md, merged into
+# The paper's study (scripts/study.py): every compare run of docs/study.md, merged into
 # data/results/study.json. About 35 minutes on 2 cores; an interrupted study continues.
 STUDY_SEEDS ?= 1,2,3
 study: build

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Regenerates every figure the README and docs/SUITE_STUDY.md quote, into results/ (about 90 minutes on 2 cores).
+# Regenerates every figure the README and docs/notebook/suite-study.md quote, into results/ (about 90 minutes on 2 cores).
 # Run from the repository root after `make build`.
 set -euo pipefail
 bin=build/bin

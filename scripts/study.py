@@ -2,11 +2,11 @@
 """The paper's study on the bench (`make study`, `make study-slurm`).
 
 The study is a list of jobs (scripts/study_plan.py): trainings of Table 2's six variants with
-each training seed, then the compare groups of docs/RESULTS.md, each defined by its command and
+each training seed, then the compare groups of docs/study.md, each defined by its command and
 the files it writes. Run here, the missing jobs run in order (a training that stops early
 resumes next time; a compare group whose folder holds the output of the same command is up to
 date), then the merge writes data/results/study.json and refreshes the generated tables of
-docs/RESULTS.md (scripts/study_merge.py). With --slurm DIR the missing jobs become Slurm job
+docs/study.md (scripts/study_merge.py). With --slurm DIR the missing jobs become Slurm job
 arrays and a dependent merge job instead (scripts/study_slurm.py), submitted when sbatch exists.
 
 Usage: scripts/study.py [--plan paper|tiny] [--seeds 1,2,3] [--only JOB[,JOB]] [--force]

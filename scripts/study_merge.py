@@ -2,7 +2,7 @@
 (format formation-bench-study/1) with every run, its model's variant and training seed
 (`model_seed`), every paired comparison, and per variant the across-seed statistics (mean and
 spread of success, the per-episode paired comparison against the full system pooled over seeds,
-McNemar's exact test); the generated tables of docs/RESULTS.md are refreshed from it.
+McNemar's exact test); the generated tables of docs/study.md are refreshed from it.
 
 The merge refuses while a job of the plan is not done (naming it, and its failure if it
 reported one), so partial results are never merged as complete; --partial merges what exists
@@ -298,7 +298,7 @@ def merge(plan, root, partial=False):
     os.replace(tmp, os.path.join(root, "data", "results", "study.json"))
     print("study: wrote data/results/study.json (%d runs, %d paired comparisons%s)" %
           (len(runs), len(paired), "" if not left else "; INCOMPLETE: %d jobs not done" % len(left)), file=sys.stderr)
-    refresh_doc(os.path.join(root, "docs", "RESULTS.md"), study)
+    refresh_doc(os.path.join(root, "docs", "study.md"), study)
     return study
 
 
@@ -316,4 +316,4 @@ def refresh_doc(doc, study):
     with open(tmp, "w") as f:
         f.write(text)
     os.replace(tmp, doc)
-    print("study: refreshed the tables of docs/RESULTS.md", file=sys.stderr)
+    print("study: refreshed the tables of docs/study.md", file=sys.stderr)

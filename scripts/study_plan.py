@@ -1,5 +1,5 @@
 """The study's plans: the job list of the paper's study (Table 2's variants over several
-training seeds, then the compare groups of docs/RESULTS.md) and a tiny plan that the Slurm test
+training seeds, then the compare groups of docs/study.md) and a tiny plan that the Slurm test
 runs in seconds. A plan knows every learned model it uses, by variant and training seed.
 """
 from study_jobs import Job

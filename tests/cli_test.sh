@@ -536,11 +536,11 @@ PY
     ;;
   study_merge)
     # make study's merge: group summaries -> study.json with groups, commands and paired results,
-    # and the generated tables of RESULTS.md
+    # and the generated tables of docs/study.md
     mkdir -p "$work/r/build/study/full-maps" "$work/r/build/study/baselines-maps" "$work/r/docs"
     "$bin/compare" --controllers apf:waypoints=1 --maps easy,hard --episodes 3 --out "$work/r/build/study/full-maps" --quiet >/dev/null || fail "compare"
     "$bin/compare" --controllers apf,apf:waypoints=1 --maps easy --episodes 3 --out "$work/r/build/study/baselines-maps" --quiet >/dev/null || fail "compare"
-    printf 'intro\n<!-- study:full-maps -->\nstale\n<!-- /study:full-maps -->\n<!-- study:paired -->\n<!-- /study:paired -->\nend\n' >"$work/r/docs/RESULTS.md"
+    printf 'intro\n<!-- study:full-maps -->\nstale\n<!-- /study:full-maps -->\n<!-- study:paired -->\n<!-- /study:paired -->\nend\n' >"$work/r/docs/study.md"
     # with jobs missing the merge refuses and names them; --partial merges and says so
     FB_STUDY_ROOT="$work/r" python3 scripts/study.py --merge-only 2>"$work/err" && fail "merge of an incomplete study"
     grep -q "cannot merge, 26 jobs not done: train/full/seed-1; " "$work/err" || { cat "$work/err"; fail "missing jobs not named"; }
@@ -558,9 +558,9 @@ assert [(p["group"], p["a"], p["b"]) for p in s["paired"]] == [("baselines-maps"
 assert len(s["groups"]) >= 6
 assert s["complete"] is False and s["seeds"] == [1, 2, 3]
 PY
-    grep -q "stale" "$work/r/docs/RESULTS.md" && fail "table not refreshed"
-    grep -q "| hard | " "$work/r/docs/RESULTS.md" || fail "full-maps table"
-    grep -q "| baselines-maps | easy | 4 | apf | apf:waypoints=1 |" "$work/r/docs/RESULTS.md" || fail "paired table"
+    grep -q "stale" "$work/r/docs/study.md" && fail "table not refreshed"
+    grep -q "| hard | " "$work/r/docs/study.md" || fail "full-maps table"
+    grep -q "| baselines-maps | easy | 4 | apf | apf:waypoints=1 |" "$work/r/docs/study.md" || fail "paired table"
     grep -q "ablations-hard has not run yet" "$work/err" || fail "missing groups not reported"
     # the verdict grades the pooled p-value by how many seeds point the same way
     python3 - <<'PY' || fail "verdicts"
