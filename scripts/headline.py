@@ -18,10 +18,10 @@ ROWS = [
     ('shipped `leader.pt`, the network alone', 'shipped/suite', 'dqn'),
     ('follower-predicting planner', 'suite-predict', 'ompl:predict=1'),
     ('APF on path guidance', 'suite-apf-path', 'apf:path=1,lookahead=0.8,path_margin=0.25'),
-    ('APF toward the next gate', 'suite', 'apf:waypoints=1'),
+    ('APF toward the next gate', 'suite-apf', 'apf:waypoints=1'),
     ('OMPL Reeds-Shepp (RRT*)', 'suite', 'ompl'),
     ('OMPL, follower-aware target', 'suite', 'ompl:follower_aware=1'),
-    ("APF toward the goal (the paper's baseline)", 'suite', 'apf'),
+    ("APF toward the goal (the paper's baseline)", 'suite-apf', 'apf'),
     ("the paper's full system (`leader_per.pt`)", 'suite', 'dqn:model=data/models/leader_per.pt'),
 ]
 

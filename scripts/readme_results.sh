@@ -52,6 +52,7 @@ $bin/compare --controllers dqn:model=data/models/leader_varied.pt,dqn:model=data
 $bin/compare --controllers apf,apf:waypoints=1,ompl,ompl:follower_aware=1,dqn:model=data/models/leader_varied.pt,dqn:model=data/models/leader_per.pt --maps suite --episodes 600 --out "$out/suite"
 # APF on path guidance, tuned on rooms outside the suite, on the same suite episodes.
 $bin/compare --controllers apf:path=1,lookahead=0.8,path_margin=0.25 --maps suite --episodes 600 --out "$out/suite-apf-path"
+$bin/compare --controllers apf,apf:waypoints=1 --maps suite --episodes 600 --out "$out/suite-apf"
 # The follower-predicting planner on the same suite episodes (about 25 minutes).
 $bin/compare --controllers ompl,ompl:predict=1 --maps suite --episodes 600 --out "$out/suite-predict"
 # leader_suite.pt behind its follower shield on the same suite episodes, and its rivals'
