@@ -7,4 +7,5 @@ target_link_libraries(compare PRIVATE fb_eval Boost::program_options fb_warnings
 add_executable(plot_runs plot_runs.cpp)
 target_link_libraries(plot_runs PRIVATE fb_eval Boost::program_options fb_warnings)
 add_executable(plot_training plot_training.cpp)
-target_link_libraries(plot_training PRIVATE fb_eval Boost::program_options fb_warnings)
+find_package(ZLIB REQUIRED)
+target_link_libraries(plot_training PRIVATE fb_eval Boost::program_options ZLIB::ZLIB fb_warnings)

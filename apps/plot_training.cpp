@@ -3,6 +3,7 @@
 // largest gradient norm and the loss per validation interval), with each run's curriculum phase
 // changes marked, so a collapse can be read beside what the learner did before it.
 #include <yaml-cpp/yaml.h>
+#include <zlib.h>
 
 #include <filesystem>
 #include <fstream>
@@ -20,9 +21,28 @@ namespace {
 /// A numeric CSV file by column name.
 using Columns = std::map<std::string, std::vector<double>>;
 
+/// The text of a log, plain or gzip-compressed: `file`, else `file`.gz (committed logs are kept
+/// compressed).
+bool logExists(const fs::path& file) { return fs::exists(file) || fs::exists(file.string() + ".gz"); }
+
+std::string readLog(const fs::path& file) {
+  const fs::path path = fs::exists(file) || !fs::exists(file.string() + ".gz") ? file : fs::path(file.string() + ".gz");
+  gzFile in = gzopen(path.c_str(), "rb");  // reads a plain file as it is
+  if (in == nullptr) throw fb::cli::UsageError(file.string() + ": cannot read");
+  std::string text;
+  char buf[1 << 16];
+  int n = 0;
+  while ((n = gzread(in, buf, sizeof buf)) > 0) text.append(buf, static_cast<size_t>(n));
+  int err = Z_OK;
+  gzerror(in, &err);  // a truncated stream ends without an error from gzread, but not here
+  const bool failed = n < 0 || (err != Z_OK && err != Z_STREAM_END);
+  gzclose(in);
+  if (failed) throw fb::cli::UsageError(path.string() + ": corrupt compressed file");
+  return text;
+}
+
 Columns readCsv(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) throw fb::cli::UsageError(file.string() + ": cannot read");
+  std::istringstream in(readLog(file));
   std::string line;
   if (!std::getline(in, line)) throw fb::cli::UsageError(file.string() + ": empty");
   std::vector<std::string> names;
@@ -75,7 +95,7 @@ RunFiles runFiles(const std::string& in) {
   } else {
     throw fb::cli::UsageError(in + ": not a training folder or a *.validation.csv file");
   }
-  if (!fs::exists(f.validation)) throw fb::cli::UsageError(f.validation.string() + ": no such file");
+  if (!logExists(f.validation)) throw fb::cli::UsageError(f.validation.string() + ": no such file");
   return f;
 }
 
@@ -135,7 +155,7 @@ int main(int argc, char** argv) {
     for (size_t i = 0; i < inputs.size(); ++i) {
       const RunFiles f = runFiles(inputs[i]);
       const Columns val = readCsv(f.validation);
-      const bool has_diag = fs::exists(f.diagnostics);
+      const bool has_diag = logExists(f.diagnostics);
       const Columns diag = has_diag ? readCsv(f.diagnostics) : Columns{};
       any_diagnostics = any_diagnostics || has_diag;
       const std::vector<double> marks = phaseChanges(f.settings);

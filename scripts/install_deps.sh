@@ -11,7 +11,7 @@ PACKAGES=(
   libbullet-dev libfcl-dev libccd-dev libeigen3-dev
   libtorch-dev libopenblas0-pthread libblas-dev libdnnl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libyaml-cpp-dev libcairo2-dev
+  libyaml-cpp-dev libcairo2-dev zlib1g-dev
   python3
   clang libclang-rt-14-dev
   ompl-demos sqlite3 libsqlite3-dev

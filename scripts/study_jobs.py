@@ -8,6 +8,7 @@ jobs that keep a stamp (compare groups: `command.txt` beside their summary), the
 same key; committed outputs (the shipped models) count as done.
 """
 import os
+import gzip
 import shutil
 import subprocess
 import sys
@@ -95,7 +96,11 @@ def run_job(job, root, bin_dir, jobs, extra=()):
             f.write(res.stdout)
     for src, dst in job.install.items():
         os.makedirs(os.path.dirname(os.path.join(root, dst)), exist_ok=True)
-        shutil.copyfile(os.path.join(root, src), os.path.join(root, dst) + ".tmp")
+        if dst.endswith(".gz"):  # logs are kept compressed
+            with open(os.path.join(root, src), "rb") as i, gzip.GzipFile(os.path.join(root, dst) + ".tmp", "wb", 9, mtime=0) as o:
+                shutil.copyfileobj(i, o)
+        else:
+            shutil.copyfile(os.path.join(root, src), os.path.join(root, dst) + ".tmp")
         os.replace(os.path.join(root, dst) + ".tmp", os.path.join(root, dst))
     lost = [p for p in job.outputs if not os.path.exists(os.path.join(root, p))]
     if lost:

@@ -28,7 +28,7 @@ def compare_job(group, args, deps):
 def train_job(variant, seed, base, train_args, out):
     """A training whose best and last networks and logs are installed as BASE.pt, BASE_last.pt, ..."""
     install = {out + "/model_best.pt": base + ".pt", out + "/model_last.pt": base + "_last.pt",
-               out + "/training.csv": base + ".training.csv", out + "/validation.csv": base + ".validation.csv",
+               out + "/training.csv": base + ".training.csv.gz", out + "/validation.csv": base + ".validation.csv",
                out + "/settings.yaml": base + ".settings.yaml"}
     argv = ["train_leader"] + train_args + ["--seed", str(seed), "--out", out, "--resume"]
     return Job("train/%s/seed-%d" % (variant, seed), "train", argv, outputs=[base + ".pt", base + "_last.pt"],

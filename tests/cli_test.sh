@@ -691,6 +691,13 @@ PY
     mkdir -p "$work/val-only" && cp data/models/leader.validation.csv "$work/val-only/validation.csv"
     "$bin/plot_training" --out "$work/fig2" "$work/val-only" 2>"$work/err" || fail "plot_training without diagnostics"
     grep -q "1 runs, 2 panels" "$work/err" || { cat "$work/err"; fail "validation panels only"; }
+    # a run whose logs are kept compressed (.csv.gz) plots as the plain one
+    mkdir -p "$work/gz" && cp data/results/stability/probe-paper-seed-2/settings.yaml "$work/gz/"
+    for f in validation diagnostics; do gzip -c data/results/stability/probe-paper-seed-2/$f.csv >"$work/gz/$f.csv.gz"; done
+    "$bin/plot_training" --out "$work/fig3" "$work/gz" 2>"$work/err" || { cat "$work/err"; fail "plot_training on .csv.gz logs"; }
+    grep -q "1 runs, 6 panels" "$work/err" || { cat "$work/err"; fail "compressed logs: every panel"; }
+    printf 'not gzip' | gzip -c | head -c 12 >"$work/gz/validation.csv.gz"
+    expect_error "corrupt compressed file" "$bin/plot_training" --out "$work/x" "$work/gz"
     expect_error "no such file" "$bin/plot_training" --out "$work/x" "$work/none.validation.csv"
     expect_error "not a training folder" "$bin/plot_training" --out "$work/x" README.md
     mkdir -p "$work/bad" && printf 'episode,hard_success\n250,abc\n' >"$work/bad/validation.csv"
