@@ -19,7 +19,7 @@ build: configure
 	@cmake --build $(BUILD_DIR) -j $(JOBS)
 
 demo: build
-	@$(BUILD_DIR)/bin/compare --controllers dqn,apf,ompl --maps hard --episodes 100 --out $(BUILD_DIR)/demo
+	@$(BUILD_DIR)/bin/compare --controllers shipped,apf,ompl --maps suite --episodes 40 --out $(BUILD_DIR)/demo
 
 test: build
 	@cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)

@@ -20,6 +20,7 @@
 #include "eval/evaluator.hpp"
 #include "eval/figures.hpp"
 #include "eval/ompl_log.hpp"
+#include "eval/presets.hpp"
 #include "eval/report.hpp"
 #include "learning/dqn_controller.hpp"
 #include "learning/runtime.hpp"
@@ -77,7 +78,7 @@ struct Args {
   int episodes = 500, delay = 4, threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   int trajectories = 3;
   int64_t seed = 1;
-  bool quiet = false, leader_only = false;
+  bool quiet = false, leader_only = false, list = false;
 };
 
 Args parseArgs(int argc, char** argv, const fb::ControllerRegistry& registry) {
@@ -85,7 +86,7 @@ Args parseArgs(int argc, char** argv, const fb::ControllerRegistry& registry) {
   Args a;
   po::options_description desc("Options");
   desc.add_options()("help,h", "show this help")
-      ("controllers", po::value<std::string>(&a.controllers)->default_value(a.controllers), "comma-separated controllers, each NAME or NAME:key=value,key=value")
+      ("controllers", po::value<std::string>(&a.controllers)->default_value(a.controllers), "comma-separated controllers or presets, each NAME or NAME:key=value,key=value (a preset: data/controllers/NAME.yaml or a path to a .yaml file)")
       ("maps", po::value<std::string>(&a.maps)->default_value(a.maps), "easy|medium|hard|generalization (or paper)|varied|suite|FILE|DIR, or several separated by commas")
       ("episodes", po::value<int>(&a.episodes)->default_value(a.episodes), "episodes per controller and map set")
       ("seed", po::value<int64_t>(&a.seed)->default_value(a.seed), "seed of the episodes (starts, generalization maps)")
@@ -99,7 +100,8 @@ Args parseArgs(int argc, char** argv, const fb::ControllerRegistry& registry) {
       ("ompl-log", po::value<std::string>(&a.ompl_log), "also write OMPL benchmark logs (one .log per map set and delay) into this folder, for ompl_benchmark_statistics and Planner Arena")
       ("sqlite", po::value<std::string>(&a.sqlite), "also write the benchmark database (as ompl_benchmark_statistics makes it from the logs) to this file")
       ("leader-only", po::bool_switch(&a.leader_only), "score the leader by itself: follower and pair collisions do not end episodes")
-      ("quiet", po::bool_switch(&a.quiet), "no progress on stderr");
+      ("quiet", po::bool_switch(&a.quiet), "no progress on stderr")
+      ("list-controllers", po::bool_switch(&a.list), "list every controller and preset (data/controllers/) with a one-line description");
   fb::cli::parse(argc, argv, desc,
                  "usage: compare --controllers dqn,apf,ompl [--maps easy|medium|hard|generalization|varied|suite|FILE|DIR] [--episodes 500]\n"
                  "               [--seed 1] [--delay 4 | --delays 0,2,4,6,8] [--model FILE] [--out DIR]\n\ncontrollers:\n" +
@@ -134,7 +136,8 @@ Plan makePlan(const Args& a, const fb::ControllerRegistry& registry, const char*
   p.delays = p.sweep ? parseDelays(a.delays_text) : std::vector<int>{a.delay};
   const fs::path data_dir = fb::findDataDir(argv0);
   p.ctx.model_path = a.model.empty() ? data_dir / "models" / "leader.pt" : fs::path(a.model);
-  p.specs = fb::parseControllerList(a.controllers);
+  for (const auto& s : fb::parseControllerList(a.controllers))
+    p.specs.push_back(fb::resolvePreset(s, registry, data_dir / "controllers", data_dir.parent_path()));
   for (const auto& s : p.specs) p.params.push_back(registry.effectiveParams(s));
   // The model of every learned controller, loaded (and so checked) once before any episode.
   p.models.resize(p.specs.size());
@@ -368,6 +371,10 @@ int main(int argc, char** argv) {
   return fb::cli::run("compare", [&] {
     const fb::ControllerRegistry registry = fb::builtinControllers();
     const Args a = parseArgs(argc, argv, registry);
+    if (a.list) {
+      std::cout << fb::listControllers(registry, fb::findDataDir(argv[0]) / "controllers");
+      return 0;
+    }
     const Plan p = makePlan(a, registry, argv[0]);  // validates everything before running anything
 
     std::vector<fb::RunSummary> runs;

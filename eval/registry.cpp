@@ -69,7 +69,7 @@ ControllerSpec parseControllerSpec(const std::string& text) {
 }
 
 std::string figureLabel(const ControllerSpec& spec) {
-  if (spec.name != "dqn" || !spec.params.count("model")) return spec.text;
+  if (!spec.preset.empty() || spec.name != "dqn" || !spec.params.count("model")) return spec.text;
   std::string rest;  // the other parameters, in the order given, so that two settings of one model stay apart
   for (const std::string& kv : spec.order)
     if (kv.rfind("model=", 0) != 0) rest += (rest.empty() ? ":" : ",") + kv;

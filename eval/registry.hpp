@@ -22,13 +22,15 @@ struct ControllerSpec {
   Params params;     ///< as given
   std::string text;  ///< the original text, e.g. "ompl:follower_aware=1"
   std::vector<std::string> order;  ///< the k=v texts as written, in their order
+  std::string preset;  ///< the preset it names (eval/presets.hpp), resolved; empty: a controller
 };
 
 /// Parses NAME[:k=v,k=v]. A value may hold `,`, `:` or `=` inside double quotes
 /// (`dqn:model="runs/a,b/x.pt"`) or behind a backslash (`model=runs/a\,b/x.pt`); `\\` is one
 /// backslash, `\"` one quote. A key given twice is an error naming it.
 ControllerSpec parseControllerSpec(const std::string& text);
-/// A controller's name in figures: a dqn's model by its file name, not its path.
+/// A controller's name in figures: a preset's text as written, a dqn's model by its file name,
+/// not its path.
 std::string figureLabel(const ControllerSpec& spec);
 /// Splits a --controllers list: commas separate controllers, except that a k=v token without a
 /// colon continues the parameters of the controller before it.

@@ -45,7 +45,7 @@ update_switch() {
 
 case "$case_name" in
   compare_unknown_controller)
-    expect_error "unknown controller 'mpc'" "$bin/compare" --controllers apf,mpc --episodes 2 --out "$work/o" ;;
+    expect_error "unknown controller or preset 'mpc'" "$bin/compare" --controllers apf,mpc --episodes 2 --out "$work/o" ;;
   compare_controller_text)
     # a key given twice is refused naming it; a model path with ',' or ':' goes through quoted or escaped
     expect_error "'wait' is given twice" "$bin/compare" --controllers dqn:shield=1,wait=0.5,wait=0.8 --episodes 2 --out "$work/o"
@@ -102,6 +102,33 @@ PY
       cmd=${cmd/#build\/bin\//$bin/}
       bash -c "$cmd" >"$work/out" 2>&1 || { tail -5 "$work/out"; fail "README command failed: $cmd"; }
     done <"$work/cmds" ;;
+  compare_presets)
+    # presets by name or path, with overrides, labelled by their text; from any folder; bad files
+    # get one line
+    "$bin/compare" --list-controllers >"$work/list" || fail "--list-controllers"
+    for n in dqn apf ompl shipped network paper apf-path ompl-predict; do grep -q "^  $n  " "$work/list" || fail "--list-controllers lacks $n"; done
+    (cd "$work" && "$bin/compare" --controllers network,apf-path:lookahead=1.0 --maps hard --episodes 2 --out "$work/p" --quiet >/dev/null 2>"$work/err") ||
+      { cat "$work/err"; fail "presets from another folder"; }
+    grep -q '"label": "network"' "$work/p/summary.json" || fail "the run is not labelled by the preset's name"
+    grep -q '"label": "apf-path:lookahead=1.0"' "$work/p/summary.json" && grep -q '"lookahead": "1.0"' "$work/p/summary.json" ||
+      fail "an override of a preset"
+    grep -q '^dqn,network,' "$work/p/episodes.csv" || fail "episodes.csv labels"
+    printf 'description: mine\ncontroller: apf\nsettings:\n  waypoints: 1\n' >"$work/mine.yaml"
+    "$bin/compare" --controllers "$work/mine.yaml" --maps hard --episodes 2 --out "$work/q" --quiet >/dev/null 2>&1 || fail "a preset by its path"
+    grep -q '"waypoints": "1"' "$work/q/summary.json" || fail "a preset file's settings"
+    printf 'description: x\ncontroller: apf\nsettings: [1, 2\n' >"$work/bad1.yaml"
+    expect_error "malformed preset" "$bin/compare" --controllers "$work/bad1.yaml" --episodes 2 --out "$work/o"
+    printf 'description: x\ncontroller: apf\ncolour: red\n' >"$work/bad2.yaml"
+    expect_error "unknown key 'colour'" "$bin/compare" --controllers "$work/bad2.yaml" --episodes 2 --out "$work/o"
+    printf 'description: x\ncontroller: mpc\n' >"$work/bad3.yaml"
+    expect_error "unknown controller 'mpc'" "$bin/compare" --controllers "$work/bad3.yaml" --episodes 2 --out "$work/o"
+    printf 'description: x\ncontroller: apf\nsettings:\n  speeed: 2\n' >"$work/bad4.yaml"
+    expect_error "no parameter 'speeed'" "$bin/compare" --controllers "$work/bad4.yaml" --episodes 2 --out "$work/o"
+    printf 'description: x\ncontroller: apf\nsettings:\n  v_max: 9\n' >"$work/bad5.yaml"
+    expect_error "v_max=9" "$bin/compare" --controllers "$work/bad5.yaml" --episodes 2 --out "$work/o"
+    expect_error "no parameter 'speeed'" "$bin/compare" --controllers apf-path:speeed=1 --episodes 2 --out "$work/o"
+    expect_error "unknown controller or preset 'shiped'" "$bin/compare" --controllers shiped --episodes 2 --out "$work/o"
+    expect_error "cannot read the preset file" "$bin/compare" --controllers "$work/none.yaml" --episodes 2 --out "$work/o" ;;
   compare_unknown_parameter)
     expect_error "no parameter 'speeed'" "$bin/compare" --controllers ompl:speeed=2 --episodes 2 --out "$work/o" ;;
   compare_bad_numbers)
