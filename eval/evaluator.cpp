@@ -120,6 +120,8 @@ EpisodeResult runOne(Controller& ctrl, FormationEnv& env, const Map& map, int in
   const ControllerStats st = ctrl.stats();
   r.planning_s = st.planning_time_s;
   r.plans = st.plans;
+  r.shielded = st.shielded;
+  r.interventions = st.interventions;
   return r;
 }
 
@@ -184,6 +186,8 @@ RunSummary summarize(const std::vector<EpisodeResult>& results) {
     us.push_back(r.decision_us_mean);
     plan.push_back(r.planning_s);
     s.decision_us_max = std::max(s.decision_us_max, r.decision_us_max);
+    s.shielded += r.shielded;
+    s.interventions += r.interventions;
     if (!r.failure.empty()) ++failures[r.failure];
     if (std::isfinite(r.score)) score.push_back(r.score);
   }

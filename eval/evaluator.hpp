@@ -54,6 +54,7 @@ struct EpisodeResult {
   double decision_us_mean = 0.0, decision_us_max = 0.0;
   double planning_s = 0.0;
   int plans = 0;
+  int shielded = 0, interventions = 0;  ///< decisions a shield vetted, and those it changed
   std::vector<Pose2> leader_traj, follower_traj;  ///< when recorded
   std::vector<float> formation_err_series;        ///< per decision, when recorded
   std::optional<MapDescriptors> map_descriptors;  ///< of the episode's map, when described
@@ -101,6 +102,8 @@ struct RunSummary {
   MeanStd time_s, final_dist_m, formation_err_m, formation_err_max_m, leader_path_m, follower_path_m,
       leader_min_clear_m, follower_min_clear_m, follower_buffer_s, decision_us, planning_s;
   double decision_us_max = 0.0;
+  int shielded = 0, interventions = 0;  ///< over all episodes (shielded: 0 without a shield)
+  double interventionRate() const { return shielded ? double(interventions) / shielded : std::nan(""); }
   std::vector<std::pair<std::string, int>> failures;  ///< reason -> episodes
   double score_mean = std::nan("");          ///< over the described episodes
   std::vector<DifficultyBinStats> by_difficulty;  ///< bins with episodes, easiest first

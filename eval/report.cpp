@@ -54,13 +54,13 @@ std::string formatTable(const std::vector<RunSummary>& runs) {
     for (size_t i = 0; i < cells.size(); ++i) os << std::left << std::setw(widths[i]) << cells[i];
     os << "\n";
   };
-  std::vector<int> w{26, 24, 22, 14, 20, 11, 15, 16, 12};
+  std::vector<int> w{26, 24, 22, 14, 20, 11, 15, 16, 12, 10};
   for (const auto& r : runs) {  // long labels (model paths) and map paths widen their columns
     w[0] = std::max<int>(w[0], r.label.size() + 2);
     w[1] = std::max<int>(w[1], r.maps.size() + std::to_string(r.delay).size() + 5);
   }
   row({"Controller", "Maps (delay)", "Success % [95% CI]", "Collisions %", "leader/follow/pair", "Timeout %",
-       "Avg Time (s)", "Final Dist (m)", "Decide (us)"}, w);
+       "Avg Time (s)", "Final Dist (m)", "Decide (us)", "Shield %"}, w);
   for (const auto& r : runs) {
     const double coll = r.rate(1) + r.rate(2) + r.rate(3);
     std::ostringstream ci, split, maps, us;
@@ -68,8 +68,9 @@ std::string formatTable(const std::vector<RunSummary>& runs) {
     split << pct(r.rate(1)) << "/" << pct(r.rate(2)) << "/" << pct(r.rate(3));
     maps << r.maps << " (" << r.delay << ")";
     us << std::fixed << std::setprecision(0) << r.decision_us.mean;
+    const std::string shield = r.shielded ? pct(r.interventionRate()) : "-";  // share of decisions the shield changed
     row({r.label, maps.str(), ci.str(), pct(coll), split.str(), pct(r.rate(4)), pm(r.time_s, 1),
-         pm(r.final_dist_m, 2), us.str()}, w);
+         pm(r.final_dist_m, 2), us.str(), shield}, w);
   }
   return os.str();
 }
@@ -116,6 +117,8 @@ void runMetricsJson(std::ostream& os, const RunSummary& r) {
   os << ", \"decision_time_mean_us\": " << num(r.decision_us.mean) << ", \"decision_time_std_us\": " << num(r.decision_us.std)
      << ", \"decision_time_max_us\": " << num(r.decision_us_max);
   os << ", \"planning_time_mean_s\": " << num(r.planning_s.mean);
+  os << ",\n   \"shielded_decisions\": " << r.shielded << ", \"interventions\": " << r.interventions
+     << ", \"intervention_rate\": " << (r.shielded ? num(r.interventionRate()) : std::string("null"));
 }
 
 /// The score, success per difficulty bin, the failure counts and the command (the object's end).
@@ -173,7 +176,7 @@ std::string episodesCsv(const std::vector<RunSummary>& runs, const std::vector<s
         "follower_path_m,formation_err_mean_m,formation_err_max_m,leader_min_clear_m,follower_min_clear_m,"
         "follower_buffer_s,decision_us_mean,decision_us_max,planning_s,plans";
   for (const auto& n : descriptorNames()) os << "," << n;
-  os << ",difficulty_bin,score\n";
+  os << ",difficulty_bin,score,shielded,interventions\n";
   auto quote = [](const std::string& s) {
     if (s.find_first_of(",\"") == std::string::npos) return s;
     std::string q = "\"";
@@ -195,7 +198,7 @@ std::string episodesCsv(const std::vector<RunSummary>& runs, const std::vector<s
       } else {
         os << std::string(descriptorNames().size() + 2, ',');  // not described: empty cells
       }
-      os << "\n";
+      os << "," << e.shielded << "," << e.interventions << "\n";
     }
   }
   return os.str();

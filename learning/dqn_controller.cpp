@@ -45,6 +45,7 @@ DqnController::DqnController(const LoadedModel& m, ShieldSettings shield, double
 
 void DqnController::reset(const Map&, const Pose2&, uint64_t) {
   fresh_ = true;
+  stats_ = {};
   mirror_.reset();  // no world to copy: no shield
 }
 
@@ -72,8 +73,11 @@ ControlOutput DqnController::command(const LeaderView& view) {
     stack_.push(seen(view.features));
   }
   const bool shielding = mirror_ && mirror_->outcome() == Outcome::kRunning;
-  if (!shielding) return {info_.actions.actions[fast_.greedy(stack_.values().data())], ControlStatus::kOk};
+  const Command proposal = info_.actions.actions[fast_.greedy(stack_.values().data())];
+  if (!shielding) return {proposal, ControlStatus::kOk};
   const Command c = paced(shieldedCommand(), *mirror_);
+  ++stats_.shielded;
+  stats_.interventions += c.v != proposal.v || c.w != proposal.w;
   mirror_->step(c);
   recovery_.observe(mirror_->leader());
   return {c, ControlStatus::kOk};

@@ -73,6 +73,8 @@ class DqnController final : public Controller {
   /// With the shield: keeps a mirror of the world, stepped with every command.
   void resetInWorld(const FormationEnv& env, uint64_t seed) override;
   ControlOutput command(const LeaderView& view) override;
+  /// With the shield: the decisions it vetted and those where it changed the network's greedy action.
+  ControllerStats stats() const override { return stats_; }
   /// The model's guidance: the world must observe for it as it did in training.
   std::optional<GuidanceSettings> guidance() const override { return info_.guidance; }
   /// The model's sensing, which fixes its observation.
@@ -131,6 +133,7 @@ class DqnController final : public Controller {
   FrameStack sim_stack_;
   StallRecovery recovery_;  ///< the recovery, and the progress along the map's path a margin lag needs
   std::vector<float> q_;
+  ControllerStats stats_;
 };
 
 }  // namespace fb

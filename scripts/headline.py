@@ -10,19 +10,17 @@ import json
 import os
 import sys
 
-SHIPPED = ('dqn:shield=1,recover=1,wait=0.5,wait_speed=0.31,pace=1,berth_q=1.5,berth=0.25,berth_pair=1,'
-           'margin_lag=0.1,hurry=0.5')
 # (what the row calls the leader, run folder, the leader's label in that run)
 ROWS = [
-    ('shipped `leader.pt` behind its shield', 'shipped/hurry/suite', SHIPPED),
-    ('shipped `leader.pt`, the network alone', 'shipped/suite', 'dqn'),
-    ('follower-predicting planner', 'suite-predict', 'ompl:predict=1'),
-    ('APF on path guidance', 'suite-apf-path', 'apf:path=1,lookahead=0.8,path_margin=0.25'),
+    ('`shipped`: `leader.pt` behind its shield', 'shipped/presets-suite', 'shipped'),
+    ('`network`: the same network alone', 'shipped/presets-suite', 'network'),
+    ('`ompl-predict`: the follower-predicting planner', 'suite-predict', 'ompl:predict=1'),
+    ('`apf-path`: APF on path guidance', 'suite-apf-path', 'apf:path=1,lookahead=0.8,path_margin=0.25'),
     ('APF toward the next gate', 'suite-apf', 'apf:waypoints=1'),
     ('OMPL Reeds-Shepp (RRT*)', 'suite', 'ompl'),
     ('OMPL, follower-aware target', 'suite', 'ompl:follower_aware=1'),
     ("APF toward the goal (the paper's baseline)", 'suite-apf', 'apf'),
-    ("the paper's full system (`leader_per.pt`)", 'suite', 'dqn:model=data/models/leader_per.pt'),
+    ("`paper`: the paper's full system (`leader_per.pt`)", 'suite', 'dqn:model=data/models/leader_per.pt'),
 ]
 
 
@@ -36,7 +34,7 @@ def row(name, folder, label, root):
     lo, hi = run['success_rate_ci95']
     bins = {b['bin']: b['success_rate'] for b in run['by_difficulty']}
     rate = pct(run['success_rate'])
-    rate = f'**{rate}**' if label == SHIPPED else rate
+    rate = f'**{rate}**' if label == 'shipped' else rate
     return (f'| {name} | {rate} [{pct(lo)}, {pct(hi)}] | {pct(bins[1])} | {pct(bins[3])} | {pct(bins[5])} | '
             f'`--controllers {label}` |')
 

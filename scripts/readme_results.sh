@@ -26,6 +26,8 @@ $bin/compare --controllers dqn:model=$S2,${B#dqn:} --maps hard,generalization --
 # The shipped setting: the same, giving way (no wait, no berth window) after half the episode's
 # time (about 10 minutes).
 H=$B,hurry=0.5
+# The same setting as the preset `shipped`, and the preset `network` (about 2 minutes).
+$bin/compare --controllers shipped,network --maps suite --episodes 600 --out "$out/shipped/presets-suite"
 $bin/compare --controllers $H --maps suite --episodes 600 --out "$out/shipped/hurry/suite"
 $bin/compare --controllers $H --maps easy,medium,hard,generalization,varied --episodes 500 --out "$out/shipped/hurry/maps"
 $bin/compare --controllers $H --maps data/maps/extra --episodes 100 --out "$out/shipped/hurry/extra"

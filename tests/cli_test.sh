@@ -113,6 +113,11 @@ PY
     grep -q '"label": "apf-path:lookahead=1.0"' "$work/p/summary.json" && grep -q '"lookahead": "1.0"' "$work/p/summary.json" ||
       fail "an override of a preset"
     grep -q '^dqn,network,' "$work/p/episodes.csv" || fail "episodes.csv labels"
+    grep -q '"intervention_rate": null' "$work/p/summary.json" || fail "an unshielded run has no intervention rate"
+    "$bin/compare" --controllers shipped --maps hard --episodes 2 --out "$work/s" >"$work/table" 2>/dev/null || fail "shipped on hard"
+    grep -Eq '"intervention_rate": [0-9.]+' "$work/s/summary.json" || fail "the shielded run's intervention rate"
+    grep -q 'Shield %' "$work/table" || fail "the table's intervention column"
+    head -1 "$work/s/episodes.csv" | grep -q ',shielded,interventions$' || fail "episodes.csv's intervention columns"
     printf 'description: mine\ncontroller: apf\nsettings:\n  waypoints: 1\n' >"$work/mine.yaml"
     "$bin/compare" --controllers "$work/mine.yaml" --maps hard --episodes 2 --out "$work/q" --quiet >/dev/null 2>&1 || fail "a preset by its path"
     grep -q '"waypoints": "1"' "$work/q/summary.json" || fail "a preset file's settings"

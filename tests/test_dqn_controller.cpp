@@ -190,6 +190,37 @@ WaitCount countWaiting(const LoadedModel& m, const ShieldSettings& s, uint64_t s
   return w;
 }
 
+/// The intervention count is the number of decisions where the shielded leader's command is not
+/// the one an unshielded twin, fed the same observations, takes; every shielded decision counts.
+TEST(DqnController, InterventionsAreTheDecisionsWhereTheShieldChangedTheGreedyAction) {
+  const auto dir = tempDir("model_interventions");
+  LoadedModel m = loadModel(savedModel(dir));
+  ShieldSettings s;
+  s.on = true, s.horizon = 6, s.hold = 2;
+  DqnController shielded(m, s), twin(m);
+  FormationEnv env;
+  const Map hard = buildRoom(fixedRoom("hard"));
+  env.reset(hard, 3);
+  shielded.resetInWorld(env, 3);
+  twin.resetInWorld(env, 3);
+  int decisions = 0, changed = 0;
+  StepResult r;
+  do {
+    const LeaderView v = env.view();
+    const Command c = shielded.command(v).command, g = twin.command(v).command;
+    changed += c.v != g.v || c.w != g.w;
+    ++decisions;
+    r = env.step(c);
+  } while (!r.terminated && !r.truncated);
+  EXPECT_EQ(shielded.stats().shielded, decisions);
+  EXPECT_EQ(shielded.stats().interventions, changed);
+  EXPECT_GT(changed, 0) << "an untrained network behind the shield is overridden somewhere";
+  EXPECT_EQ(twin.stats().shielded, 0);
+  shielded.resetInWorld(env, 4);
+  EXPECT_EQ(shielded.stats().interventions, 0) << "a new episode starts the count anew";
+  std::filesystem::remove_all(dir);
+}
+
 TEST(DqnController, ShieldThatWaitsDrivesNoFasterThanTheFollowerWhileThePairIsApart) {
   // The 0.5 m/s suite leader outruns its follower; with wait = 0.3 m, whenever the pair is more
   // than d_des + 0.3 m apart and the slow actions are safe, it takes one no faster than the follower.

@@ -25,6 +25,9 @@ struct ControlOutput {
 struct ControllerStats {
   double planning_time_s = 0.0;
   int plans = 0;
+  int shielded = 0;       ///< decisions a follower shield vetted
+  int interventions = 0;  ///< of those, the decisions whose executed command was not the
+                          ///< wrapped leader's own proposal (its greedy action)
 };
 
 class Controller {
