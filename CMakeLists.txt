@@ -60,6 +60,7 @@ add_subdirectory(world)
 add_subdirectory(learning)
 add_subdirectory(baselines)
 add_subdirectory(planners)
+add_subdirectory(shield)
 add_subdirectory(eval)
 add_subdirectory(apps)
 

@@ -13,64 +13,6 @@
 namespace fb {
 namespace {
 
-/// Refuses a `dqn` shield setting that would change nothing, so that a misspelt study does not
-/// run silently as another: every shield setting needs shield=1, and a setting that modifies
-/// another (wait_speed and pace the wait, berth and berth_pair the berth window, ...) needs it on.
-void refuseIdleSettings(const ShieldSettings& s) {
-  const ShieldSettings d;
-  struct Setting {
-    const char* key;
-    bool set;          ///< differs from its default
-    bool modifies;     ///< what it modifies is on (true for the settings that modify nothing else)
-    const char* needs; ///< what it modifies, as the error names it
-  };
-  const bool waits = s.wait_m > 0, window = s.berth_q > 0, recovers = s.recovery.on;
-  const Setting settings[] = {
-      {"horizon", s.horizon != d.horizon, true, ""},
-      {"candidates", s.candidates != d.candidates, true, ""},
-      {"hold", s.hold != d.hold, true, ""},
-      {"wait", s.wait_m != d.wait_m, true, ""},
-      {"wait_speed", s.wait_speed_mps != d.wait_speed_mps, waits, "wait > 0"},
-      {"pace", s.pace, waits, "wait > 0"},
-      {"margin", s.margin_m != d.margin_m, true, ""},
-      {"margin_lag", s.margin_lag_m != d.margin_lag_m, s.margin_m > 0 || window, "margin > 0 or berth_q > 0"},
-      {"berth_q", s.berth_q != d.berth_q, true, ""},
-      {"berth", s.berth_m != d.berth_m, window, "berth_q > 0"},
-      {"berth_pair", s.berth_pair, window, "berth_q > 0"},
-      {"hurry", s.hurry != d.hurry, waits || window, "wait > 0 or berth_q > 0"},
-      {"recover", recovers, true, ""},
-      {"recover_after", s.recovery.after != d.recovery.after, recovers, "recover=1"},
-      {"recover_for", s.recovery.drive != d.recovery.drive, recovers, "recover=1"},
-  };
-  for (const Setting& x : settings) {
-    const char* needs = !x.set ? nullptr : !s.on ? "shield=1" : !x.modifies ? x.needs : nullptr;
-    if (needs) throw std::invalid_argument(std::string("dqn: parameter ") + x.key + "= needs " + needs);
-  }
-}
-
-/// The `dqn` shield's parameters.
-ShieldSettings shieldSettings(const Params& p) {
-  ShieldSettings s;
-  s.on = paramBool(p, "dqn", "shield");
-  s.horizon = static_cast<int>(paramInt(p, "dqn", "horizon", 1, 400));
-  s.candidates = static_cast<int>(paramInt(p, "dqn", "candidates", 1, 1024));
-  s.hold = static_cast<int>(paramInt(p, "dqn", "hold", 1, 400));
-  s.wait_m = paramDouble(p, "dqn", "wait", 0, 10);
-  s.wait_speed_mps = paramDouble(p, "dqn", "wait_speed", 0, 1);
-  s.pace = paramBool(p, "dqn", "pace");
-  s.berth_q = paramDouble(p, "dqn", "berth_q", 0, 1000);
-  s.berth_m = paramDouble(p, "dqn", "berth", 0, 1);
-  s.berth_pair = paramBool(p, "dqn", "berth_pair");
-  s.hurry = paramDouble(p, "dqn", "hurry", 0, 1);
-  s.margin_m = paramDouble(p, "dqn", "margin", 0, 1);
-  s.margin_lag_m = paramDouble(p, "dqn", "margin_lag", 0, 10);
-  s.recovery.on = paramBool(p, "dqn", "recover");
-  s.recovery.after = static_cast<int>(paramInt(p, "dqn", "recover_after", 1, 10000));
-  s.recovery.drive = static_cast<int>(paramInt(p, "dqn", "recover_for", 1, 10000));
-  refuseIdleSettings(s);
-  return s;
-}
-
 std::string plannerList() {
   std::string out;
   for (const auto& n : omplPlannerNames()) out += (out.empty() ? "" : ", ") + n;
@@ -83,25 +25,9 @@ ControllerRegistry builtinControllers() {
   ControllerRegistry r;
   r.add({"dqn", "the trained Dueling DQN leader (greedy)",
          {{"model", {"", "model file (empty: --model, whose default is data/models/leader.pt)"}},
-          {"shield", {"0", "1: follower shield: drive the best-Q actions first in a copy of the world (the same delayed PD follower) and take the first after which neither robot collides within the horizon"}},
-          {"horizon", {"15", "with shield=1: decisions predicted per candidate"}},
-          {"candidates", {"40", "with shield=1: actions tried, best Q first (all of them when it exceeds the action table)"}},
-          {"hold", {"5", "with shield=1: decisions a candidate is held before the network's greedy actions"}},
-          {"margin", {"0", "with shield=1: prefer candidates whose prediction keeps both robots this far from the map [m] (rim clearance), then any that avoids collisions"}},
-          {"margin_lag", {"0", "with margin or berth_q > 0, > 0: a candidate that keeps the margin (or is the wider one of the berth window) is preferred only while its prediction ends no more than this behind the first collision-free candidate's along the map's reference path [m]"}},
-          {"recover", {"0", "with shield=1, 1: stall recovery: when the leader gains under 0.3 m along the map's reference path in recover_after decisions, a pure-pursuit tracker drives that path at 0.3 m/s, backing toward a target behind it (each command vetted by the same prediction), for up to recover_for decisions or 1 m of progress"}},
-          {"recover_after", {"25", "with recover=1: decisions without progress that make a stall"}},
-          {"recover_for", {"25", "with recover=1: decisions the tracker drives at most per stall"}},
-          {"wait", {"0", "with shield=1, > 0: while the pair is more than d_des + wait apart [m], try actions no faster than the follower first"}},
-          {"wait_speed", {"0", "with wait > 0: try actions no faster than this first [m/s] (0: the follower's speed limit)"}},
-          {"berth_q", {"0", "with shield=1, > 0: among the candidates that avoid collisions (and keep the margin) whose Q is within this of the best's, take the one whose follower keeps the widest predicted berth"}},
-          {"berth", {"0.3", "with berth_q > 0: the follower's rim clearance beyond which candidates are not told apart [m]"}},
-          {"berth_pair", {"0", "with berth_q > 0, 1: the berth is the least rim clearance of both robots, not of the follower alone"}},
-          {"hurry", {"0", "with wait or berth_q > 0, > 0: once this fraction of the episode's time limit has passed, the wait and the berth window are off"}},
-          {"pace", {"0", "with wait > 0, 1: instead of trying slower actions first, slow the chosen action along its own arc (v and w scaled) to no faster than wait_speed, in the predictions as well"}},
           {"reach", {"0", "> 0: the network sees a waypoint or goal farther than this as this far, in the same direction [m] (for rooms larger than its training rooms); 0: as it is"}}},
          [](const Params& p, const ControllerContext& ctx) -> std::unique_ptr<Controller> {
-           return std::make_unique<DqnController>(dqnModelPath(p, ctx), shieldSettings(p), paramDouble(p, "dqn", "reach", 0, 100));
+           return std::make_unique<DqnController>(dqnModelPath(p, ctx), paramDouble(p, "dqn", "reach", 0, 100));
          }});
   r.add({"apf", "Artificial Potential Field: pull to the goal, push from LiDAR returns and clearance",
          {{"waypoints", {"0", "1: pull toward the next gate instead of the goal"}},

@@ -1,5 +1,7 @@
 #include "eval/registry.hpp"
 
+#include "eval/shield_params.hpp"
+
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -91,7 +93,16 @@ std::vector<ControllerSpec> parseControllerList(const std::string& list) {
   return out;
 }
 
-void ControllerRegistry::add(ControllerEntry e) { entries_.push_back(std::move(e)); }
+void ControllerRegistry::add(ControllerEntry e) {
+  // Every leader can wear the follower shield: its parameters join the entry's, and the factory
+  // wraps the leader when shield=1.
+  for (const auto& [k, d] : shieldParamDocs())
+    if (!e.params.emplace(k, d).second) throw std::logic_error("controller '" + e.name + "' declares the shield's parameter " + k);
+  auto make = std::move(e.make);
+  const std::string name = e.name;
+  e.make = [make, name](const Params& p, const ControllerContext& ctx) { return withShield(make(p, ctx), p, name); };
+  entries_.push_back(std::move(e));
+}
 
 std::vector<std::string> ControllerRegistry::names() const {
   std::vector<std::string> n;
@@ -129,10 +140,14 @@ std::unique_ptr<Controller> ControllerRegistry::create(const ControllerSpec& spe
 
 std::string ControllerRegistry::describe() const {
   std::ostringstream os;
+  const auto& shield = shieldParamDocs();
   for (const auto& e : entries_) {
     os << "  " << e.name << ": " << e.description << "\n";
-    for (const auto& [k, d] : e.params) os << "      " << k << "=" << d.default_value << "  " << d.doc << "\n";
+    for (const auto& [k, d] : e.params)
+      if (!shield.count(k)) os << "      " << k << "=" << d.default_value << "  " << d.doc << "\n";
   }
+  os << "  every controller also takes the follower shield's parameters:\n";
+  for (const auto& [k, d] : shield) os << "      " << k << "=" << d.default_value << "  " << d.doc << "\n";
   return os.str();
 }
 

@@ -56,6 +56,8 @@ struct ControllerEntry {
 
 class ControllerRegistry {
  public:
+  /// Adds a controller; the follower shield's parameters (eval/shield_params.hpp) join its own,
+  /// and its factory's leader is wrapped in the shield when shield=1.
   void add(ControllerEntry e);
   /// Throws std::invalid_argument naming the known controllers.
   const ControllerEntry& find(const std::string& name) const;

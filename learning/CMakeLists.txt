@@ -6,7 +6,6 @@ add_custom_target(fb_source_version
   COMMENT "source version")
 add_library(fb_learning
   ${FB_SOURCE_VERSION_CPP}
-  action_table.cpp
   q_network.cpp
   replay.cpp
   dqn_agent.cpp
@@ -21,7 +20,6 @@ add_library(fb_learning
   trainer.cpp
   training_run.cpp
   dqn_controller.cpp
-  stall_recovery.cpp
   dense_kernel.cpp
   greedy_network.cpp
   runtime.cpp)

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "learning/action_table.hpp"
+#include "world/action_table.hpp"
 #include "learning/q_network.hpp"
 #include "world/formation_env.hpp"
 

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "learning/diagnostics.hpp"
-#include "learning/action_table.hpp"
+#include "world/action_table.hpp"
 #include "learning/curriculum.hpp"
 #include "learning/dqn_agent.hpp"
 #include "world/formation_env.hpp"

@@ -8,7 +8,7 @@ out=${1:-results}
 # on the suite, the fixed, generalization and varied maps and the extra rooms; its second seed;
 # leader_suite.pt behind the shield under its own label (about 12 minutes).
 W=dqn:shield=1,recover=1,wait=0.5,wait_speed=0.31,pace=1
-$bin/compare --controllers dqn,dqn:shield=1,recover=1,$W,$W,margin=0.15,margin_lag=0.1 --maps suite --episodes 600 --out "$out/shipped/suite"
+$bin/compare --controllers dqn,dqn:shield=1,recover=1,$W,$W,rim_margin=0.15,margin_lag=0.1 --maps suite --episodes 600 --out "$out/shipped/suite"
 $bin/compare --controllers dqn,$W --maps easy,medium,hard,generalization,varied --episodes 500 --out "$out/shipped/maps"
 $bin/compare --controllers dqn,$W --maps data/maps/extra --episodes 100 --out "$out/shipped/extra"
 S2=data/models/speed/v045-follower-sensing-seed-2/leader.pt

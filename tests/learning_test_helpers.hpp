@@ -7,7 +7,7 @@
 #include <sstream>
 #include <string>
 
-#include "learning/action_table.hpp"
+#include "world/action_table.hpp"
 #include "learning/model_file.hpp"
 #include "learning/q_network.hpp"
 

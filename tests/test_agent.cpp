@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "learning/action_table.hpp"
+#include "world/action_table.hpp"
 #include "learning/dqn_agent.hpp"
 #include "learning/q_network.hpp"
 #include "learning/replay.hpp"

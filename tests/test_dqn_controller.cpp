@@ -18,7 +18,8 @@
 #include "learning/greedy_network.hpp"
 #include "learning/model_file.hpp"
 #include "learning/q_network.hpp"
-#include "learning/stall_recovery.hpp"
+#include "shield/follower_shield.hpp"
+#include "shield/stall_recovery.hpp"
 #include "world/formation_env.hpp"
 #include "world/map_generator.hpp"
 #include "world/seeding.hpp"
@@ -26,6 +27,14 @@
 #include "tests/learning_test_helpers.hpp"
 
 namespace fb {
+
+/// The dqn leader behind the follower shield (the shield off: the network alone), as the shield
+/// tests drive it.
+class ShieldedDqn : public ShieldedController {
+ public:
+  explicit ShieldedDqn(const LoadedModel& m, const ShieldSettings& s = {}, double reach_m = 0.0)
+      : ShieldedController(std::make_unique<DqnController>(m, reach_m), s, "dqn") {}
+};
 namespace {
 
 TEST(DqnController, ActsGreedilyWithItsOwnFrameStack) {
@@ -109,7 +118,7 @@ TEST(DqnController, ShieldOverridesOnlyActionsPredictedToEndInACollision) {
     SCOPED_TRACE(margin);
     ShieldSettings s;
     s.on = true, s.horizon = 6, s.hold = 2, s.margin_m = margin;
-    DqnController shielded(m, s);
+    ShieldedDqn shielded(m, s);
     int overrides = 0, decisions = 0;
     for (uint64_t ep = 0; ep < 4; ++ep) {
       FrameStack fs(3);
@@ -145,7 +154,7 @@ TEST(DqnController, ShieldOverridesOnlyActionsPredictedToEndInACollision) {
   // greedy policy, as the plain controller.
   ShieldSettings s;
   s.on = true;
-  DqnController shielded(m, s), plain(m);
+  ShieldedDqn shielded(m, s), plain(m);
   FrameStack fs(3);
   fs.reset(env.reset(hard, 9));
   shielded.reset(hard, env.leader(), 9);
@@ -159,10 +168,10 @@ TEST(DqnController, ShieldOverridesOnlyActionsPredictedToEndInACollision) {
   }
   ShieldSettings bad;
   bad.on = true, bad.horizon = 0;
-  EXPECT_THROW(DqnController(m, bad), std::invalid_argument);
+  EXPECT_THROW(ShieldedDqn(m, bad), std::invalid_argument);
   ShieldSettings nan_wait;
   nan_wait.on = true, nan_wait.wait_m = std::nan("");
-  EXPECT_THROW(DqnController(m, nan_wait), std::invalid_argument);
+  EXPECT_THROW(ShieldedDqn(m, nan_wait), std::invalid_argument);
   std::filesystem::remove_all(dir);
 }
 
@@ -174,7 +183,7 @@ struct WaitCount {
 };
 
 WaitCount countWaiting(const LoadedModel& m, const ShieldSettings& s, uint64_t seed, double apart_m, double slow_mps) {
-  DqnController c(m, s);
+  ShieldedDqn c(m, s);
   FormationEnv env;
   env.reset(buildRoom(fixedRoom("hard")), seed);
   c.resetInWorld(env, seed);
@@ -197,7 +206,7 @@ TEST(DqnController, InterventionsAreTheDecisionsWhereTheShieldChangedTheGreedyAc
   LoadedModel m = loadModel(savedModel(dir));
   ShieldSettings s;
   s.on = true, s.horizon = 6, s.hold = 2;
-  DqnController shielded(m, s), twin(m);
+  ShieldedDqn shielded(m, s), twin(m);
   FormationEnv env;
   const Map hard = buildRoom(fixedRoom("hard"));
   env.reset(hard, 3);
@@ -252,7 +261,7 @@ TEST(DqnController, ShieldThatWaitsAtASpeedOfItsOwnDrivesNoFasterThanIt) {
   EXPECT_GE(w.slow, w.apart - 2);  // a faster action only where no slow one lasts the horizon
   ShieldSettings bad = s;
   bad.wait_speed_mps = -0.1;
-  EXPECT_THROW(DqnController(m, bad), std::invalid_argument);
+  EXPECT_THROW(ShieldedDqn(m, bad), std::invalid_argument);
 }
 
 /// One decision of a drive: its number, whether the pair was more than d_des + wait apart, and
@@ -268,7 +277,7 @@ struct Decision {
 std::vector<Decision> drive(const LoadedModel& m, const ShieldSettings& s, const Map& map, uint64_t seed,
                             Outcome& outcome, double reach_m = 0.0) {
   const double apart_m = FollowerSettings{}.d_des_m + s.wait_m;
-  DqnController c(m, s, reach_m);
+  ShieldedDqn c(m, s, reach_m);
   EnvSettings es;
   es.guidance = m.info.guidance, es.sensing = m.info.sensing;
   FormationEnv env(es);
@@ -326,8 +335,8 @@ TEST(DqnController, ReachChangesOnlyWhatLiesBeyondIt) {
   bool differs = plain.size() != near.size();
   for (size_t k = 0; !differs && k < plain.size(); ++k) differs = plain[k].cmd.v != near[k].cmd.v || plain[k].cmd.w != near[k].cmd.w;
   EXPECT_TRUE(differs);
-  EXPECT_THROW(DqnController(m, off, -1.0), std::invalid_argument);
-  EXPECT_THROW(DqnController(m, off, std::nan("")), std::invalid_argument);
+  EXPECT_THROW(ShieldedDqn(m, off, -1.0), std::invalid_argument);
+  EXPECT_THROW(ShieldedDqn(m, off, std::nan("")), std::invalid_argument);
 }
 
 TEST(DqnController, ReachCarriesTheShippedLeaderAcrossARoomLargerThanItsTraining) {
@@ -371,7 +380,7 @@ TEST(DqnController, ShieldThatPacesSlowsTheChosenActionAlongItsOwnArc) {
   EXPECT_EQ(off_arc, 0);
   ShieldSettings no_wait;
   no_wait.on = true, no_wait.pace = true;
-  EXPECT_THROW(DqnController(m, no_wait), std::invalid_argument);
+  EXPECT_THROW(ShieldedDqn(m, no_wait), std::invalid_argument);
 }
 
 TEST(DqnController, HurryEndsTheWaitOnceTheEpisodeRunsLong) {
@@ -394,14 +403,14 @@ TEST(DqnController, HurryEndsTheWaitOnceTheEpisodeRunsLong) {
   EXPECT_GT(fast_after, 5);
   ShieldSettings bad = s;
   bad.hurry = std::nan("");
-  EXPECT_THROW(DqnController(m, bad), std::invalid_argument);
+  EXPECT_THROW(ShieldedDqn(m, bad), std::invalid_argument);
 }
 
 /// Successes of `c` in the episodes `episodes` of compare's seed 1 (episode i in room(i)), with
 /// the model's guidance and sensing; `off_table`, when given, counts the commands the model's
 /// action table lacks; `follower_clear`, when given, gets each episode's least follower rim
 /// clearance.
-int episodeSuccesses(DqnController& c, const LoadedModel& m, const std::vector<int>& episodes,
+int episodeSuccesses(ShieldedDqn& c, const LoadedModel& m, const std::vector<int>& episodes,
                      const std::function<Map(int)>& room, int* off_table = nullptr,
                      std::vector<double>* follower_clear = nullptr) {
   EnvSettings es;
@@ -430,7 +439,7 @@ int episodeSuccesses(DqnController& c, const LoadedModel& m, const std::vector<i
 }
 
 /// The same in the committed suite (`compare --maps suite`: episode i in room i mod 300).
-int suiteSuccesses(DqnController& c, const LoadedModel& m, const std::vector<int>& episodes, int* off_table = nullptr) {
+int suiteSuccesses(ShieldedDqn& c, const LoadedModel& m, const std::vector<int>& episodes, int* off_table = nullptr) {
   return episodeSuccesses(c, m, episodes, [](int i) {
     char name[64];
     std::snprintf(name, sizeof name, "data/maps/suite/suite-%05d.yaml", i % 300 + 1);
@@ -445,7 +454,7 @@ TEST(DqnController, ShieldKeepsTheSuiteLeadersFollowerSafeWhereTheNetworkAloneFa
   LoadedModel m = loadModel("data/models/leader_suite.pt");
   ShieldSettings on;
   on.on = true;
-  DqnController plain(m), shielded(m, on);
+  ShieldedDqn plain(m), shielded(m, on);
   const std::vector<int> episodes{1, 4, 7, 9, 10, 12, 19, 21, 22, 24, 25, 26, 28, 29, 32, 36, 37, 38, 44, 47};
   const int plain_ok = suiteSuccesses(plain, m, episodes), shielded_ok = suiteSuccesses(shielded, m, episodes);
   EXPECT_LE(plain_ok, 10);
@@ -495,14 +504,14 @@ TEST(DqnController, MarginLagKeepsTheMarginFromTurningTheLeaderAway) {
   s.on = true, s.recovery.on = true, s.wait_m = 0.5, s.wait_speed_mps = 0.31, s.pace = true, s.margin_m = 0.15;
   const std::vector<int> episodes{15, 51, 90, 100};
   const auto room = [](int i) { return suiteMap(5001 + static_cast<uint64_t>(i % 300)); };
-  DqnController no_lag(m, s);
+  ShieldedDqn no_lag(m, s);
   s.margin_lag_m = 0.1;
-  DqnController lag(m, s);
+  ShieldedDqn lag(m, s);
   EXPECT_LE(episodeSuccesses(no_lag, m, episodes, room), 1);
   EXPECT_GE(episodeSuccesses(lag, m, episodes, room), 3);
   ShieldSettings bad = s;
   bad.margin_lag_m = std::nan("");
-  EXPECT_THROW(DqnController(m, bad), std::invalid_argument);
+  EXPECT_THROW(ShieldedDqn(m, bad), std::invalid_argument);
 }
 
 TEST(DqnController, BerthWindowWidensTheFollowersClearance) {
@@ -518,9 +527,9 @@ TEST(DqnController, BerthWindowWidensTheFollowersClearance) {
   s.on = true, s.recovery.on = true, s.wait_m = 0.5, s.wait_speed_mps = 0.31, s.pace = true;
   const std::vector<int> episodes{61, 120, 142, 149};
   const auto room = [](int i) { return suiteMap(5001 + static_cast<uint64_t>(i % 300)); };
-  DqnController narrow(m, s);
+  ShieldedDqn narrow(m, s);
   s.berth_q = 1.0;
-  DqnController wide(m, s);
+  ShieldedDqn wide(m, s);
   std::vector<double> narrow_clear, wide_clear;
   EXPECT_GE(episodeSuccesses(narrow, m, episodes, room, nullptr, &narrow_clear), 3);
   EXPECT_GE(episodeSuccesses(wide, m, episodes, room, nullptr, &wide_clear), 3);
@@ -528,13 +537,13 @@ TEST(DqnController, BerthWindowWidensTheFollowersClearance) {
   EXPECT_LT(mean(narrow_clear), 0.1);
   EXPECT_GT(mean(wide_clear), mean(narrow_clear) + 0.1);
   s.berth_pair = true;  // both robots' berth: 0.16-0.24 m for the follower here
-  DqnController pair(m, s);
+  ShieldedDqn pair(m, s);
   std::vector<double> pair_clear;
   EXPECT_GE(episodeSuccesses(pair, m, episodes, room, nullptr, &pair_clear), 3);
   EXPECT_GT(mean(pair_clear), mean(narrow_clear) + 0.1);
   ShieldSettings bad = s;
   bad.berth_m = -0.1;
-  EXPECT_THROW(DqnController(m, bad), std::invalid_argument);
+  EXPECT_THROW(ShieldedDqn(m, bad), std::invalid_argument);
 }
 
 TEST(DqnController, StallRecoveryFreesLeadersTheShieldLeavesStalled) {
@@ -548,7 +557,7 @@ TEST(DqnController, StallRecoveryFreesLeadersTheShieldLeavesStalled) {
   on.on = true;
   ShieldSettings rec = on;
   rec.recovery.on = true;
-  DqnController plain(m, on), recovering(m, rec);
+  ShieldedDqn plain(m, on), recovering(m, rec);
   const std::vector<int> episodes{74, 102, 292, 428, 441, 536};
   int tracker_commands = 0;
   const int plain_ok = suiteSuccesses(plain, m, episodes);

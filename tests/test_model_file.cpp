@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "learning/action_table.hpp"
+#include "world/action_table.hpp"
 #include "learning/dqn_controller.hpp"
 #include "learning/model_file.hpp"
 #include "learning/q_network.hpp"

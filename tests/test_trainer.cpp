@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "learning/action_table.hpp"
+#include "world/action_table.hpp"
 #include "learning/checkpoint_io.hpp"
 #include "learning/curriculum.hpp"
 #include "learning/frame_stack.hpp"

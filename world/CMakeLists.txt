@@ -5,6 +5,7 @@ add_library(fb_world
   formation_env.cpp
   path_guide.cpp
   controller.cpp
+  action_table.cpp
   seeding.cpp
   descriptors.cpp
   difficulty_norm.cpp

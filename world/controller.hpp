@@ -4,6 +4,8 @@
 // the leader knows. The world saturates commands and runs the follower; controllers do neither.
 #include <cstdint>
 #include <map>
+#include <memory>
+#include <vector>
 #include <optional>
 #include <string>
 
@@ -30,6 +32,12 @@ struct ControllerStats {
                           ///< wrapped leader's own proposal (its greedy action)
 };
 
+/// A candidate command and the wrapped leader's score of it (higher is better: a DQN's Q-value).
+struct Alternative {
+  Command command;
+  double score = 0.0;
+};
+
 class Controller {
  public:
   virtual ~Controller() = default;
@@ -50,6 +58,17 @@ class Controller {
   /// What the controller needs the world to sense for it (a learned leader's, as recorded in its
   /// model file); nullopt: the world's setting. Like guidance, it changes only the observation.
   virtual std::optional<Sensing> sensing() const { return std::nullopt; }
+
+  // What a shield (shield/) may ask of the leader it wraps.
+  /// This decision's candidates, best first, the first being the command just returned (a DQN:
+  /// every action in order of Q); empty: the shield orders its own candidates.
+  virtual std::vector<Alternative> alternatives() const { return {}; }
+  /// A copy in the current state whose commands continue this leader's policy in a prediction;
+  /// null: predictions hold the candidate throughout.
+  virtual std::unique_ptr<Controller> clone() const { return nullptr; }
+  /// Takes in a decision's view without deciding (a copy in a prediction, while a candidate is
+  /// held); by default command(), its result dropped.
+  virtual void observe(const LeaderView& view) { command(view); }
 };
 
 }  // namespace fb

@@ -1,4 +1,4 @@
-#include "learning/action_table.hpp"
+#include "world/action_table.hpp"
 
 #include <algorithm>
 #include <cmath>

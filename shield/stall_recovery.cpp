@@ -1,4 +1,4 @@
-#include "learning/stall_recovery.hpp"
+#include "shield/stall_recovery.hpp"
 
 #include <algorithm>
 #include <cmath>

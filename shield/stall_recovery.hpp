@@ -1,5 +1,5 @@
 #pragma once
-// A recovery behaviour for the shielded learned leader, after Nav2's recoveries: when the
+// A recovery behaviour for a shielded leader, after Nav2's recoveries: when the
 // leader's progress along the map's reference path stalls (the shield's livelocks: turns on the
 // spot that alternate, or no candidate that lasts), it drives a pure-pursuit tracker along that
 // path until it has gained some ground, then hands back to the network. The shield still vets

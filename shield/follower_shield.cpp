@@ -1,0 +1,184 @@
+#include "shield/follower_shield.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "world/prediction.hpp"
+
+namespace fb {
+
+void validateShield(const ShieldSettings& s, const std::string& c) {
+  if (s.on && (s.horizon < 1 || s.candidates < 1 || s.hold < 1))
+    throw std::invalid_argument(c + ": the shield's horizon, candidates and hold must be at least 1");
+  if (s.recovery.on && (s.recovery.after < 1 || s.recovery.drive < 1))
+    throw std::invalid_argument(c + ": the recovery's recover_after and recover_for must be at least 1");
+  for (double x : {s.wait_m, s.margin_m, s.wait_speed_mps, s.margin_lag_m, s.berth_q, s.berth_m, s.hurry})
+    if (!(std::isfinite(x) && x >= 0))
+      throw std::invalid_argument(c + ": the shield's wait, wait_speed, margin, margin_lag, berth_q, berth and hurry must be "
+                                      "finite and non-negative");
+  if (s.pace && s.wait_m <= 0) throw std::invalid_argument(c + ": the shield's pace needs a wait");
+}
+
+ShieldedController::ShieldedController(std::unique_ptr<Controller> leader, ShieldSettings s, std::string name)
+    : leader_(std::move(leader)), s_(s), table_(goldenRatioActions()), recovery_(s.recovery) {
+  if (!leader_) throw std::invalid_argument(name + ": no leader to shield");
+  validateShield(s_, name);
+}
+
+void ShieldedController::reset(const Map& map, const Pose2& leader_start, uint64_t seed) {
+  leader_->reset(map, leader_start, seed);
+  stats_ = {};
+  mirror_.reset();  // no world to copy: no shield
+}
+
+void ShieldedController::resetInWorld(const FormationEnv& env, uint64_t seed) {
+  leader_->resetInWorld(env, seed);
+  stats_ = {};
+  mirror_.reset();
+  if (!s_.on) return;
+  mirror_ = env.copy();
+  sim_ = env.copy();  // the world's settings, delay included; each prediction restores its state
+  recovery_.reset(env.map(), env.leader(), s_.margin_lag_m > 0);
+}
+
+ControllerStats ShieldedController::stats() const {
+  ControllerStats st = leader_->stats();
+  st.shielded = stats_.shielded;
+  st.interventions = stats_.interventions;
+  return st;
+}
+
+ControlOutput ShieldedController::command(const LeaderView& view) {
+  const ControlOutput own = leader_->command(view);
+  if (!mirror_ || mirror_->outcome() != Outcome::kRunning) return own;
+  const Command c = paced(shieldedCommand(own.command), *mirror_);
+  ++stats_.shielded;
+  stats_.interventions += c.v != own.command.v || c.w != own.command.w;
+  mirror_->step(c);
+  recovery_.observe(mirror_->leader());
+  return {c, own.status};
+}
+
+template <class NextCommand>
+ShieldedController::Lasting ShieldedController::predict(const std::vector<double>& from, NextCommand next) {
+  const std::unique_ptr<Controller> policy = leader_->clone();
+  const int lasting = s_.horizon + 1;
+  const PairPrediction p = predictPair(
+      *sim_, mirror_->map(), from, s_.horizon, s_.margin_m,
+      [&](int d) { return paced(next(d, policy.get()), *sim_); },
+      [](const StepResult&) {});
+  const int clear = p.below_margin < 0 ? lasting : p.below_margin;
+  if (p.end.outcome == Outcome::kSuccess || p.end.truncated)
+    return {lasting, clear, recovery_.pathLength(), p.follower_clear_m, p.leader_clear_m};
+  if (p.end.terminated) return {p.decisions - 1, std::min(clear, p.decisions - 1)};
+  // The leader moves under 0.1 m a decision: the window reaches as far as the horizon can.
+  const double reach = 0.1 * s_.horizon + 0.5;
+  const double progress = recovery_.tracking() ? recovery_.progressAt(sim_->leader(), reach) : 0.0;
+  return {lasting, clear, progress, p.follower_clear_m, p.leader_clear_m};
+}
+
+ShieldedController::Lasting ShieldedController::lasts(const Command& candidate, const std::vector<double>& from) {
+  return predict(from, [&](int d, Controller* policy) {
+    if (!policy) return candidate;
+    if (d >= s_.hold) return policy->command(sim_->view()).command;
+    if (d > 0) policy->observe(sim_->view());  // the copy sees every predicted decision
+    return candidate;
+  });
+}
+
+std::vector<Alternative> ShieldedController::candidates(const Command& proposal) const {
+  std::vector<Alternative> order = leader_->alternatives();
+  if (!order.empty()) return order;
+  // A leader without alternatives: its command, then the table's actions nearest to it first.
+  order.push_back({proposal, 0.0});
+  std::vector<Command> rest = table_.actions;
+  const auto gap = [&](const Command& a) { return std::hypot((a.v - proposal.v) / 0.5, a.w - proposal.w); };
+  std::stable_sort(rest.begin(), rest.end(), [&](const Command& a, const Command& b) { return gap(a) < gap(b); });
+  for (size_t k = 0; k < rest.size(); ++k) order.push_back({rest[k], -1.0 - static_cast<double>(k)});
+  return order;
+}
+
+Command ShieldedController::shieldedCommand(const Command& proposal) {
+  const std::vector<double> from = mirror_->saveState();
+  if (recovery_.recovering()) {
+    StallRecovery r = recovery_;  // the tracker, then the leader once the recovery would end
+    const Lasting l = predict(from, [&](int d, Controller* policy) {
+      if (d > 0) r.observe(sim_->leader());
+      if (policy && !r.recovering()) return policy->command(sim_->view()).command;
+      if (policy && d > 0) policy->observe(sim_->view());
+      return r.command(sim_->leader());
+    });
+    if (l.safe > s_.horizon) return recovery_.command(mirror_->leader());
+  }
+  return shielded(candidates(proposal), from);
+}
+
+Command ShieldedController::shielded(const std::vector<Alternative>& given, const std::vector<double>& from) {
+  std::vector<Alternative> order = given;
+  if (const double slow = slowSpeed(*mirror_); slow > 0 && !s_.pace)  // wait for the follower: slow ones first
+    std::stable_partition(order.begin(), order.end(), [&](const Alternative& a) { return a.command.v <= slow; });
+  const int tried = std::min<int>(s_.candidates, static_cast<int>(order.size()));
+  std::vector<std::optional<Lasting>> seen(static_cast<size_t>(tried));  // predictions are deterministic
+  const auto at = [&](int k) -> const Lasting& {
+    if (!seen[k]) seen[k] = lasts(order[k].command, from);
+    return *seen[k];
+  };
+  if (const int widest = widestBerth(order, tried, at); widest >= 0) return order[widest].command;
+  int longest = 0, longest_len = -1, first_safe = -1;
+  Lasting first{0, 0};
+  for (int k = 0; k < tried; ++k) {
+    const Lasting& l = at(k);
+    if (l.clear > s_.horizon && preferred(l, first_safe >= 0 ? &first : nullptr)) return order[k].command;
+    if (l.safe > s_.horizon) {
+      if (first_safe < 0) first_safe = k, first = l;
+      continue;
+    }
+    if (l.safe > longest_len) longest = k, longest_len = l.safe;
+  }
+  return order[first_safe >= 0 ? first_safe : longest].command;
+}
+
+template <class At>
+int ShieldedController::widestBerth(const std::vector<Alternative>& order, int tried, At at) {
+  if (s_.berth_q <= 0 || hurrying(*mirror_)) return -1;
+  int best = -1;
+  double widest = -1.0;
+  Lasting first{0, 0};
+  bool have_first = false;
+  for (int k = 0; k < tried && order[k].score >= order[0].score - s_.berth_q; ++k) {
+    const Lasting& l = at(k);
+    if (l.safe <= s_.horizon) continue;
+    if (!have_first) first = l, have_first = true;
+    if (l.clear <= s_.horizon || !preferred(l, &first)) continue;
+    const double clear = s_.berth_pair ? std::min(l.follower_clear, l.leader_clear) : l.follower_clear;
+    const double berth = std::min(clear, s_.berth_m);
+    if (berth > widest) best = k, widest = berth;
+    if (widest >= s_.berth_m) break;  // no later candidate is wider, and ties go to the earlier
+  }
+  return best;
+}
+
+bool ShieldedController::preferred(const Lasting& l, const Lasting* first) const {
+  return s_.margin_lag_m <= 0 || !recovery_.tracking() || !first || l.progress >= first->progress - s_.margin_lag_m;
+}
+
+bool ShieldedController::hurrying(const FormationEnv& env) const {
+  return s_.hurry > 0 && env.decision() >= s_.hurry * env.settings().max_decisions;
+}
+
+double ShieldedController::slowSpeed(const FormationEnv& env) const {
+  const FollowerSettings& f = env.settings().follower;
+  if (s_.wait_m <= 0 || hurrying(env) || env.pairDistance() <= f.d_des_m + s_.wait_m) return 0.0;
+  return s_.wait_speed_mps > 0 ? s_.wait_speed_mps : f.v_max_mps;
+}
+
+Command ShieldedController::paced(const Command& c, const FormationEnv& env) const {
+  if (!s_.pace) return c;
+  const double slow = slowSpeed(env);
+  if (slow <= 0 || std::abs(c.v) <= slow) return c;
+  const double k = slow / std::abs(c.v);  // the same curvature w / v, at the slower speed
+  return {c.v * k, c.w * k};
+}
+
+}  // namespace fb
