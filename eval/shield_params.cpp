@@ -17,7 +17,7 @@ void refuseIdleSettings(const ShieldSettings& s, const std::string& c) {
     bool modifies;     ///< what it modifies is on (true for the settings that modify nothing else)
     const char* needs; ///< what it modifies, as the error names it
   };
-  const bool waits = s.wait_m > 0, window = s.berth_q > 0, recovers = s.recovery.on;
+  const bool waits = s.wait_m > 0, window = s.berth_q > 0 || s.berth_rank > 0, recovers = s.recovery.on;
   const Setting settings[] = {
       {"horizon", s.horizon != d.horizon, true, ""},
       {"candidates", s.candidates != d.candidates, true, ""},
@@ -28,6 +28,7 @@ void refuseIdleSettings(const ShieldSettings& s, const std::string& c) {
       {"rim_margin", s.margin_m != d.margin_m, true, ""},
       {"margin_lag", s.margin_lag_m != d.margin_lag_m, s.margin_m > 0 || window, "rim_margin > 0 or berth_q > 0"},
       {"berth_q", s.berth_q != d.berth_q, true, ""},
+      {"berth_rank", s.berth_rank != d.berth_rank, true, ""},
       {"berth", s.berth_m != d.berth_m, window, "berth_q > 0"},
       {"berth_pair", s.berth_pair, window, "berth_q > 0"},
       {"hurry", s.hurry != d.hurry, waits || window, "wait > 0 or berth_q > 0"},
@@ -54,6 +55,7 @@ ShieldSettings shieldSettings(const Params& p, const std::string& c) {
   s.pace = paramBool(p, c, "pace");
   s.berth_q = paramDouble(p, c, "berth_q", 0, 1000);
   s.berth_m = paramDouble(p, c, "berth", 0, 1);
+  s.berth_rank = static_cast<int>(paramInt(p, c, "berth_rank", 0, 1024));
   s.berth_pair = paramBool(p, c, "berth_pair");
   s.hurry = paramDouble(p, c, "hurry", 0, 1);
   s.margin_m = paramDouble(p, c, "rim_margin", 0, 1);
@@ -80,6 +82,7 @@ const std::map<std::string, ParamDoc>& shieldParamDocs() {
       {"wait", {"0", "with shield=1, > 0: while the pair is more than d_des + wait apart [m], try candidates no faster than the follower first"}},
       {"wait_speed", {"0", "with wait > 0: try candidates no faster than this first [m/s] (0: the follower's speed limit)"}},
       {"berth_q", {"0", "with shield=1, > 0: among the candidates that avoid collisions (and keep the margin) whose score (a dqn: Q) is within this of the first's, take the one whose follower keeps the widest predicted berth"}},
+      {"berth_rank", {"0", "with shield=1, > 0: the berth window is the first berth_rank candidates (model-independent) instead of berth_q"}},
       {"berth", {"0.3", "with berth_q > 0: the follower's rim clearance beyond which candidates are not told apart [m]"}},
       {"berth_pair", {"0", "with berth_q > 0, 1: the berth is the least rim clearance of both robots, not of the follower alone"}},
       {"hurry", {"0", "with wait or berth_q > 0, > 0: once this fraction of the episode's time limit has passed, the wait and the berth window are off"}},

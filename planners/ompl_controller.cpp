@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "world/prediction.hpp"
+
 namespace fb {
 
 OmplController::OmplController(OmplSettings s) : s_(std::move(s)), tracker_(s_.tracker) {
@@ -16,18 +18,13 @@ PlanResult OmplController::planOnce(const Pose2& pose) {
   return r;
 }
 
-Prediction OmplController::predict(const PlanResult& plan) const {
-  const auto sim = mirror_->copy();
+Prediction OmplController::predict(const PlanResult& plan) {
   PathTracker tracker(s_.tracker);
   tracker.setPath(withDirections(plan.path));
-  Prediction p;
-  StepResult r;
-  do {
-    r = sim->step(tracker.command(sim->leader()));
-    ++p.decisions;
-  } while (!r.terminated && !r.truncated);
-  p.outcome = r.outcome;
-  return p;
+  const PairPrediction p = predictPair(  // the plan driven to the episode's end, no replans
+      *sim_, mirror_->map(), mirror_->saveState(), 0, 0.0, [&](int) { return tracker.command(sim_->leader()); },
+      [](const StepResult&) {});
+  return {p.end.outcome, p.decisions};
 }
 
 void OmplController::planFrom(const Pose2& pose) {
@@ -70,7 +67,7 @@ void OmplController::reset(const Map& map, const Pose2& leader_start, uint64_t s
 
 void OmplController::resetInWorld(const FormationEnv& env, uint64_t seed) {
   mirror_.reset();
-  if (s_.predict_follower) mirror_ = env.copy();
+  if (s_.predict_follower) mirror_ = env.copy(), sim_ = env.copy();
   start(env.map(), env.leader(), seed);
 }
 

@@ -43,8 +43,9 @@ class OmplController final : public Controller {
   void planFrom(const Pose2& pose);
   /// One plan from `pose` with the next seed; counts it in the stats.
   PlanResult planOnce(const Pose2& pose);
-  /// Drives `plan` from the mirror's state in a copy of it (pure pursuit, no replans).
-  Prediction predict(const PlanResult& plan) const;
+  /// Drives `plan` from the mirror's state in the prediction world (pure pursuit, no replans),
+  /// with the one prediction routine (world/prediction.hpp).
+  Prediction predict(const PlanResult& plan);
   OmplSettings s_;
   std::unique_ptr<ReedsSheppPlanner> planner_;
   PathTracker tracker_;
@@ -52,7 +53,7 @@ class OmplController final : public Controller {
   Prediction prediction_;
   /// With predict_follower: the world as this controller's commands drive it (the world is
   /// deterministic, so it stays equal to the real one).
-  std::unique_ptr<FormationEnv> mirror_;
+  std::unique_ptr<FormationEnv> mirror_, sim_;  ///< sim_: the world predictions run in
   ControllerStats stats_;
   uint64_t seed_ = 0;
   int replans_ = 0;

@@ -141,12 +141,15 @@ Command ShieldedController::shielded(const std::vector<Alternative>& given, cons
 
 template <class At>
 int ShieldedController::widestBerth(const std::vector<Alternative>& order, int tried, At at) {
-  if (s_.berth_q <= 0 || hurrying(*mirror_)) return -1;
+  if ((s_.berth_q <= 0 && s_.berth_rank <= 0) || hurrying(*mirror_)) return -1;
+  const auto inWindow = [&](int k) {
+    return s_.berth_rank > 0 ? k < s_.berth_rank : order[k].score >= order[0].score - s_.berth_q;
+  };
   int best = -1;
   double widest = -1.0;
   Lasting first{0, 0};
   bool have_first = false;
-  for (int k = 0; k < tried && order[k].score >= order[0].score - s_.berth_q; ++k) {
+  for (int k = 0; k < tried && inWindow(k); ++k) {
     const Lasting& l = at(k);
     if (l.safe <= s_.horizon) continue;
     if (!have_first) first = l, have_first = true;

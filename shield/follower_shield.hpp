@@ -39,6 +39,7 @@ struct ShieldSettings {
                          ///< whose score is within this of the first candidate's, the one whose
                          ///< follower keeps the widest predicted rim clearance (counted up to
                          ///< `berth_m`), the earlier on a tie
+  int berth_rank = 0;    ///< > 0: the berth window is the first berth_rank candidates instead
   double berth_m = 0.3;  ///< with berth_q: the clearance beyond which candidates are not told apart [m]
   bool berth_pair = false;  ///< with berth_q: the berth is the least rim clearance of both robots
   double hurry = 0.0;  ///< > 0: once this fraction of the episode's time limit has passed, the
