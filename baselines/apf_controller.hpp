@@ -46,6 +46,9 @@ class ApfController final : public Controller {
   /// The backend its next reset() builds (the world's, after resetInWorld).
   const std::string& backend() const { return backend_; }
   ControlOutput command(const LeaderView& view) override;
+  /// A copy with its progress history, sharing the obstacle world: a shield's prediction
+  /// continues with it.
+  std::unique_ptr<Controller> clone() const override { return std::make_unique<ApfController>(*this); }
   std::optional<GuidanceSettings> guidance() const override {
     if (!s_.path) return std::nullopt;
     return GuidanceSettings{Guidance::kPath, s_.lookahead_m, s_.path_margin_m};
@@ -54,7 +57,7 @@ class ApfController final : public Controller {
  private:
   ApfSettings s_;
   std::string backend_ = EnvSettings{}.collision_backend;
-  std::unique_ptr<CollisionWorld> world_;
+  std::shared_ptr<const CollisionWorld> world_;  ///< shared with copies (queries only)
   std::deque<Vec2> history_;
 };
 

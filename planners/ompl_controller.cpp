@@ -51,8 +51,16 @@ void OmplController::planFrom(const Pose2& pose) {
   if (plan_.solved) tracker_.setPath(withDirections(plan_.path));
 }
 
+std::unique_ptr<Controller> OmplController::clone() const {
+  auto c = std::make_unique<OmplController>(*this);
+  c->mirror_.reset();
+  c->sim_.reset();
+  c->replans_ = s_.max_replans;  // a prediction tracks the plan it has
+  return c;
+}
+
 void OmplController::start(const Map& map, const Pose2& leader_start, uint64_t seed) {
-  planner_ = std::make_unique<ReedsSheppPlanner>(map, s_.planner);
+  planner_ = std::make_shared<ReedsSheppPlanner>(map, s_.planner);
   stats_ = {};
   seed_ = seed;
   replans_ = 0;

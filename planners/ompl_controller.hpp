@@ -34,6 +34,9 @@ class OmplController final : public Controller {
   void resetInWorld(const FormationEnv& env, uint64_t seed) override;
   ControlOutput command(const LeaderView& view) override;
   ControllerStats stats() const override { return stats_; }
+  /// A copy that tracks the current plan (sharing the planner) and neither replans nor predicts:
+  /// a shield's prediction continues with it.
+  std::unique_ptr<Controller> clone() const override;
   const PlanResult& lastPlan() const { return plan_; }
   /// The prediction of the plan in use (outcome kRunning without predict_follower).
   const Prediction& lastPrediction() const { return prediction_; }
@@ -47,13 +50,13 @@ class OmplController final : public Controller {
   /// with the one prediction routine (world/prediction.hpp).
   Prediction predict(const PlanResult& plan);
   OmplSettings s_;
-  std::unique_ptr<ReedsSheppPlanner> planner_;
+  std::shared_ptr<ReedsSheppPlanner> planner_;
   PathTracker tracker_;
   PlanResult plan_;
   Prediction prediction_;
   /// With predict_follower: the world as this controller's commands drive it (the world is
   /// deterministic, so it stays equal to the real one).
-  std::unique_ptr<FormationEnv> mirror_, sim_;  ///< sim_: the world predictions run in
+  std::shared_ptr<FormationEnv> mirror_, sim_;  ///< sim_: the world predictions run in (a clone drops both)
   ControllerStats stats_;
   uint64_t seed_ = 0;
   int replans_ = 0;
