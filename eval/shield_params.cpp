@@ -17,7 +17,7 @@ void refuseIdleSettings(const ShieldSettings& s, const std::string& c) {
     bool modifies;     ///< what it modifies is on (true for the settings that modify nothing else)
     const char* needs; ///< what it modifies, as the error names it
   };
-  const bool waits = s.wait_m > 0, window = s.berth_q > 0 || s.berth_rank > 0, recovers = s.recovery.on;
+  const bool waits = s.wait_m > 0, window = s.berth_rank > 0, recovers = s.recovery.on;
   const Setting settings[] = {
       {"horizon", s.horizon != d.horizon, true, ""},
       {"candidates", s.candidates != d.candidates, true, ""},
@@ -26,12 +26,11 @@ void refuseIdleSettings(const ShieldSettings& s, const std::string& c) {
       {"wait_speed", s.wait_speed_mps != d.wait_speed_mps, waits, "wait > 0"},
       {"pace", s.pace, waits, "wait > 0"},
       {"rim_margin", s.margin_m != d.margin_m, true, ""},
-      {"margin_lag", s.margin_lag_m != d.margin_lag_m, s.margin_m > 0 || window, "rim_margin > 0 or berth_q > 0"},
-      {"berth_q", s.berth_q != d.berth_q, true, ""},
+      {"margin_lag", s.margin_lag_m != d.margin_lag_m, s.margin_m > 0 || window, "rim_margin > 0 or berth_rank > 0"},
       {"berth_rank", s.berth_rank != d.berth_rank, true, ""},
-      {"berth", s.berth_m != d.berth_m, window, "berth_q > 0"},
-      {"berth_pair", s.berth_pair, window, "berth_q > 0"},
-      {"hurry", s.hurry != d.hurry, waits || window, "wait > 0 or berth_q > 0"},
+      {"berth", s.berth_m != d.berth_m, window, "berth_rank > 0"},
+      {"berth_pair", s.berth_pair, window, "berth_rank > 0"},
+      {"hurry", s.hurry != d.hurry, waits || window, "wait > 0 or berth_rank > 0"},
       {"recover", recovers, true, ""},
       {"recover_after", s.recovery.after != d.recovery.after, recovers, "recover=1"},
       {"recover_for", s.recovery.drive != d.recovery.drive, recovers, "recover=1"},
@@ -53,7 +52,6 @@ ShieldSettings shieldSettings(const Params& p, const std::string& c) {
   s.wait_m = paramDouble(p, c, "wait", 0, 10);
   s.wait_speed_mps = paramDouble(p, c, "wait_speed", 0, 1);
   s.pace = paramBool(p, c, "pace");
-  s.berth_q = paramDouble(p, c, "berth_q", 0, 1000);
   s.berth_m = paramDouble(p, c, "berth", 0, 1);
   s.berth_rank = static_cast<int>(paramInt(p, c, "berth_rank", 0, 1024));
   s.berth_pair = paramBool(p, c, "berth_pair");
@@ -75,17 +73,16 @@ const std::map<std::string, ParamDoc>& shieldParamDocs() {
       {"candidates", {"40", "with shield=1: candidates tried, in the leader's order"}},
       {"hold", {"5", "with shield=1: decisions a candidate is held before the leader's own policy continues the prediction"}},
       {"rim_margin", {"0", "with shield=1: prefer candidates whose prediction keeps both robots this far from the map [m] (rim clearance), then any that avoids collisions"}},
-      {"margin_lag", {"0", "with rim_margin or berth_q > 0, > 0: a candidate that keeps the margin (or is the wider one of the berth window) is preferred only while its prediction ends no more than this behind the first collision-free candidate's along the map's reference path [m]"}},
+      {"margin_lag", {"0", "with rim_margin or berth_rank > 0, > 0: a candidate that keeps the margin (or is the wider one of the berth window) is preferred only while its prediction ends no more than this behind the first collision-free candidate's along the map's reference path [m]"}},
       {"recover", {"0", "with shield=1, 1: stall recovery: when the leader gains under 0.3 m along the map's reference path in recover_after decisions, a pure-pursuit tracker drives that path at 0.3 m/s, backing toward a target behind it (each command vetted by the same prediction), for up to recover_for decisions or 1 m of progress"}},
       {"recover_after", {"25", "with recover=1: decisions without progress that make a stall"}},
       {"recover_for", {"25", "with recover=1: decisions the tracker drives at most per stall"}},
       {"wait", {"0", "with shield=1, > 0: while the pair is more than d_des + wait apart [m], try candidates no faster than the follower first"}},
       {"wait_speed", {"0", "with wait > 0: try candidates no faster than this first [m/s] (0: the follower's speed limit)"}},
-      {"berth_q", {"0", "with shield=1, > 0: among the candidates that avoid collisions (and keep the margin) whose score (a dqn: Q) is within this of the first's, take the one whose follower keeps the widest predicted berth"}},
-      {"berth_rank", {"0", "with shield=1, > 0: the berth window is the first berth_rank candidates (model-independent) instead of berth_q"}},
-      {"berth", {"0.3", "with berth_q > 0: the follower's rim clearance beyond which candidates are not told apart [m]"}},
-      {"berth_pair", {"0", "with berth_q > 0, 1: the berth is the least rim clearance of both robots, not of the follower alone"}},
-      {"hurry", {"0", "with wait or berth_q > 0, > 0: once this fraction of the episode's time limit has passed, the wait and the berth window are off"}},
+      {"berth_rank", {"0", "with shield=1, > 0: berth window: among the first berth_rank candidates (the leader's order) that avoid collisions (and keep the rim margin), take the one whose follower keeps the widest predicted berth"}},
+      {"berth", {"0.3", "with berth_rank > 0: the follower's rim clearance beyond which candidates are not told apart [m]"}},
+      {"berth_pair", {"0", "with berth_rank > 0, 1: the berth is the least rim clearance of both robots, not of the follower alone"}},
+      {"hurry", {"0", "with wait or berth_rank > 0, > 0: once this fraction of the episode's time limit has passed, the wait and the berth window are off"}},
       {"pace", {"0", "with wait > 0, 1: instead of trying slower candidates first, slow the chosen command along its own arc (v and w scaled) to no faster than wait_speed, in the predictions as well"}}};
   return docs;
 }

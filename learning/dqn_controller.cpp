@@ -61,13 +61,13 @@ ControlOutput DqnController::command(const LeaderView& view) {
   return {model_->info.actions.actions[greedy], ControlStatus::kOk};
 }
 
-std::vector<Alternative> DqnController::alternatives() const {
+std::vector<Command> DqnController::alternatives() const {
   std::vector<int> order(q_.size());
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return q_[a] > q_[b]; });  // greedy's first maximum first
-  std::vector<Alternative> out;
+  std::vector<Command> out;
   out.reserve(order.size());
-  for (int a : order) out.push_back({model_->info.actions.actions[a], q_[a]});
+  for (int a : order) out.push_back(model_->info.actions.actions[a]);
   return out;
 }
 

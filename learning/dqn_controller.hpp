@@ -32,8 +32,8 @@ class DqnController final : public Controller {
   void resetInWorld(const FormationEnv& env, uint64_t seed) override;
   /// The greedy action of the frame stack with this decision's features pushed.
   ControlOutput command(const LeaderView& view) override;
-  /// Every action in order of this decision's Q-values (the greedy one first), scored by them.
-  std::vector<Alternative> alternatives() const override;
+  /// Every action in order of this decision's Q-values (the greedy one first).
+  std::vector<Command> alternatives() const override;
   /// A copy sharing the network, with this frame stack: a shield's prediction continues with it.
   std::unique_ptr<Controller> clone() const override { return std::make_unique<DqnController>(*this); }
   /// Pushes the view's features without deciding.

@@ -64,6 +64,7 @@ void OmplController::start(const Map& map, const Pose2& leader_start, uint64_t s
   stats_ = {};
   seed_ = seed;
   replans_ = 0;
+  pending_ = false;
   tracker_ = PathTracker(s_.tracker);
   planFrom(leader_start);
 }
@@ -80,6 +81,9 @@ void OmplController::resetInWorld(const FormationEnv& env, uint64_t seed) {
 }
 
 ControlOutput OmplController::command(const LeaderView& view) {
+  // The copy of the world catches up with the last decision's command, as executed.
+  if (pending_ && mirror_ && mirror_->outcome() == Outcome::kRunning) mirror_->step(executed_);
+  pending_ = false;
   if (plan_.solved && !tracker_.done() && tracker_.deviation(view.pose) > s_.replan_deviation_m &&
       replans_ < s_.max_replans) {
     ++replans_;
@@ -87,7 +91,8 @@ ControlOutput OmplController::command(const LeaderView& view) {
   }
   const ControlOutput out = plan_.solved ? ControlOutput{tracker_.command(view.pose), ControlStatus::kOk}
                                          : ControlOutput{{0.0, 0.0}, ControlStatus::kNoPlan};
-  if (mirror_ && mirror_->outcome() == Outcome::kRunning) mirror_->step(out.command);
+  executed_ = out.command;
+  pending_ = true;
   return out;
 }
 

@@ -37,6 +37,8 @@ class OmplController final : public Controller {
   /// A copy that tracks the current plan (sharing the planner) and neither replans nor predicts:
   /// a shield's prediction continues with it.
   std::unique_ptr<Controller> clone() const override;
+  /// A shield's command instead of its own: the copy of the world follows what was executed.
+  void executed(const Command& command) override { executed_ = command; }
   const PlanResult& lastPlan() const { return plan_; }
   /// The prediction of the plan in use (outcome kRunning without predict_follower).
   const Prediction& lastPrediction() const { return prediction_; }
@@ -58,6 +60,8 @@ class OmplController final : public Controller {
   /// deterministic, so it stays equal to the real one).
   std::shared_ptr<FormationEnv> mirror_, sim_;  ///< sim_: the world predictions run in (a clone drops both)
   ControllerStats stats_;
+  Command executed_;     ///< the last decision's executed command, stepped into mirror_ at the next
+  bool pending_ = false; ///< executed_ is still to be stepped into mirror_
   uint64_t seed_ = 0;
   int replans_ = 0;
 };

@@ -13,6 +13,7 @@ Usage: scripts/paired.py --ref LABEL RUN_DIR_OR_CSV [...] [--label A --label B .
 """
 import argparse
 import csv
+import gzip
 import math
 import os
 import sys
@@ -32,13 +33,15 @@ def wilson(k, n, z=1.959964):
 
 def load(paths, labels):
     """{label: {(maps, delay, episode): (seed, map, success, follower clearance, formation error)}}
-    from the runs' episodes.csv."""
+    from the runs' episodes.csv (or episodes.csv.gz, as committed runs keep them)."""
     out = {}
     for p in paths:
         f = os.path.join(p, "episodes.csv") if os.path.isdir(p) else p
+        if not os.path.exists(f) and os.path.exists(f + ".gz"):
+            f += ".gz"
         if not os.path.exists(f):
             raise SystemExit("paired: no episodes.csv at %s" % p)
-        with open(f) as fh:
+        with (gzip.open(f, "rt") if f.endswith(".gz") else open(f)) as fh:
             for r in csv.DictReader(fh):
                 if labels and r["label"] not in labels:
                     continue

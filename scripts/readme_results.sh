@@ -15,24 +15,15 @@ S2=data/models/speed/v045-follower-sensing-seed-2/leader.pt
 $bin/compare --controllers dqn:model=$S2,${W#dqn:} --maps suite --episodes 600 --out "$out/shipped/seed-2/suite"
 $bin/compare --controllers dqn:model=$S2,${W#dqn:} --maps hard,generalization --episodes 500 --out "$out/shipped/seed-2/maps"
 $bin/compare --controllers dqn:model=data/models/leader_suite.pt,shield=1 --maps suite --episodes 600 --out "$out/shipped/previous"
-# The same with the berth window (both robots' clearance, within 1.5 of the best Q), on the same
-# maps, and its second seed (about 10 minutes).
-B=$W,berth_q=1.5,berth=0.25,berth_pair=1,margin_lag=0.1
-$bin/compare --controllers $B --maps suite --episodes 600 --out "$out/shipped/berth/suite"
-$bin/compare --controllers $B --maps easy,medium,hard,generalization,varied --episodes 500 --out "$out/shipped/berth/maps"
-$bin/compare --controllers $B --maps data/maps/extra --episodes 100 --out "$out/shipped/berth/extra"
-$bin/compare --controllers dqn:model=$S2,${B#dqn:} --maps suite --episodes 600 --out "$out/shipped/seed-2/berth/suite"
-$bin/compare --controllers dqn:model=$S2,${B#dqn:} --maps hard,generalization --episodes 500 --out "$out/shipped/seed-2/berth/maps"
-# The shipped setting: the same, giving way (no wait, no berth window) after half the episode's
-# time (about 10 minutes).
-H=$B,hurry=0.5
-# The same setting as the preset `shipped`, and the preset `network` (about 2 minutes).
+# The presets `shipped` (leader.pt behind its shield with stall recovery) and `network` on the
+# suite and on hard and generalization; every leader with and without the shield (about 8
+# minutes). The earlier shipped setting's runs (shipped/berth/, shipped/hurry/) used the berth
+# window in Q units (berth_q), since removed: they stay as its record.
 $bin/compare --controllers shipped,network --maps suite --episodes 600 --out "$out/shipped/presets-suite"
-$bin/compare --controllers $H --maps suite --episodes 600 --out "$out/shipped/hurry/suite"
-$bin/compare --controllers $H --maps easy,medium,hard,generalization,varied --episodes 500 --out "$out/shipped/hurry/maps"
-$bin/compare --controllers $H --maps data/maps/extra --episodes 100 --out "$out/shipped/hurry/extra"
-$bin/compare --controllers dqn:model=$S2,${H#dqn:} --maps suite --episodes 600 --out "$out/shipped/seed-2/hurry/suite"
-$bin/compare --controllers dqn:model=$S2,${H#dqn:} --maps hard,generalization --episodes 500 --out "$out/shipped/seed-2/hurry/maps"
+$bin/compare --controllers shipped,network --maps hard,generalization --episodes 500 --out "$out/shipped/presets-maps"
+$bin/compare --controllers shipped,network --maps data/maps/suite/suite-00009.yaml --episodes 1 --out "$out/shipped/figure"
+$bin/compare --controllers network,shipped,apf-path,apf-path:shield=1,recover=1,ompl-predict,ompl-predict:shield=1,recover=1 \
+  --maps suite --episodes 600 --out "$out/shield-every-leader"
 # The suite leader shipped before the current one (leader_suite.pt) and its final network on the
 # fixed maps, generalization and varied maps, on the extra rooms and on the suite.
 $bin/compare --model data/models/leader_suite.pt --controllers dqn,dqn:model=data/models/leader_suite_last.pt --maps easy,medium,hard,generalization,varied --episodes 500 --out "$out/leader-suite/maps"
@@ -69,16 +60,6 @@ $bin/plot_runs --maps suite --out "$out/suite-all/success_vs_difficulty" --only 
   --only apf:path=1,lookahead=0.8,path_margin=0.25 --only apf:waypoints=1 --only ompl --only ompl:follower_aware=1 --only apf \
   --only dqn:model=data/models/leader_varied.pt --only dqn:model=data/models/leader_per.pt \
   "$out/suite-shield" "$out/suite-predict" "$out/suite-apf-path" "$out/suite"
-$bin/plot_runs --maps suite --out "$out/shipped/success_vs_difficulty" \
-  --only $H --name "dqn (shipped leader.pt), the shipped shield setting" --only dqn:model=$S2,${H#dqn:} --name "the same, seed 2" \
-  --only $B --name "dqn (shipped leader.pt), the same without hurry=0.5" \
-  --only dqn --name "dqn (shipped leader.pt alone)" --only dqn:model=data/models/leader_suite.pt,shield=1 --name "dqn leader_suite (shipped before), shield=1" \
-  --only ompl:predict=1 --name ompl:predict=1 --only apf:path=1,lookahead=0.8,path_margin=0.25 --name apf:path=1,lookahead=0.8,path_margin=0.25 \
-  --only apf:waypoints=1 --name apf:waypoints=1 --only ompl --name ompl --only ompl:follower_aware=1 --name ompl:follower_aware=1 \
-  --only apf --name apf --only dqn:model=data/models/leader_per.pt --name "dqn leader_per (the paper's system)" \
-  "$out/shipped/hurry/suite" "$out/shipped/seed-2/hurry/suite" "$out/shipped/berth/suite" "$out/shipped/suite" \
-  "$out/shipped/previous" \
-  "$out/suite-predict" "$out/suite-apf-path" "$out/suite"
 # The Reeds-Shepp solvers, paired on hard (about 20 minutes).
 $bin/compare --controllers ompl,ompl:rs_solver=exact,ompl:follower_aware=1,ompl:follower_aware=1,rs_solver=exact --maps hard --episodes 500 --out "$out/planning-speed"
 # Ablation seeds 2 and 3 beside seed 1.

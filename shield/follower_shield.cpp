@@ -13,10 +13,11 @@ void validateShield(const ShieldSettings& s, const std::string& c) {
     throw std::invalid_argument(c + ": the shield's horizon, candidates and hold must be at least 1");
   if (s.recovery.on && (s.recovery.after < 1 || s.recovery.drive < 1))
     throw std::invalid_argument(c + ": the recovery's recover_after and recover_for must be at least 1");
-  for (double x : {s.wait_m, s.margin_m, s.wait_speed_mps, s.margin_lag_m, s.berth_q, s.berth_m, s.hurry})
+  for (double x : {s.wait_m, s.margin_m, s.wait_speed_mps, s.margin_lag_m, s.berth_m, s.hurry})
     if (!(std::isfinite(x) && x >= 0))
-      throw std::invalid_argument(c + ": the shield's wait, wait_speed, margin, margin_lag, berth_q, berth and hurry must be "
+      throw std::invalid_argument(c + ": the shield's wait, wait_speed, rim_margin, margin_lag, berth and hurry must be "
                                       "finite and non-negative");
+  if (s.berth_rank < 0) throw std::invalid_argument(c + ": the shield's berth_rank must be non-negative");
   if (s.pace && s.wait_m <= 0) throw std::invalid_argument(c + ": the shield's pace needs a wait");
 }
 
@@ -55,6 +56,7 @@ ControlOutput ShieldedController::command(const LeaderView& view) {
   const Command c = paced(shieldedCommand(own.command), *mirror_);
   ++stats_.shielded;
   stats_.interventions += c.v != own.command.v || c.w != own.command.w;
+  leader_->executed(c);
   mirror_->step(c);
   recovery_.observe(mirror_->leader());
   return {c, own.status};
@@ -87,15 +89,14 @@ ShieldedController::Lasting ShieldedController::lasts(const Command& candidate, 
   });
 }
 
-std::vector<Alternative> ShieldedController::candidates(const Command& proposal) const {
-  std::vector<Alternative> order = leader_->alternatives();
+std::vector<Command> ShieldedController::candidates(const Command& proposal) const {
+  std::vector<Command> order = leader_->alternatives();
   if (!order.empty()) return order;
   // A leader without alternatives: its command, then the table's actions nearest to it first.
-  order.push_back({proposal, 0.0});
-  std::vector<Command> rest = table_.actions;
+  order = table_.actions;
   const auto gap = [&](const Command& a) { return std::hypot((a.v - proposal.v) / 0.5, a.w - proposal.w); };
-  std::stable_sort(rest.begin(), rest.end(), [&](const Command& a, const Command& b) { return gap(a) < gap(b); });
-  for (size_t k = 0; k < rest.size(); ++k) order.push_back({rest[k], -1.0 - static_cast<double>(k)});
+  std::stable_sort(order.begin(), order.end(), [&](const Command& a, const Command& b) { return gap(a) < gap(b); });
+  order.insert(order.begin(), proposal);
   return order;
 }
 
@@ -114,42 +115,39 @@ Command ShieldedController::shieldedCommand(const Command& proposal) {
   return shielded(candidates(proposal), from);
 }
 
-Command ShieldedController::shielded(const std::vector<Alternative>& given, const std::vector<double>& from) {
-  std::vector<Alternative> order = given;
+Command ShieldedController::shielded(const std::vector<Command>& given, const std::vector<double>& from) {
+  std::vector<Command> order = given;
   if (const double slow = slowSpeed(*mirror_); slow > 0 && !s_.pace)  // wait for the follower: slow ones first
-    std::stable_partition(order.begin(), order.end(), [&](const Alternative& a) { return a.command.v <= slow; });
+    std::stable_partition(order.begin(), order.end(), [&](const Command& a) { return a.v <= slow; });
   const int tried = std::min<int>(s_.candidates, static_cast<int>(order.size()));
   std::vector<std::optional<Lasting>> seen(static_cast<size_t>(tried));  // predictions are deterministic
   const auto at = [&](int k) -> const Lasting& {
-    if (!seen[k]) seen[k] = lasts(order[k].command, from);
+    if (!seen[k]) seen[k] = lasts(order[k], from);
     return *seen[k];
   };
-  if (const int widest = widestBerth(order, tried, at); widest >= 0) return order[widest].command;
+  if (const int widest = widestBerth(tried, at); widest >= 0) return order[widest];
   int longest = 0, longest_len = -1, first_safe = -1;
   Lasting first{0, 0};
   for (int k = 0; k < tried; ++k) {
     const Lasting& l = at(k);
-    if (l.clear > s_.horizon && preferred(l, first_safe >= 0 ? &first : nullptr)) return order[k].command;
+    if (l.clear > s_.horizon && preferred(l, first_safe >= 0 ? &first : nullptr)) return order[k];
     if (l.safe > s_.horizon) {
       if (first_safe < 0) first_safe = k, first = l;
       continue;
     }
     if (l.safe > longest_len) longest = k, longest_len = l.safe;
   }
-  return order[first_safe >= 0 ? first_safe : longest].command;
+  return order[first_safe >= 0 ? first_safe : longest];
 }
 
 template <class At>
-int ShieldedController::widestBerth(const std::vector<Alternative>& order, int tried, At at) {
-  if ((s_.berth_q <= 0 && s_.berth_rank <= 0) || hurrying(*mirror_)) return -1;
-  const auto inWindow = [&](int k) {
-    return s_.berth_rank > 0 ? k < s_.berth_rank : order[k].score >= order[0].score - s_.berth_q;
-  };
+int ShieldedController::widestBerth(int tried, At at) {
+  if (s_.berth_rank <= 0 || hurrying(*mirror_)) return -1;
   int best = -1;
   double widest = -1.0;
   Lasting first{0, 0};
   bool have_first = false;
-  for (int k = 0; k < tried && inWindow(k); ++k) {
+  for (int k = 0; k < std::min(tried, s_.berth_rank); ++k) {
     const Lasting& l = at(k);
     if (l.safe <= s_.horizon) continue;
     if (!have_first) first = l, have_first = true;

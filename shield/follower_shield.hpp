@@ -18,7 +18,7 @@
 namespace fb {
 
 /// The shield's settings. With a margin, a candidate that lasts while both robots keep that rim
-/// clearance comes first, then one that only avoids collisions. With a berth window (berth_q),
+/// clearance comes first, then one that only avoids collisions. With a berth window (berth_rank),
 /// the first candidates are compared by the follower's predicted clearance. The defaults were
 /// tuned on suite-family rooms outside data/maps/suite.
 struct ShieldSettings {
@@ -35,13 +35,11 @@ struct ShieldSettings {
                         ///< faster than "slow" come after the others (a leader that waits)
   double wait_speed_mps = 0.0;  ///< with a wait, "slow" is no faster than this; 0: the
                                 ///< follower's speed limit
-  double berth_q = 0.0;  ///< > 0: among the candidates that last the horizon (and keep the margin)
-                         ///< whose score is within this of the first candidate's, the one whose
-                         ///< follower keeps the widest predicted rim clearance (counted up to
-                         ///< `berth_m`), the earlier on a tie
-  int berth_rank = 0;    ///< > 0: the berth window is the first berth_rank candidates instead
-  double berth_m = 0.3;  ///< with berth_q: the clearance beyond which candidates are not told apart [m]
-  bool berth_pair = false;  ///< with berth_q: the berth is the least rim clearance of both robots
+  int berth_rank = 0;   ///< > 0: among the first berth_rank candidates that last the horizon (and
+                        ///< keep the margin), the one whose follower keeps the widest predicted
+                        ///< rim clearance (counted up to `berth_m`), the earlier on a tie
+  double berth_m = 0.3;  ///< with berth_rank: the clearance beyond which candidates are not told apart [m]
+  bool berth_pair = false;  ///< with berth_rank: the berth is the least rim clearance of both robots
   double hurry = 0.0;  ///< > 0: once this fraction of the episode's time limit has passed, the
                       ///< wait and the berth window are off (the leader makes for the goal)
   bool pace = false;  ///< with a wait: slow the chosen command along its own arc (v and w scaled
@@ -86,12 +84,13 @@ class ShieldedController : public Controller {
   template <class NextCommand>
   Lasting predict(const std::vector<double>& from, NextCommand next);
   /// This decision's candidates: the leader's command, then its alternatives or the table's.
-  std::vector<Alternative> candidates(const Command& proposal) const;
+  std::vector<Command> candidates(const Command& proposal) const;
   /// The shield's choice among the candidates, from the mirror's state `from`.
-  Command shielded(const std::vector<Alternative>& order, const std::vector<double>& from);
-  /// With a berth window: the candidate of the widest berth among the first ones; -1: none.
+  Command shielded(const std::vector<Command>& order, const std::vector<double>& from);
+  /// With a berth window: the index of the candidate of the widest berth among the first ones
+  /// (`at(k)`: candidate k's prediction); -1: none.
   template <class At>
-  int widestBerth(const std::vector<Alternative>& order, int tried, At at);
+  int widestBerth(int tried, At at);
   bool preferred(const Lasting& l, const Lasting* first) const;
   /// The command of this decision: the recovery's while one runs and its prediction lasts the
   /// horizon, else the shield's choice.

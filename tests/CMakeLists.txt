@@ -22,7 +22,7 @@ foreach(suite test_replay test_agent test_model_file test_trainer test_native_up
   fb_torch_test(${suite} fb_learning)
 endforeach()
 fb_torch_test(test_dqn_controller fb_learning fb_shield)
-fb_test(test_controllers fb_baselines fb_planners fb_ompl)
+fb_test(test_controllers fb_baselines fb_planners fb_shield fb_ompl)
 fb_test(test_shield fb_shield)
 fb_torch_test(test_eval fb_eval)
 

@@ -151,13 +151,13 @@ PY
     expect_error "wait_speed= needs wait > 0" "$bin/compare" --controllers dqn:shield=1,wait_speed=0.31 --out "$work/o"
     expect_error "pace= needs wait > 0" "$bin/compare" --controllers dqn:shield=1,pace=1 --out "$work/o"
     expect_error "pace= needs shield=1" "$bin/compare" --controllers dqn:pace=1 --out "$work/o"
-    expect_error "margin_lag= needs rim_margin > 0 or berth_q > 0" "$bin/compare" --controllers dqn:shield=1,margin_lag=0.2 --out "$work/o"
+    expect_error "margin_lag= needs rim_margin > 0 or berth_rank > 0" "$bin/compare" --controllers dqn:shield=1,margin_lag=0.2 --out "$work/o"
     expect_error "margin_lag=nan" "$bin/compare" --controllers dqn:shield=1,rim_margin=0.1,margin_lag=nan --out "$work/o"
-    expect_error "berth_q= needs shield=1" "$bin/compare" --controllers dqn:berth_q=1 --out "$work/o"
-    expect_error "berth= needs berth_q > 0" "$bin/compare" --controllers dqn:shield=1,berth=0.2 --out "$work/o"
-    expect_error "berth_pair= needs berth_q > 0" "$bin/compare" --controllers dqn:shield=1,berth_pair=1 --out "$work/o"
-    expect_error "berth_q=-1" "$bin/compare" --controllers dqn:shield=1,berth_q=-1 --out "$work/o"
-    expect_error "hurry= needs wait > 0 or berth_q > 0" "$bin/compare" --controllers dqn:shield=1,hurry=0.5 --out "$work/o"
+    expect_error "berth_rank= needs shield=1" "$bin/compare" --controllers dqn:berth_rank=3 --out "$work/o"
+    expect_error "berth= needs berth_rank > 0" "$bin/compare" --controllers dqn:shield=1,berth=0.2 --out "$work/o"
+    expect_error "berth_pair= needs berth_rank > 0" "$bin/compare" --controllers dqn:shield=1,berth_pair=1 --out "$work/o"
+    expect_error "berth_rank=-1" "$bin/compare" --controllers dqn:shield=1,berth_rank=-1 --out "$work/o"
+    expect_error "hurry= needs wait > 0 or berth_rank > 0" "$bin/compare" --controllers dqn:shield=1,hurry=0.5 --out "$work/o"
     expect_error "hurry=2" "$bin/compare" --controllers dqn:shield=1,wait=0.5,hurry=2 --out "$work/o"
     expect_error "recover= needs shield=1" "$bin/compare" --controllers dqn:recover=1 --out "$work/o"
     expect_error "recover_for= needs recover=1" "$bin/compare" --controllers dqn:shield=1,recover_for=40 --out "$work/o"
@@ -625,6 +625,9 @@ PY
     want=$(python3 -c "import json,sys; p=json.load(open(sys.argv[1]))['paired'][0]; print('%d / %d' % (p['a_only'], p['b_only']))" "$work/both/summary.json")
     python3 scripts/paired.py "$work/a" "$work/b" --ref apf >"$work/out" || fail "paired.py"
     grep -q "apf:waypoints=1 .* $want, p = " "$work/out" || { cat "$work/out"; fail "paired.py does not give compare's $want"; }
+    gzip "$work/b/episodes.csv"  # committed runs keep their episodes compressed
+    python3 scripts/paired.py "$work/a" "$work/b" --ref apf >"$work/out2" || fail "paired.py on episodes.csv.gz"
+    cmp -s "$work/out" "$work/out2" || fail "paired.py reads a compressed episodes.csv otherwise"
     # and the clearance and formation error on the episodes both succeed in, as compare's
     "$bin/compare" --controllers apf:waypoints=1,apf:waypoints=1,v_max=0.3 --maps hard --episodes 12 --out "$work/slow" --quiet >/dev/null || fail "compare slow"
     both=$(python3 -c "import json,sys; p=json.load(open(sys.argv[1]))['paired'][0]; c=p['both_follower_min_clearance_m']; f=p['both_formation_error_m']; print('both %d: clearance %.3f / %.3f m, formation error %.3f / %.3f m' % (p['both'], c[0], c[1], f[0], f[1]))" "$work/slow/summary.json")

@@ -14,6 +14,7 @@
 #include "planners/ompl_controller.hpp"
 #include "planners/path_tracker.hpp"
 #include "planners/seeded_kpiece.hpp"
+#include "shield/follower_shield.hpp"
 #include "planners/reeds_shepp_distance.hpp"
 #include "planners/reeds_shepp_planner.hpp"
 #include "planners/se2_nearest_neighbors.hpp"
@@ -438,6 +439,32 @@ TEST(ReedsShepp, KpieceGridsDrawTheSameInEveryPlan) {
       }
     }
   }
+}
+
+/// The follower-predicting planner behind the shield: its copy of the world follows the commands
+/// the shield executed, not its own (it used to step its copy with its own command, which ended
+/// the copy in a collision the world never had, and a replan then predicted from an ended state).
+TEST(OmplController, BehindTheShieldItsWorldCopyFollowsTheExecutedCommands) {
+  OmplSettings o;
+  o.predict_follower = true;
+  o.planner.ptc_checks = 300;
+  ShieldSettings s;
+  s.on = true;
+  s.recovery.on = true;
+  ShieldedController shielded(std::make_unique<OmplController>(o), s, "ompl");
+  FormationEnv env;
+  int plans = 0, changed = 0;
+  for (uint64_t e = 0; e < 6; ++e) {
+    env.reset(suiteMap(7001 + e), e);
+    shielded.resetInWorld(env, e);
+    StepResult r;
+    do r = env.step(shielded.command(env.view()).command);
+    while (!r.terminated && !r.truncated);
+    plans += shielded.stats().plans;
+    changed += shielded.stats().interventions;
+  }
+  EXPECT_GE(plans, 6);
+  EXPECT_GT(changed, 0);
 }
 
 /// APF builds its obstacle world with the evaluator's backend, not a fixed one.

@@ -518,7 +518,7 @@ TEST(DqnController, BerthWindowWidensTheFollowersClearance) {
   // Four tuning rooms (make_maps --family suite --seed 5001; compare's episodes 61, 120, 142 and
   // 149) where the shipped network behind the shield with the recovery and the paced wait
   // succeeds with its follower 0.002-0.13 m from the map at the closest; taking, among the
-  // collision-free candidates within 1 of the best Q, the one whose follower keeps the widest
+  // first four collision-free candidates in order of Q, the one whose follower keeps the widest
   // predicted clearance gives it 0.18-0.30 m and still succeeds (on the machine the test was
   // written on; another CPU's rounding may move an episode). Counting both robots' clearance
   // instead widens it as well.
@@ -528,7 +528,7 @@ TEST(DqnController, BerthWindowWidensTheFollowersClearance) {
   const std::vector<int> episodes{61, 120, 142, 149};
   const auto room = [](int i) { return suiteMap(5001 + static_cast<uint64_t>(i % 300)); };
   ShieldedDqn narrow(m, s);
-  s.berth_q = 1.0;
+  s.berth_rank = 4;
   ShieldedDqn wide(m, s);
   std::vector<double> narrow_clear, wide_clear;
   EXPECT_GE(episodeSuccesses(narrow, m, episodes, room, nullptr, &narrow_clear), 3);

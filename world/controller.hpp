@@ -32,12 +32,6 @@ struct ControllerStats {
                           ///< wrapped leader's own proposal (its greedy action)
 };
 
-/// A candidate command and the wrapped leader's score of it (higher is better: a DQN's Q-value).
-struct Alternative {
-  Command command;
-  double score = 0.0;
-};
-
 class Controller {
  public:
   virtual ~Controller() = default;
@@ -62,13 +56,16 @@ class Controller {
   // What a shield (shield/) may ask of the leader it wraps.
   /// This decision's candidates, best first, the first being the command just returned (a DQN:
   /// every action in order of Q); empty: the shield orders its own candidates.
-  virtual std::vector<Alternative> alternatives() const { return {}; }
+  virtual std::vector<Command> alternatives() const { return {}; }
   /// A copy in the current state whose commands continue this leader's policy in a prediction;
   /// null: predictions hold the candidate throughout.
   virtual std::unique_ptr<Controller> clone() const { return nullptr; }
   /// Takes in a decision's view without deciding (a copy in a prediction, while a candidate is
   /// held); by default command(), its result dropped.
   virtual void observe(const LeaderView& view) { command(view); }
+  /// The command the world executed this decision, when a shield replaced this leader's own: a
+  /// leader that keeps a copy of the world steps it with this one. By default nothing.
+  virtual void executed(const Command& command) { (void)command; }
 };
 
 }  // namespace fb
