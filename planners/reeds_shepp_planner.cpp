@@ -447,4 +447,18 @@ PlanResult ReedsSheppPlanner::plan(const Pose2& start, uint32_t seed) {
   return r;
 }
 
+bool kpieceGridSeedingHolds() {
+  // Where the member the header names lies in a grid, found without constructing one (building
+  // and destroying OMPL's grids in an instrumented translation unit breaks them under ASan):
+  // OMPL 1.5 declares the generator last, so it must end the object, up to padding.
+  using Grid = kpiece::Open<og::KPIECE1>::Grid;
+  alignas(Grid) unsigned char storage[sizeof(Grid)];
+  const Grid* g = reinterpret_cast<const Grid*>(storage);
+  const auto member = get(kpiece::Kpiece1Rng{});
+  const auto offset = reinterpret_cast<const unsigned char*>(&(g->*member)) - storage;
+  const auto end = static_cast<std::ptrdiff_t>(offset + sizeof(ompl::RNG));
+  return offset > 0 && end <= static_cast<std::ptrdiff_t>(sizeof(Grid)) &&
+         static_cast<std::ptrdiff_t>(sizeof(Grid)) - end < static_cast<std::ptrdiff_t>(alignof(Grid));
+}
+
 }  // namespace fb

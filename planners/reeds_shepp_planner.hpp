@@ -79,4 +79,11 @@ class ReedsSheppPlanner {
   std::unique_ptr<CollisionWorld> world_;
 };
 
+/// Whether planners/seeded_kpiece.hpp reaches the grid's own generator in this OMPL's layout: the
+/// member it seeds is an ompl::RNG that ends a KPIECE grid, where OMPL 1.5 declares it (that the
+/// seeding takes effect is ReedsShepp.KpieceGridsDrawTheSameInEveryPlan's test). It lives beside
+/// the planners because OMPL's grid templates must not be built in a second translation unit
+/// (the tests' one broke them under ASan).
+bool kpieceGridSeedingHolds();
+
 }  // namespace fb

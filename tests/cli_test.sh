@@ -62,7 +62,9 @@ case "$case_name" in
   atomic_writes_sync)
     # every atomic write flushes the file before its rename and the folder after it
     command -v strace >/dev/null || fail "strace not found (scripts/install_deps.sh installs it)"
-    strace -f -e trace=fsync,rename,renameat,renameat2 -o "$work/trace" "$bin/make_maps" --family varied --count 1 --seed 3 --out "$work/m" >/dev/null 2>&1 ||
+    # (LeakSanitizer cannot run under ptrace: a sanitizer build checks leaks everywhere else)
+    ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" \
+      strace -f -e trace=fsync,rename,renameat,renameat2 -o "$work/trace" "$bin/make_maps" --family varied --count 1 --seed 3 --out "$work/m" >/dev/null 2>&1 ||
       fail "make_maps under strace"
     awk '/fsync/ { f++ } /rename/ { if (f < 1) exit 1; r++ } END { if (r < 1 || f < 2) exit 1 }' "$work/trace" ||
       { cat "$work/trace"; fail "no fsync before the rename, or none of the folder after it"; }

@@ -13,7 +13,6 @@
 #include "collision/collision_world.hpp"
 #include "planners/ompl_controller.hpp"
 #include "planners/path_tracker.hpp"
-#include "planners/seeded_kpiece.hpp"
 #include "shield/follower_shield.hpp"
 #include "planners/reeds_shepp_distance.hpp"
 #include "planners/reeds_shepp_planner.hpp"
@@ -490,23 +489,9 @@ TEST(PathGuide, BuildFromStartsWhereTheRobotStands) {
   EXPECT_LT((g.at(0.0) - at).norm(), 1e-6);
 }
 
-/// The member that seedGrid seeds is the grid's own generator: inside the grid object, of OMPL's
-/// RNG type, and seeded with the salted seed (fails loudly if OMPL's layout moves it).
-TEST(SeededKpiece, ReachesTheGridGeneratorOfThisOmpl) {
-  using Grid = fb::kpiece::Open<ompl::geometric::KPIECE1>::Grid;
-  Grid a([](auto*) {});
-  Grid b([](auto*) {});
-  fb::kpiece::seedGrid<kpiece::Kpiece1Rng>(a, 1234, 1);
-  fb::kpiece::seedGrid<kpiece::Kpiece1Rng>(b, 1234, 1);
-  ompl::RNG& ra = a.*get(fb::kpiece::Kpiece1Rng{});
-  ompl::RNG& rb = b.*get(fb::kpiece::Kpiece1Rng{});
-  const char* p = reinterpret_cast<const char*>(&ra);
-  const char* g = reinterpret_cast<const char*>(&a);
-  EXPECT_GE(p, g);
-  EXPECT_LE(p + sizeof(ompl::RNG), g + sizeof(Grid));
-  EXPECT_EQ(ra.getLocalSeed(), 1234u ^ 0x9e3779b9u);
-  for (int i = 0; i < 8; ++i) EXPECT_EQ(ra.uniform01(), rb.uniform01());
-}
+/// The member that planners/seeded_kpiece.hpp seeds is the grid's own generator (fails loudly if
+/// OMPL's layout moves it).
+TEST(SeededKpiece, ReachesTheGridGeneratorOfThisOmpl) { EXPECT_TRUE(kpieceGridSeedingHolds()); }
 
 TEST(ReedsShepp, UnknownPlannerIsAnErrorListingTheKnownOnes) {
   try {
