@@ -61,7 +61,6 @@ bench: build
 	@$(BUILD_DIR)/bin/bench_world
 	@$(BUILD_DIR)/bin/bench_learning
 	@$(BUILD_DIR)/bin/bench_planning
-	@$(BUILD_DIR)/bin/bench_shield
 
 clean:
 	rm -rf $(BUILD_DIR) $(BUILD_DIR).configure.log

@@ -2,13 +2,13 @@
 // driving the suite's rooms, behind the shipped shield (shield=1,recover=1), behind the former
 // shipped setting's structure (the paced wait, a berth window of four, margin_lag and hurry:
 // the old path, with berth_rank in place of the removed berth_q) and alone, in the same run.
-// Episodes start again as they end; each decision is timed, the episode starts are not.
+// Episodes start again as they end; each decision is timed, the episode starts are not. Part of
+// bench_learning (its main configures the runtime).
 #include <benchmark/benchmark.h>
 
 #include <memory>
 
 #include "learning/dqn_controller.hpp"
-#include "learning/runtime.hpp"
 #include "shield/follower_shield.hpp"
 #include "world/formation_env.hpp"
 #include "world/map.hpp"
@@ -56,10 +56,3 @@ void BM_ShieldedDecision(benchmark::State& state) {
 BENCHMARK(BM_ShieldedDecision)->Arg(0)->Arg(1)->Arg(2)->ArgName("setting")->Unit(benchmark::kMicrosecond)->MinTime(5.0);
 
 }  // namespace
-
-int main(int argc, char** argv) {
-  fb::configureTorchRuntime();
-  benchmark::Initialize(&argc, argv);
-  benchmark::RunSpecifiedBenchmarks();
-  return 0;
-}
