@@ -92,11 +92,7 @@ ControllerSpec resolvePreset(const ControllerSpec& spec, const ControllerRegistr
   out.params = p.settings;
   if (out.params.count("model") && !out.params["model"].empty() && std::filesystem::path(out.params["model"]).is_relative())
     out.params["model"] = (root / out.params["model"]).lexically_normal().string();
-  for (const auto& [k, v] : spec.params) {
-    if (!registry.find(p.controller).params.count(k))
-      throw std::invalid_argument("preset '" + p.name + "' (controller " + p.controller + ") has no parameter '" + k + "'");
-    out.params[k] = v;  // the override
-  }
+  for (const auto& [k, v] : spec.params) out.params[k] = v;  // the overrides (checked with the rest by effectiveParams)
   return out;
 }
 

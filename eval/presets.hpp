@@ -35,7 +35,8 @@ std::vector<Preset> listPresets(const std::filesystem::path& dir, const Controll
 /// `spec` with a preset resolved: the preset's controller, its settings under the spec's own
 /// parameters (a relative model path of the preset taken from `root`), the text kept as the
 /// label. A spec naming a controller is returned unchanged. Throws std::invalid_argument for a
-/// name that is neither a controller nor a preset, listing both.
+/// name that is neither a controller nor a preset, listing both; the overrides are checked with
+/// every other parameter by ControllerRegistry::effectiveParams.
 ControllerSpec resolvePreset(const ControllerSpec& spec, const ControllerRegistry& registry,
                              const std::filesystem::path& presets_dir, const std::filesystem::path& root);
 /// Every controller and preset with its one-line description (`compare --list-controllers`).

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "learning/model_file.hpp"
+#include "world/formation_env.hpp"
 #include "world/map.hpp"
 
 namespace fb {
@@ -74,7 +75,7 @@ bool tryReadChecked(torch::serialize::InputArchive& ar, const std::string& key, 
 }
 
 int64_t wholeIn(double x, int64_t lo, int64_t hi, const std::string& what) {
-  if (!(x >= static_cast<double>(lo) && x <= static_cast<double>(hi)) || x != std::floor(x))
+  if (!isWholeIn(x, static_cast<double>(lo), static_cast<double>(hi)))
     throw CheckpointError("checkpoint: " + what + " is not a whole number in [" + std::to_string(lo) + ", " +
                           std::to_string(hi) + "]");
   return static_cast<int64_t>(x);

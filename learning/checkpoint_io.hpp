@@ -61,11 +61,8 @@ void asCheckpointError(const std::string& source, F&& f) {
     const std::string w = e.what();
     if (w.rfind(source, 0) == 0) throw;
     throw CheckpointError(source + ": " + w);
-  } catch (const c10::Error& e) {
-    std::string w = e.what_without_backtrace();
-    throw CheckpointError(source + ": damaged checkpoint: " + w.substr(0, w.find('\n')));
-  } catch (const std::exception& e) {
-    std::string w = e.what();
+  } catch (const std::exception& e) {  // LibTorch's c10::Error among them: its first line, without the backtrace
+    const std::string w = e.what();
     throw CheckpointError(source + ": damaged checkpoint: " + w.substr(0, w.find('\n')));
   }
 }

@@ -1,5 +1,7 @@
 #include "learning/n_step.hpp"
 
+#include "world/formation_env.hpp"
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -44,12 +46,12 @@ std::vector<double> NStepQueue::state() const {
 }
 
 void NStepQueue::restore(const std::vector<double>& s, int dim, int actions) {
-  const size_t n = s.empty() || !(s[0] >= 0 && s[0] < 64) ? 0 : static_cast<size_t>(s[0]);
-  if (s.empty() || s[0] != static_cast<double>(n) || static_cast<int>(n) >= n_ || s.size() != 1 + n * (2 + dim))
+  const size_t n = !s.empty() && isWholeIn(s[0], 0, n_ - 1) ? static_cast<size_t>(s[0]) : 0;
+  if (s.empty() || s[0] != static_cast<double>(n) || s.size() != 1 + n * (2 + dim))
     throw std::invalid_argument("checkpoint: an n-step queue of " + std::to_string(s.size()) + " numbers does not fit n = " +
                                 std::to_string(n_));
   for (size_t i = 0, k = 1; i < n; ++i, k += 2 + dim)
-    if (!(s[k] >= 0 && s[k] < actions) || s[k] != std::floor(s[k]) || !std::isfinite(s[k + 1]))
+    if (!isWholeIn(s[k], 0, actions - 1) || !std::isfinite(s[k + 1]))
       throw std::invalid_argument("checkpoint: a queued n-step transition has an action out of range or a reward that is not finite");
   q_.clear();
   for (size_t i = 0, k = 1; i < n; ++i, k += 2 + dim)

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -52,7 +53,13 @@ void readRng(torch::serialize::InputArchive& ar, const std::string& key, std::mt
   if (!in) throw CheckpointError("checkpoint entry '" + key + "' is not a generator state");
 }
 
-/// A float64 entry as a vector.
+/// A float64 entry as a vector; nullopt for an entry that older checkpoints lack.
+std::optional<std::vector<double>> tryReadDoubles(torch::serialize::InputArchive& ar, const std::string& key) {
+  torch::Tensor t;
+  if (!tryReadChecked(ar, key, torch::kFloat64, t)) return std::nullopt;
+  return std::vector<double>(t.data_ptr<double>(), t.data_ptr<double>() + t.numel());
+}
+/// The same for an entry every checkpoint has, of `numel` elements where that is not negative.
 std::vector<double> readDoubles(torch::serialize::InputArchive& ar, const std::string& key, int64_t numel = -1) {
   const torch::Tensor t = readChecked(ar, key, torch::kFloat64, numel);
   return std::vector<double>(t.data_ptr<double>(), t.data_ptr<double>() + t.numel());
@@ -135,9 +142,8 @@ void readSlot(torch::serialize::InputArchive& ar, int i, Slot& sl, int actions, 
   sl.map_name = map.name;
   sl.env->restoreState(map, env);
   sl.stack.restore(std::vector<float>(st.data_ptr<float>(), st.data_ptr<float>() + st.numel()));
-  torch::Tensor q;
-  if (tryReadChecked(ar, k + "nstep", torch::kFloat64, q))  // absent from checkpoints before n-step returns: nothing queued
-    sl.nstep.restore(std::vector<double>(q.data_ptr<double>(), q.data_ptr<double>() + q.numel()), sl.stack.size(), actions);
+  if (const auto q = tryReadDoubles(ar, k + "nstep"))  // absent from checkpoints before n-step returns: nothing queued
+    sl.nstep.restore(*q, sl.stack.size(), actions);
 }
 
 /// The training settings a model file records: all but the session controls (time limits, threads,
@@ -358,10 +364,11 @@ void TrainingRun::restore(torch::serialize::InputArchive& saved) {
   if (!resumed_slots_)
     std::cerr << "train_leader: --envs or --episodes differs from the checkpoint's run; new episodes start from index "
               << resumed_started_ << " (a continuation, not an exact replay)\n";
-  torch::Tensor db, ds;
-  if (tryReadChecked(saved, "diagnostics_bytes", torch::kInt64, db, 1) && tryReadChecked(saved, "diagnostics", torch::kFloat64, ds) &&
+  torch::Tensor db;
+  std::optional<std::vector<double>> ds;
+  if (tryReadChecked(saved, "diagnostics_bytes", torch::kInt64, db, 1) && (ds = tryReadDoubles(saved, "diagnostics")) &&
       fs::exists(diag_path_)) {
-    diag_.restore(std::vector<double>(ds.data_ptr<double>(), ds.data_ptr<double>() + ds.numel()));
+    diag_.restore(*ds);
     diag_bytes_ = db.item<int64_t>();
     if (diag_bytes_ < 0 || diag_bytes_ > static_cast<int64_t>(fs::file_size(diag_path_, ec)))
       throw CheckpointError("checkpoint: diagnostics.csv is shorter than it recorded");

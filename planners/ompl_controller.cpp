@@ -22,8 +22,7 @@ Prediction OmplController::predict(const PlanResult& plan) {
   PathTracker tracker(s_.tracker);
   tracker.setPath(withDirections(plan.path));
   const PairPrediction p = predictPair(  // the plan driven to the episode's end, no replans
-      *sim_, mirror_->map(), mirror_->saveState(), 0, 0.0, [&](int) { return tracker.command(sim_->leader()); },
-      [](const StepResult&) {});
+      *sim_, mirror_->map(), mirror_->saveState(), 0, 0.0, [&](int) { return tracker.command(sim_->leader()); });
   return {p.end.outcome, p.decisions};
 }
 

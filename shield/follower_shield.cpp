@@ -66,10 +66,8 @@ template <class NextCommand>
 ShieldedController::Lasting ShieldedController::predict(const std::vector<double>& from, NextCommand next) {
   const std::unique_ptr<Controller> policy = leader_->clone();
   const int lasting = s_.horizon + 1;
-  const PairPrediction p = predictPair(
-      *sim_, mirror_->map(), from, s_.horizon, s_.margin_m,
-      [&](int d) { return paced(next(d, policy.get()), *sim_); },
-      [](const StepResult&) {});
+  const PairPrediction p = predictPair(*sim_, mirror_->map(), from, s_.horizon, s_.margin_m,
+                                       [&](int d) { return paced(next(d, policy.get()), *sim_); });
   const int clear = p.below_margin < 0 ? lasting : p.below_margin;
   if (p.end.outcome == Outcome::kSuccess || p.end.truncated)
     return {lasting, clear, recovery_.pathLength(), p.follower_clear_m, p.leader_clear_m};
@@ -115,8 +113,7 @@ Command ShieldedController::shieldedCommand(const Command& proposal) {
   return shielded(candidates(proposal), from);
 }
 
-Command ShieldedController::shielded(const std::vector<Command>& given, const std::vector<double>& from) {
-  std::vector<Command> order = given;
+Command ShieldedController::shielded(std::vector<Command> order, const std::vector<double>& from) {
   if (const double slow = slowSpeed(*mirror_); slow > 0 && !s_.pace)  // wait for the follower: slow ones first
     std::stable_partition(order.begin(), order.end(), [&](const Command& a) { return a.v <= slow; });
   const int tried = std::min<int>(s_.candidates, static_cast<int>(order.size()));

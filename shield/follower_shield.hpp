@@ -86,7 +86,7 @@ class ShieldedController : public Controller {
   /// This decision's candidates: the leader's command, then its alternatives or the table's.
   std::vector<Command> candidates(const Command& proposal) const;
   /// The shield's choice among the candidates, from the mirror's state `from`.
-  Command shielded(const std::vector<Command>& order, const std::vector<double>& from);
+  Command shielded(std::vector<Command> order, const std::vector<double>& from);
   /// With a berth window: the index of the candidate of the widest berth among the first ones
   /// (`at(k)`: candidate k's prediction); -1: none.
   template <class At>

@@ -242,7 +242,7 @@ void FormationEnv::restoreState(const Map& map, const std::vector<double>& v) {
   for (double x : v)
     if (!std::isfinite(x)) throw std::invalid_argument("a saved environment state holds a number that is not finite");
   auto whole = [&](size_t i, double lo, double hi, const char* what) {
-    if (!(v[i] >= lo && v[i] <= hi) || v[i] != std::floor(v[i]))
+    if (!isWholeIn(v[i], lo, hi))
       throw std::invalid_argument(std::string("a saved environment state's ") + what + " is out of range");
     return static_cast<int>(v[i]);
   };

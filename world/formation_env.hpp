@@ -163,6 +163,10 @@ class StartError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Whether a number read back from a saved state is a whole number in [lo, hi] (NaN is not): the
+/// check every count, index and enum of a saved state or checkpoint passes before it is cast.
+inline bool isWholeIn(double x, double lo, double hi) { return x >= lo && x <= hi && x == std::floor(x); }
+
 class FormationEnv {
  public:
   explicit FormationEnv(EnvSettings settings = {});

@@ -21,11 +21,10 @@ struct PairPrediction {
 };
 
 /// Restores `sim` to `from` on `map` and drives it up to `horizon` decisions (horizon < 1: until
-/// the episode ends). `command(d)` gives decision d's command; `after(result)` sees every step
-/// that does not end the episode (a policy's observation).
-template <class CommandFn, class AfterFn>
+/// the episode ends). `command(d)` gives decision d's command.
+template <class CommandFn>
 PairPrediction predictPair(FormationEnv& sim, const Map& map, const std::vector<double>& from, int horizon,
-                           double margin_m, CommandFn command, AfterFn after) {
+                           double margin_m, CommandFn command) {
   sim.restoreState(map, from);
   PairPrediction p;
   p.follower_clear_m = sim.followerClearance();
@@ -40,7 +39,6 @@ PairPrediction predictPair(FormationEnv& sim, const Map& map, const std::vector<
     p.follower_clear_m = std::min(p.follower_clear_m, sim.followerClearance());
     p.leader_clear_m = std::min(p.leader_clear_m, sim.leaderClearance());
     if (p.below_margin < 0 && std::min(sim.leaderClearance(), sim.followerClearance()) < margin_m) p.below_margin = d;
-    after(r);
   }
   return p;
 }
