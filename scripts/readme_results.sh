@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
-# Regenerates every figure the README and docs/notebook/suite-study.md quote, into results/ (about 90 minutes on 2 cores).
-# Run from the repository root after `make build`.
+# Regenerates every figure the README and docs/ quote, into results/ (about 90 minutes on 2 cores).
+# Run from the repository root after `make build`. A few study runs need networks the tree does
+# not keep (their training commands are in docs/notebook/): `needs` skips those runs, naming the
+# missing file, unless it has been remade.
 set -euo pipefail
 bin=build/bin
 out=${1:-results}
+needs() { for f; do [ -f "$f" ] || { echo "skipped: $f is not kept; remake it first" >&2; return 1; }; done; }
 # The shipped leader (data/models/leader.pt) alone and behind its shield as it is meant to run,
 # on the suite, the fixed, generalization and varied maps and the extra rooms; its second seed;
 # leader_suite.pt behind the shield under its own label (about 12 minutes).
@@ -51,20 +54,25 @@ $bin/compare --controllers ompl,ompl:predict=1 --maps suite --episodes 600 --out
 # leader_suite.pt behind its follower shield on the same suite episodes, and its rivals'
 # figure (about 12 minutes); hard and generalization.
 S=data/models/sensing
+if needs $S/seed-1/leader.pt $S/seed-1/leader_last.pt $S/seed-2/leader.pt $S/seed-2/leader_last.pt; then
 $bin/compare --model data/models/leader_suite.pt --controllers dqn,dqn:shield=1,dqn:model=$S/seed-1/leader.pt,dqn:model=$S/seed-1/leader_last.pt,dqn:model=$S/seed-2/leader.pt,dqn:model=$S/seed-2/leader_last.pt,dqn:model=$S/seed-1/leader.pt,shield=1,dqn:model=$S/seed-1/leader_last.pt,shield=1,dqn:model=$S/seed-2/leader.pt,shield=1,dqn:model=$S/seed-2/leader_last.pt,shield=1 --maps suite --episodes 600 --out "$out/suite-shield"
 $bin/compare --model data/models/leader_suite.pt --controllers dqn:shield=1,wait=0.8,dqn:model=data/models/seeds/seed-2/leader.pt,shield=1,dqn:model=data/models/leader_per.pt,shield=1,dqn:model=data/models/leader_varied.pt,shield=1 --maps suite --episodes 600 --out "$out/suite-shield/more"
 $bin/compare --model data/models/leader_suite.pt --controllers dqn:shield=1,wait=0.6 --maps suite --episodes 600 --out "$out/suite-shield/wait"
 $bin/compare --model data/models/leader_suite.pt --controllers dqn,dqn:shield=1 --maps data/maps/extra --episodes 100 --out "$out/suite-shield/extra"
 $bin/compare --model data/models/leader_suite.pt --controllers dqn,dqn:shield=1,dqn:shield=1,wait=0.6,dqn:model=$S/seed-1/leader_last.pt,shield=1,dqn:model=$S/seed-2/leader_last.pt,shield=1 --maps hard,generalization --episodes 500 --out "$out/suite-shield/maps"
+else shield_runs=data/results/suite-shield  # the committed runs, drawn beside the new ones
+fi
 $bin/plot_runs --maps suite --out "$out/suite-all/success_vs_difficulty" --only dqn:shield=1 --only dqn --only ompl:predict=1 \
   --only apf:path=1,lookahead=0.8,path_margin=0.25 --only apf:waypoints=1 --only ompl --only ompl:follower_aware=1 --only apf \
   --only dqn:model=data/models/leader_varied.pt --only dqn:model=data/models/leader_per.pt \
-  "$out/suite-shield" "$out/suite-predict" "$out/suite-apf-path" "$out/suite"
+  "${shield_runs:-$out/suite-shield}" "$out/suite-predict" "$out/suite-apf-path" "$out/suite"
 # The Reeds-Shepp solvers, paired on hard (about 20 minutes).
 $bin/compare --controllers ompl,ompl:rs_solver=exact,ompl:follower_aware=1,ompl:follower_aware=1,rs_solver=exact --maps hard --episodes 500 --out "$out/planning-speed"
 # Ablation seeds 2 and 3 beside seed 1.
+if needs data/models/seeds/seed-{2,3}/no-{per,dueling,stacking}.pt; then
 $bin/compare --controllers dqn:model=data/models/ablations/no-per.pt,dqn:model=data/models/seeds/seed-2/no-per.pt,dqn:model=data/models/seeds/seed-3/no-per.pt,dqn:model=data/models/ablations/no-dueling.pt,dqn:model=data/models/seeds/seed-2/no-dueling.pt,dqn:model=data/models/seeds/seed-3/no-dueling.pt --maps hard,generalization --episodes 500 --out "$out/seeds-noper-nodueling"
 $bin/compare --controllers dqn:model=data/models/ablations/no-stacking.pt,dqn:model=data/models/seeds/seed-2/no-stacking.pt,dqn:model=data/models/seeds/seed-3/no-stacking.pt --maps hard,generalization --episodes 500 --out "$out/seeds-nostacking"
+fi
 # Speed.
 $bin/bench_world --benchmark_min_time=1
 $bin/bench_learning

@@ -687,6 +687,11 @@ PY
     grep -q "b.md:2: no heading for anchor: ../a.md#b$" "$work/t" || { cat "$work/t"; fail "missing anchor in another file"; }
     python3 scripts/check_docs.py "$work/none.md" 2>"$work/err" && fail "a missing file passed"
     grep -q "^error: no such file" "$work/err" || fail "no error line" ;;
+  tree_size)
+    # the tracked files stay under 60 MB (a clone stays light); skipped outside a git checkout
+    git rev-parse --is-inside-work-tree >/dev/null 2>&1 || { echo "not a git checkout"; exit 77; }
+    total=$(git ls-files -z | xargs -0 -r stat -c %s -- 2>/dev/null | awk '{s += $1} END {print s + 0}')
+    [ "$total" -le 60000000 ] || fail "tracked files are $total bytes, over 60 MB" ;;
   selection_script)
     # scripts/selection.py: a row per validated network (--keep-validated), the trainer's pick is
     # model_best.pt and scores what compare gives that file on the same episodes, the oracle is

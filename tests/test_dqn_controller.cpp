@@ -359,7 +359,7 @@ TEST(DqnController, ReachCarriesTheShippedLeaderAcrossARoomLargerThanItsTraining
 TEST(DqnController, ShieldThatPacesSlowsTheChosenActionAlongItsOwnArc) {
   // With pace=1 the wait keeps the network's choice and slows it: while the pair is apart every
   // command is no faster than wait_speed and has the curvature of an action of the table.
-  LoadedModel m = loadModel("data/models/speed/v045-follower-sensing-seed-1/leader.pt");
+  LoadedModel m = loadModel("data/models/leader.pt");
   ShieldSettings s;
   s.on = true, s.wait_m = 0.5, s.wait_speed_mps = 0.31, s.pace = true;
   const std::vector<Command>& table = m.info.actions.actions;
@@ -387,7 +387,7 @@ TEST(DqnController, HurryEndsTheWaitOnceTheEpisodeRunsLong) {
   // With hurry=H the wait is off once H of the episode's time limit has passed: on hard, paced
   // with hurry=0.1 (from decision 40 on), the leader drives faster than wait_speed while the
   // pair is apart, and never before decision 40, when the pair is apart too.
-  LoadedModel m = loadModel("data/models/speed/v045-follower-sensing-seed-1/leader.pt");
+  LoadedModel m = loadModel("data/models/leader.pt");
   ShieldSettings s;
   s.on = true, s.wait_m = 0.5, s.wait_speed_mps = 0.31, s.pace = true, s.hurry = 0.1;
   const int from = static_cast<int>(std::ceil(s.hurry * EnvSettings{}.max_decisions));
