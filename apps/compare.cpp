@@ -74,8 +74,8 @@ using fb::figureLabel;
 /// The command line as given.
 struct Args {
   std::string controllers = "dqn,apf,ompl", maps = "hard", delays_text, model, out = "results", backend = "bullet";
-  std::string ompl_log, sqlite;
-  int episodes = 500, delay = 4, threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::string ompl_log, sqlite, conditions = "nominal";
+  int episodes = 500, delay = -1, threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   int trajectories = 3;
   int64_t seed = 1;
   bool quiet = false, leader_only = false, list = false;
@@ -90,7 +90,8 @@ Args parseArgs(int argc, char** argv, const fb::ControllerRegistry& registry) {
       ("maps", po::value<std::string>(&a.maps)->default_value(a.maps), "easy|medium|hard|generalization (or paper)|varied|suite|FILE|DIR, or several separated by commas")
       ("episodes", po::value<int>(&a.episodes)->default_value(a.episodes), "episodes per controller and map set")
       ("seed", po::value<int64_t>(&a.seed)->default_value(a.seed), "seed of the episodes (starts, generalization maps)")
-      ("delay", po::value<int>(&a.delay)->default_value(a.delay), "follower delay [decisions of 0.2 s]")
+      ("delay", po::value<int>(&a.delay), "the follower's true delay [decisions of 0.2 s] (default: the conditions' draw; nominal 4); leaders assume the nominal")
+      ("conditions", po::value<std::string>(&a.conditions)->default_value(a.conditions), "condition set: nominal|realistic|harsh (data/conditions/NAME.yaml) or a .yaml file: the follower's true parameters and the noise, drawn per episode")
       ("delays", po::value<std::string>(&a.delays_text), "delay sweep, e.g. 0,2,4,6,8 (writes formation_error.png/.svg)")
       ("model", po::value<std::string>(&a.model), "leader model for dqn (default: data/models/leader.pt)")
       ("out", po::value<std::string>(&a.out)->default_value(a.out), "output folder")
@@ -108,7 +109,7 @@ Args parseArgs(int argc, char** argv, const fb::ControllerRegistry& registry) {
                      registry.describe());
   if (a.seed < 0) throw fb::cli::UsageError("--seed must be non-negative");
   if (a.episodes < 1 || a.episodes > 1000000) throw fb::cli::UsageError("--episodes must be in [1, 1000000]");
-  if (a.delay < 0 || a.delay > 100) throw fb::cli::UsageError("--delay must be in [0, 100]");
+  if (a.delay != -1 && (a.delay < 0 || a.delay > 100)) throw fb::cli::UsageError("--delay must be in [0, 100]");
   if (a.threads < 1 || a.threads > 256) throw fb::cli::UsageError("--threads must be in [1, 256]");
   if (a.trajectories < 0 || a.trajectories > 20) throw fb::cli::UsageError("--trajectories must be in [0, 20]");
   return a;
@@ -119,6 +120,7 @@ struct Plan {
   uint64_t seed = 1;
   std::vector<int> delays;
   bool sweep = false;
+  bool fixed_delay = true;  ///< false: the conditions draw each episode's delay
   fb::ControllerContext ctx;
   std::vector<fb::ControllerSpec> specs;
   std::vector<fb::Params> params;
@@ -133,8 +135,16 @@ Plan makePlan(const Args& a, const fb::ControllerRegistry& registry, const char*
   Plan p;
   p.seed = static_cast<uint64_t>(a.seed);
   p.sweep = !a.delays_text.empty();
-  p.delays = p.sweep ? parseDelays(a.delays_text) : std::vector<int>{a.delay};
   const fs::path data_dir = fb::findDataDir(argv0);
+  try {
+    p.env.conditions = fb::loadConditions(a.conditions, data_dir);
+  } catch (const std::invalid_argument& e) {
+    throw fb::cli::UsageError(std::string("--conditions: ") + e.what());
+  }
+  // A delay given (or swept) is the true one; otherwise the conditions draw it (nominal: 4).
+  p.fixed_delay = p.sweep || a.delay >= 0 || p.env.conditions.delay_min < 0;
+  const int nominal_delay = p.env.follower.delay_decisions;
+  p.delays = p.sweep ? parseDelays(a.delays_text) : std::vector<int>{a.delay >= 0 ? a.delay : nominal_delay};
   p.ctx.model_path = a.model.empty() ? data_dir / "models" / "leader.pt" : fs::path(a.model);
   for (const auto& s : fb::parseControllerList(a.controllers))
     p.specs.push_back(fb::resolvePreset(s, registry, data_dir / "controllers", data_dir.parent_path()));
@@ -189,6 +199,8 @@ fb::RunSummary describeRun(const Args& a, const Plan& p, size_t c, const fb::Map
   s.maps = set.name;
   s.seed = p.seed;
   s.delay = d;
+  s.fixed_delay = p.fixed_delay;
+  s.conditions = p.env.conditions.name;
   s.leader_only = a.leader_only;
   if (p.specs[c].name == "dqn") {
     s.learned = true;
@@ -198,7 +210,9 @@ fb::RunSummary describeRun(const Args& a, const Plan& p, size_t c, const fb::Map
   }
   std::ostringstream cmd;
   cmd << "compare --controllers " << p.specs[c].text << " --maps " << set.name << " --episodes " << a.episodes
-      << " --seed " << p.seed << " --delay " << d;
+      << " --seed " << p.seed;
+  if (p.fixed_delay) cmd << " --delay " << d;
+  if (a.conditions != "nominal") cmd << " --conditions " << a.conditions;
   if (s.learned && !a.model.empty() && p.params[c].at("model").empty()) cmd << " --model " << a.model;
   if (a.backend != "bullet") cmd << " --backend " << a.backend;
   if (a.leader_only) cmd << " --leader-only";
@@ -217,6 +231,7 @@ void runAll(const Args& a, const Plan& p, const fb::ControllerRegistry& registry
         o.episodes = a.episodes;
         o.seed = p.seed;
         o.delay = d;
+        o.fixed_delay = p.fixed_delay;
         o.threads = a.threads;
         o.env = p.env;
         o.record_trajectories = a.trajectories;

@@ -53,9 +53,9 @@ ControlStatus progressStatus(const ApfSettings& s, const std::deque<Vec2>& h) {
   return path > s.oscillation_ratio * s.stuck_m ? ControlStatus::kOscillating : ControlStatus::kStuck;
 }
 
-void ApfController::resetInWorld(const FormationEnv& env, uint64_t seed) {
-  backend_ = env.settings().collision_backend;  // the evaluator's backend (--backend), not a fixed one
-  reset(env.map(), env.leader(), seed);
+void ApfController::start(const EpisodeStart& st) {
+  backend_ = st.model.settings().collision_backend;  // the evaluator's backend (--backend), not a fixed one
+  reset(*st.view.map, st.view.pose, st.seed);
 }
 
 void ApfController::reset(const Map& map, const Pose2&, uint64_t) {

@@ -42,8 +42,8 @@ class ApfController final : public Controller {
   explicit ApfController(ApfSettings s = {}) : s_(s) {}
   void reset(const Map& map, const Pose2& leader_start, uint64_t seed) override;
   /// Builds its obstacle world with the episode's collision backend.
-  void resetInWorld(const FormationEnv& env, uint64_t seed) override;
-  /// The backend its next reset() builds (the world's, after resetInWorld).
+  void start(const EpisodeStart& s) override;
+  /// The backend its next reset() builds (the model's, after start).
   const std::string& backend() const { return backend_; }
   ControlOutput command(const LeaderView& view) override;
   /// A copy with its progress history, sharing the obstacle world: a shield's prediction

@@ -39,7 +39,7 @@ void BM_ShieldedDecision(benchmark::State& state) {
     char name[64];
     std::snprintf(name, sizeof name, "data/maps/suite/suite-%05d.yaml", 1 + episode % 300);
     env.reset(fb::loadMap(name), fb::episodeSeed(1, episode));
-    c.resetInWorld(env, fb::episodeSeed(1, episode));
+    fb::startEpisode(c, env, fb::episodeSeed(1, episode));
     ++episode;
   };
   start();

@@ -15,18 +15,6 @@
 
 namespace fb {
 
-std::filesystem::path findDataDir(const char* argv0) {
-  namespace fs = std::filesystem;
-  if (const char* env = std::getenv("FB_DATA_DIR")) return env;
-  if (fs::is_directory("data/maps")) return "data";
-  std::error_code ec;
-  fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (ec && argv0) exe = fs::absolute(argv0);
-  for (fs::path d = exe.parent_path(); !d.empty() && d != d.root_path(); d = d.parent_path())
-    if (fs::is_directory(d / "data" / "maps")) return d / "data";
-  return "data";
-}
-
 MapSet resolveMapSet(const std::string& spec, const std::filesystem::path& data_dir) {
   namespace fs = std::filesystem;
   MapSet set;
@@ -81,8 +69,9 @@ EpisodeResult runOne(Controller& ctrl, FormationEnv& env, const Map& map, int in
   r.seed = seed;
   r.map_name = map.name;
   env.reset(map, seed);
+  if (o.env.conditions.active()) r.true_follower = env.conditions().follower;
   const bool record = index < o.record_trajectories;
-  ctrl.resetInWorld(env, seed);
+  startEpisode(ctrl, env, seed);
   const double d_des = env.settings().follower.d_des_m;
   const double decision_s = env.settings().substeps * env.settings().physics_dt_s;
   double err_sum = 0.0, us_sum = 0.0;
@@ -140,7 +129,7 @@ std::vector<EpisodeResult> runEpisodes(const ControllerRegistry& registry, const
       if (const auto g = ctrl->guidance()) es.guidance = *g;  // what a learned leader was trained to observe
       if (const auto sn = ctrl->sensing()) es.sensing = *sn;
       FormationEnv env(es);
-      env.setFollowerDelay(o.delay);
+      if (o.fixed_delay) env.setFollowerDelay(o.delay);
       for (int i = next++; i < o.episodes; i = next++) {
         {
           std::lock_guard<std::mutex> l(m);

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "eval/registry.hpp"
+#include "world/data_dir.hpp"
 #include "eval/statistics.hpp"
 #include "world/descriptors.hpp"
 #include "world/formation_env.hpp"
@@ -31,8 +32,6 @@ struct MapSet {
 /// std::invalid_argument on a missing or malformed map.
 MapSet resolveMapSet(const std::string& spec, const std::filesystem::path& data_dir);
 
-/// The folder holding maps/ and models/: $FB_DATA_DIR, ./data, or next to the executable.
-std::filesystem::path findDataDir(const char* argv0);
 
 /// Refuses (StartError, one line) a map set one of whose maps admits no fair start: draws the
 /// start of the first episode on each map of a file or folder set, and of episode 0 otherwise.
@@ -55,6 +54,7 @@ struct EpisodeResult {
   double planning_s = 0.0;
   int plans = 0;
   int shielded = 0, interventions = 0;  ///< decisions a shield vetted, and those it changed
+  std::optional<FollowerSettings> true_follower;  ///< the follower the conditions drew (not under nominal)
   std::vector<Pose2> leader_traj, follower_traj;  ///< when recorded
   std::vector<float> formation_err_series;        ///< per decision, when recorded
   std::optional<MapDescriptors> map_descriptors;  ///< of the episode's map, when described
@@ -71,7 +71,8 @@ struct DifficultyBinStats {
 struct EvalOptions {
   int episodes = 500;
   uint64_t seed = 1;
-  int delay = 4;                 ///< follower delay in decisions
+  int delay = 4;                 ///< follower delay in decisions (the true one: leaders assume the nominal)
+  bool fixed_delay = true;       ///< false: each episode's delay is the conditions' draw
   int threads = 2;
   int record_trajectories = 1;   ///< episodes (from index 0) whose trajectories are kept
   bool record_formation_series = false;
@@ -96,6 +97,8 @@ struct RunSummary {
   int episodes = 0;
   uint64_t seed = 0;
   int delay = 0;
+  bool fixed_delay = true;      ///< false: the delays were the conditions' draws (delay: the nominal)
+  std::string conditions = "nominal";  ///< the condition set's name
   bool leader_only = false;     ///< follower and pair collisions did not end episodes
   std::array<int, 5> counts{};  ///< by kOutcomes order
   std::array<Interval, 5> intervals{};

@@ -48,6 +48,11 @@ std::string pm(const MeanStd& m, int prec) {
 
 }  // namespace
 
+std::string mapsCell(const RunSummary& r) {
+  if (r.conditions == "nominal") return r.maps + " (" + std::to_string(r.delay) + ")";
+  return r.maps + " (" + r.conditions + (r.fixed_delay ? ", " + std::to_string(r.delay) : std::string()) + ")";
+}
+
 std::string formatTable(const std::vector<RunSummary>& runs) {
   std::ostringstream os;
   auto row = [&](const std::vector<std::string>& cells, const std::vector<int>& widths) {
@@ -57,19 +62,18 @@ std::string formatTable(const std::vector<RunSummary>& runs) {
   std::vector<int> w{26, 24, 22, 14, 20, 11, 15, 16, 12, 10};
   for (const auto& r : runs) {  // long labels (model paths) and map paths widen their columns
     w[0] = std::max<int>(w[0], r.label.size() + 2);
-    w[1] = std::max<int>(w[1], r.maps.size() + std::to_string(r.delay).size() + 5);
+    w[1] = std::max<int>(w[1], mapsCell(r).size() + 2);
   }
   row({"Controller", "Maps (delay)", "Success % [95% CI]", "Collisions %", "leader/follow/pair", "Timeout %",
        "Avg Time (s)", "Final Dist (m)", "Decide (us)", "Shield %"}, w);
   for (const auto& r : runs) {
     const double coll = r.rate(1) + r.rate(2) + r.rate(3);
-    std::ostringstream ci, split, maps, us;
+    std::ostringstream ci, split, us;
     ci << pct(r.rate(0)) << " [" << pct(r.intervals[0].lo) << "," << pct(r.intervals[0].hi) << "]";
     split << pct(r.rate(1)) << "/" << pct(r.rate(2)) << "/" << pct(r.rate(3));
-    maps << r.maps << " (" << r.delay << ")";
     us << std::fixed << std::setprecision(0) << r.decision_us.mean;
     const std::string shield = r.shielded ? pct(r.interventionRate()) : "-";  // share of decisions the shield changed
-    row({r.label, maps.str(), ci.str(), pct(coll), split.str(), pct(r.rate(4)), pm(r.time_s, 1),
+    row({r.label, mapsCell(r), ci.str(), pct(coll), split.str(), pct(r.rate(4)), pm(r.time_s, 1),
          pm(r.final_dist_m, 2), us.str(), shield}, w);
   }
   return os.str();
@@ -94,7 +98,8 @@ void runIdentityJson(std::ostream& os, const RunSummary& r) {
     os << "null";
   }
   os << ",\n   \"maps\": " << jsonString(r.maps) << ", \"episodes\": " << r.episodes << ", \"seed\": " << r.seed
-     << ", \"delay\": " << r.delay << ", \"leader_only\": " << (r.leader_only ? "true" : "false");
+     << ", \"delay\": " << r.delay << ", \"leader_only\": " << (r.leader_only ? "true" : "false")
+     << ", \"conditions\": " << jsonString(r.conditions) << ", \"delay_drawn\": " << (r.fixed_delay ? "false" : "true");
 }
 
 /// The outcome rates with their 95% intervals, then the episode metrics' means.
@@ -176,7 +181,12 @@ std::string episodesCsv(const std::vector<RunSummary>& runs, const std::vector<s
         "follower_path_m,formation_err_mean_m,formation_err_max_m,leader_min_clear_m,follower_min_clear_m,"
         "follower_buffer_s,decision_us_mean,decision_us_max,planning_s,plans";
   for (const auto& n : descriptorNames()) os << "," << n;
-  os << ",difficulty_bin,score,shielded,interventions\n";
+  os << ",difficulty_bin,score,shielded,interventions";
+  bool drawn = false;  // conditions other than nominal: the follower each episode drew
+  for (const auto& res : results)
+    for (const auto& e : res) drawn = drawn || e.true_follower.has_value();
+  if (drawn) os << ",true_delay,true_kv_p,true_kv_d,true_kw_p,true_kw_d,true_v_max_mps,true_w_max_radps";
+  os << "\n";
   auto quote = [](const std::string& s) {
     if (s.find_first_of(",\"") == std::string::npos) return s;
     std::string q = "\"";
@@ -198,7 +208,15 @@ std::string episodesCsv(const std::vector<RunSummary>& runs, const std::vector<s
       } else {
         os << std::string(descriptorNames().size() + 2, ',');  // not described: empty cells
       }
-      os << "," << e.shielded << "," << e.interventions << "\n";
+      os << "," << e.shielded << "," << e.interventions;
+      if (drawn && e.true_follower) {
+        const FollowerSettings& f = *e.true_follower;
+        os << "," << f.delay_decisions << "," << num(f.kv_p) << "," << num(f.kv_d) << "," << num(f.kw_p) << ","
+           << num(f.kw_d) << "," << num(f.v_max_mps) << "," << num(f.w_max_radps);
+      } else if (drawn) {
+        os << ",,,,,,,";
+      }
+      os << "\n";
     }
   }
   return os.str();

@@ -11,6 +11,8 @@ namespace fb {
 inline constexpr const char* kSummaryFormat = "formation-bench-summary/1";
 
 /// The text table, one row per run, in the paper's columns plus intervals and outcome split.
+/// The table's "Maps" cell: the map set and the delay, or the condition set (and a fixed delay).
+std::string mapsCell(const RunSummary& r);
 std::string formatTable(const std::vector<RunSummary>& runs);
 /// Paired comparison of two runs over the same episodes: counts of episodes only one succeeded,
 /// McNemar's exact p-value, and the two runs' follower clearance and formation error on the

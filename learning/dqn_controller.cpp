@@ -33,9 +33,9 @@ DqnController::DqnController(const LoadedModel& m, double reach_m)
 
 void DqnController::reset(const Map&, const Pose2&, uint64_t) { fresh_ = true; }
 
-void DqnController::resetInWorld(const FormationEnv& env, uint64_t seed) {
-  reset(env.map(), env.leader(), seed);
-  reach_ = reach_m_ / env.settings().position_scale_m;  // the units this world observes in
+void DqnController::start(const EpisodeStart& st) {
+  reset(*st.view.map, st.view.pose, st.seed);
+  reach_ = reach_m_ / st.model.settings().position_scale_m;  // the units this world observes in
 }
 
 const Observation& DqnController::seen(const Observation& features) {

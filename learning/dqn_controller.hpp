@@ -29,7 +29,7 @@ class DqnController final : public Controller {
   /// Shares an already loaded model (its network is copied, so threads do not share state).
   explicit DqnController(const LoadedModel& model, double reach_m = 0.0);
   void reset(const Map& map, const Pose2& leader_start, uint64_t seed) override;
-  void resetInWorld(const FormationEnv& env, uint64_t seed) override;
+  void start(const EpisodeStart& s) override;
   /// The greedy action of the frame stack with this decision's features pushed.
   ControlOutput command(const LeaderView& view) override;
   /// Every action in order of this decision's Q-values (the greedy one first).

@@ -10,6 +10,8 @@
 #include "learning/frame_stack.hpp"
 #include "learning/gemm.hpp"
 #include "learning/greedy_network.hpp"
+#include "world/conditions.hpp"
+#include "world/data_dir.hpp"
 
 namespace fb {
 
@@ -58,6 +60,7 @@ std::vector<SettingField> settingFields(TrainSettings& s) {
       {"guidance", "where the observation's waypoint points: gate (the next gate's midpoint, the paper's) or path (a point ahead on the map's reference path; progress along it); recorded in the model", &s.guidance},
       {"guidance-lookahead", "path guidance: how far ahead of the leader's progress the waypoint lies [m]", &s.guidance_lookahead},
       {"sensing", "what the leader observes: paper (its 36 features) or follower (adds the follower's clearance, 12 rays around the follower and 8 leader rays behind the LiDAR's fan); recorded in the model", &s.sensing},
+      {"conditions", "condition set each training and validation episode draws its follower and noise from (domain randomisation): nominal|realistic|harsh (data/conditions/NAME.yaml) or a .yaml file", &s.conditions},
       {"formation-weight", "what the formation term charges per metre of |d_pair - d_des| each decision (the paper's: 0.3); more makes a leader that outruns its follower pay for it", &s.formation_weight},
       {"formation-cap", "the formation term's cap on |d_pair - d_des| [m]; the paper's 1 m stops charging a leader that outruns its follower", &s.formation_cap},
       {"max-speed", "the leader's top linear speed [m/s]: faster actions of the table are lowered to it, recorded in the model (the paper's table: 0.5; the follower is capped at 0.45)", &s.max_speed},
@@ -214,6 +217,11 @@ void validate(const TrainSettings& s) {
   need(validGuidanceLookahead(s.guidance_lookahead), "--guidance-lookahead must be in (0, 10]");
   need(validGuidanceMargin(s.guidance_margin), "--guidance-margin must be in [0, 1]");
   need(s.sensing == "paper" || s.sensing == "follower", "--sensing must be paper or follower");
+  try {
+    loadConditions(s.conditions, findDataDir());
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("--conditions: ") + e.what());
+  }
   need(s.formation_weight >= 0 && s.formation_weight <= 10, "--formation-weight must be in [0, 10]");
   need(s.formation_cap > 0 && s.formation_cap <= 20, "--formation-cap must be in (0, 20]");
   const double top = std::max(topSpeed(goldenRatioActions()), topSpeed(evenlySpacedActions()));
@@ -258,6 +266,7 @@ EnvSettings envSettingsFor(const TrainSettings& s, const AgentDesign& d) {
   es.reward.formation_cap_m = s.formation_cap;
   es.guidance = {parseGuidance(s.guidance), s.guidance_lookahead, s.guidance_margin};
   es.sensing = parseSensing(s.sensing);
+  es.conditions = loadConditions(s.conditions, findDataDir());
   return es;
 }
 

@@ -50,6 +50,8 @@ struct TrainSettings {
   double guidance_lookahead = 1.5; ///< path guidance: look-ahead along the reference path [m]
   double guidance_margin = 0.1;    ///< path guidance: clearance of the path beyond the leader's radius [m]
   std::string sensing = "paper";   ///< what the leader senses: paper (36 features) or follower (57)
+  std::string conditions = "nominal";  ///< the condition set every training and validation episode
+                                       ///< draws from (SPEC section 10): a name or a .yaml file
   double formation_weight = 0.3;   ///< r_form's weight per metre of |d_pair - d_des| (paper: 0.3)
   double formation_cap = 1.0;      ///< r_form's cap on |d_pair - d_des| [m] (paper: 1 m, where a
                                    ///< leader that outruns its follower stops paying for it)

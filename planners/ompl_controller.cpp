@@ -21,16 +21,18 @@ PlanResult OmplController::planOnce(const Pose2& pose) {
 Prediction OmplController::predict(const PlanResult& plan) {
   PathTracker tracker(s_.tracker);
   tracker.setPath(withDirections(plan.path));
+  FormationEnv& sim = world_->sim();
   const PairPrediction p = predictPair(  // the plan driven to the episode's end, no replans
-      *sim_, mirror_->map(), mirror_->saveState(), 0, 0.0, [&](int) { return tracker.command(sim_->leader()); });
+      sim, world_->map(), world_->from(), 0, 0.0, [&](int) { return tracker.command(sim.leader()); });
   return {p.end.outcome, p.decisions};
 }
 
-void OmplController::planFrom(const Pose2& pose) {
-  if (!mirror_) {
+void OmplController::planFrom(const Pose2& pose, const LeaderView* view) {
+  if (!world_ || !view) {
     plan_ = planOnce(pose);
     prediction_ = {};
   } else {
+    world_->restart(*view);
     // The first plan predicted to succeed; failing that, the one that lasted longest.
     PlanResult best;
     Prediction best_p;
@@ -52,46 +54,39 @@ void OmplController::planFrom(const Pose2& pose) {
 
 std::unique_ptr<Controller> OmplController::clone() const {
   auto c = std::make_unique<OmplController>(*this);
-  c->mirror_.reset();
-  c->sim_.reset();
+  c->world_.reset();
   c->replans_ = s_.max_replans;  // a prediction tracks the plan it has
   return c;
 }
 
-void OmplController::start(const Map& map, const Pose2& leader_start, uint64_t seed) {
+void OmplController::begin(const Map& map, const LeaderView* view, const Pose2& leader_start, uint64_t seed) {
   planner_ = std::make_shared<ReedsSheppPlanner>(map, s_.planner);
   stats_ = {};
   seed_ = seed;
   replans_ = 0;
-  pending_ = false;
   tracker_ = PathTracker(s_.tracker);
-  planFrom(leader_start);
+  planFrom(leader_start, view);
 }
 
 void OmplController::reset(const Map& map, const Pose2& leader_start, uint64_t seed) {
-  mirror_.reset();  // no world to copy: plans are not predicted
-  start(map, leader_start, seed);
+  world_.reset();  // no follower model: plans are not predicted
+  begin(map, nullptr, leader_start, seed);
 }
 
-void OmplController::resetInWorld(const FormationEnv& env, uint64_t seed) {
-  mirror_.reset();
-  if (s_.predict_follower) mirror_ = env.copy(), sim_ = env.copy();
-  start(env.map(), env.leader(), seed);
+void OmplController::start(const EpisodeStart& st) {
+  world_.reset();
+  if (s_.predict_follower) world_ = std::make_shared<PredictionWorld>(st.model, st.view);
+  begin(*st.view.map, &st.view, st.view.pose, st.seed);
 }
 
 ControlOutput OmplController::command(const LeaderView& view) {
-  // The copy of the world catches up with the last decision's command, as executed.
-  if (pending_ && mirror_ && mirror_->outcome() == Outcome::kRunning) mirror_->step(executed_);
-  pending_ = false;
   if (plan_.solved && !tracker_.done() && tracker_.deviation(view.pose) > s_.replan_deviation_m &&
       replans_ < s_.max_replans) {
     ++replans_;
-    planFrom(view.pose);
+    planFrom(view.pose, &view);
   }
   const ControlOutput out = plan_.solved ? ControlOutput{tracker_.command(view.pose), ControlStatus::kOk}
                                          : ControlOutput{{0.0, 0.0}, ControlStatus::kNoPlan};
-  executed_ = out.command;
-  pending_ = true;
   return out;
 }
 

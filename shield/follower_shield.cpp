@@ -30,17 +30,16 @@ ShieldedController::ShieldedController(std::unique_ptr<Controller> leader, Shiel
 void ShieldedController::reset(const Map& map, const Pose2& leader_start, uint64_t seed) {
   leader_->reset(map, leader_start, seed);
   stats_ = {};
-  mirror_.reset();  // no world to copy: no shield
+  world_.reset();  // no follower model: no shield
 }
 
-void ShieldedController::resetInWorld(const FormationEnv& env, uint64_t seed) {
-  leader_->resetInWorld(env, seed);
+void ShieldedController::start(const EpisodeStart& st) {
+  leader_->start(st);
   stats_ = {};
-  mirror_.reset();
+  world_.reset();
   if (!s_.on) return;
-  mirror_ = env.copy();
-  sim_ = env.copy();  // the world's settings, delay included; each prediction restores its state
-  recovery_.reset(env.map(), env.leader(), s_.margin_lag_m > 0);
+  world_ = std::make_unique<PredictionWorld>(st.model, st.view);
+  recovery_.reset(*st.view.map, st.view.pose, s_.margin_lag_m > 0);
 }
 
 ControllerStats ShieldedController::stats() const {
@@ -52,13 +51,13 @@ ControllerStats ShieldedController::stats() const {
 
 ControlOutput ShieldedController::command(const LeaderView& view) {
   const ControlOutput own = leader_->command(view);
-  if (!mirror_ || mirror_->outcome() != Outcome::kRunning) return own;
-  const Command c = paced(shieldedCommand(own.command), *mirror_);
+  if (!world_) return own;
+  if (view.decision > 0) recovery_.observe(view.pose);  // the pose the last decision reached
+  world_->restart(view);
+  now_ = paceOf(view);
+  const Command c = paced(shieldedCommand(own.command, view.pose), now_);
   ++stats_.shielded;
   stats_.interventions += c.v != own.command.v || c.w != own.command.w;
-  leader_->executed(c);
-  mirror_->step(c);
-  recovery_.observe(mirror_->leader());
   return {c, own.status};
 }
 
@@ -66,23 +65,25 @@ template <class NextCommand>
 ShieldedController::Lasting ShieldedController::predict(const std::vector<double>& from, NextCommand next) {
   const std::unique_ptr<Controller> policy = leader_->clone();
   const int lasting = s_.horizon + 1;
-  const PairPrediction p = predictPair(*sim_, mirror_->map(), from, s_.horizon, s_.margin_m,
-                                       [&](int d) { return paced(next(d, policy.get()), *sim_); });
+  FormationEnv& sim = world_->sim();
+  const PairPrediction p = predictPair(sim, world_->map(), from, s_.horizon, s_.margin_m,
+                                       [&](int d) { return paced(next(d, policy.get()), paceOf(sim)); });
   const int clear = p.below_margin < 0 ? lasting : p.below_margin;
   if (p.end.outcome == Outcome::kSuccess || p.end.truncated)
     return {lasting, clear, recovery_.pathLength(), p.follower_clear_m, p.leader_clear_m};
   if (p.end.terminated) return {p.decisions - 1, std::min(clear, p.decisions - 1)};
   // The leader moves under 0.1 m a decision: the window reaches as far as the horizon can.
   const double reach = 0.1 * s_.horizon + 0.5;
-  const double progress = recovery_.tracking() ? recovery_.progressAt(sim_->leader(), reach) : 0.0;
+  const double progress = recovery_.tracking() ? recovery_.progressAt(sim.leader(), reach) : 0.0;
   return {lasting, clear, progress, p.follower_clear_m, p.leader_clear_m};
 }
 
 ShieldedController::Lasting ShieldedController::lasts(const Command& candidate, const std::vector<double>& from) {
+  FormationEnv& sim = world_->sim();
   return predict(from, [&](int d, Controller* policy) {
     if (!policy) return candidate;
-    if (d >= s_.hold) return policy->command(sim_->view()).command;
-    if (d > 0) policy->observe(sim_->view());  // the copy sees every predicted decision
+    if (d >= s_.hold) return policy->command(sim.view()).command;
+    if (d > 0) policy->observe(sim.view());  // the copy sees every predicted decision
     return candidate;
   });
 }
@@ -98,23 +99,24 @@ std::vector<Command> ShieldedController::candidates(const Command& proposal) con
   return order;
 }
 
-Command ShieldedController::shieldedCommand(const Command& proposal) {
-  const std::vector<double> from = mirror_->saveState();
+Command ShieldedController::shieldedCommand(const Command& proposal, const Pose2& pose) {
+  const std::vector<double>& from = world_->from();
   if (recovery_.recovering()) {
     StallRecovery r = recovery_;  // the tracker, then the leader once the recovery would end
+    FormationEnv& sim = world_->sim();
     const Lasting l = predict(from, [&](int d, Controller* policy) {
-      if (d > 0) r.observe(sim_->leader());
-      if (policy && !r.recovering()) return policy->command(sim_->view()).command;
-      if (policy && d > 0) policy->observe(sim_->view());
-      return r.command(sim_->leader());
+      if (d > 0) r.observe(sim.leader());
+      if (policy && !r.recovering()) return policy->command(sim.view()).command;
+      if (policy && d > 0) policy->observe(sim.view());
+      return r.command(sim.leader());
     });
-    if (l.safe > s_.horizon) return recovery_.command(mirror_->leader());
+    if (l.safe > s_.horizon) return recovery_.command(pose);
   }
   return shielded(candidates(proposal), from);
 }
 
 Command ShieldedController::shielded(std::vector<Command> order, const std::vector<double>& from) {
-  if (const double slow = slowSpeed(*mirror_); slow > 0 && !s_.pace)  // wait for the follower: slow ones first
+  if (const double slow = slowSpeed(now_); slow > 0 && !s_.pace)  // wait for the follower: slow ones first
     std::stable_partition(order.begin(), order.end(), [&](const Command& a) { return a.v <= slow; });
   const int tried = std::min<int>(s_.candidates, static_cast<int>(order.size()));
   std::vector<std::optional<Lasting>> seen(static_cast<size_t>(tried));  // predictions are deterministic
@@ -139,7 +141,7 @@ Command ShieldedController::shielded(std::vector<Command> order, const std::vect
 
 template <class At>
 int ShieldedController::widestBerth(int tried, At at) {
-  if (s_.berth_rank <= 0 || hurrying(*mirror_)) return -1;
+  if (s_.berth_rank <= 0 || hurrying(now_)) return -1;
   int best = -1;
   double widest = -1.0;
   Lasting first{0, 0};
@@ -161,19 +163,19 @@ bool ShieldedController::preferred(const Lasting& l, const Lasting* first) const
   return s_.margin_lag_m <= 0 || !recovery_.tracking() || !first || l.progress >= first->progress - s_.margin_lag_m;
 }
 
-bool ShieldedController::hurrying(const FormationEnv& env) const {
-  return s_.hurry > 0 && env.decision() >= s_.hurry * env.settings().max_decisions;
+bool ShieldedController::hurrying(const Pace& p) const {
+  return s_.hurry > 0 && p.decision >= s_.hurry * world_->sim().settings().max_decisions;
 }
 
-double ShieldedController::slowSpeed(const FormationEnv& env) const {
-  const FollowerSettings& f = env.settings().follower;
-  if (s_.wait_m <= 0 || hurrying(env) || env.pairDistance() <= f.d_des_m + s_.wait_m) return 0.0;
+double ShieldedController::slowSpeed(const Pace& p) const {
+  const FollowerSettings& f = world_->sim().settings().follower;  // the nominal follower
+  if (s_.wait_m <= 0 || hurrying(p) || p.pair_m <= f.d_des_m + s_.wait_m) return 0.0;
   return s_.wait_speed_mps > 0 ? s_.wait_speed_mps : f.v_max_mps;
 }
 
-Command ShieldedController::paced(const Command& c, const FormationEnv& env) const {
+Command ShieldedController::paced(const Command& c, const Pace& p) const {
   if (!s_.pace) return c;
-  const double slow = slowSpeed(env);
+  const double slow = slowSpeed(p);
   if (slow <= 0 || std::abs(c.v) <= slow) return c;
   const double k = slow / std::abs(c.v);  // the same curvature w / v, at the slower speed
   return {c.v * k, c.w * k};

@@ -1,8 +1,8 @@
 #pragma once
 // The follower shield, a layer any leader can wear (SPEC section 10): before each decision it
-// drives candidate commands in a prediction world (the same delayed PD follower: the one
-// prediction routine of world/prediction.hpp), and takes the first after which neither robot
-// collides within the horizon. The candidates come from the wrapped leader: its own command
+// drives candidate commands in a prediction world (the nominal follower model restarted from what
+// the leader senses: the one prediction routine of world/prediction.hpp), and takes the first
+// after which neither robot collides within the horizon. The candidates come from the wrapped leader: its own command
 // first, then its alternatives (the DQN's actions in order of Q), or, for a leader without
 // alternatives, the action table ordered by closeness to its command. A candidate is held for
 // `hold` decisions, then the wrapped leader's own policy continues the prediction (on a copy of
@@ -14,6 +14,7 @@
 #include "shield/stall_recovery.hpp"
 #include "world/action_table.hpp"
 #include "world/controller.hpp"
+#include "world/prediction.hpp"
 
 namespace fb {
 
@@ -56,8 +57,8 @@ class ShieldedController : public Controller {
   /// Wraps `leader`; validates the settings (throws std::invalid_argument).
   ShieldedController(std::unique_ptr<Controller> leader, ShieldSettings s, std::string name = "shield");
   void reset(const Map& map, const Pose2& leader_start, uint64_t seed) override;
-  /// With the shield on: keeps a mirror of the world, stepped with every executed command.
-  void resetInWorld(const FormationEnv& env, uint64_t seed) override;
+  /// With the shield on: builds the prediction world from the nominal model and the first view.
+  void start(const EpisodeStart& s) override;
   ControlOutput command(const LeaderView& view) override;
   /// The wrapped leader's figures, with the decisions the shield vetted and changed.
   ControllerStats stats() const override;
@@ -92,17 +93,26 @@ class ShieldedController : public Controller {
   template <class At>
   int widestBerth(int tried, At at);
   bool preferred(const Lasting& l, const Lasting* first) const;
-  /// The command of this decision: the recovery's while one runs and its prediction lasts the
-  /// horizon, else the shield's choice.
-  Command shieldedCommand(const Command& proposal);
-  bool hurrying(const FormationEnv& env) const;
-  double slowSpeed(const FormationEnv& env) const;
-  Command paced(const Command& c, const FormationEnv& env) const;
+  /// The command of this decision at `pose`: the recovery's while one runs and its prediction
+  /// lasts the horizon, else the shield's choice.
+  Command shieldedCommand(const Command& proposal, const Pose2& pose);
+  /// What the wait and the hurry look at: the decision and the pair's distance (perceived, or
+  /// predicted).
+  struct Pace {
+    int decision;
+    double pair_m;
+  };
+  static Pace paceOf(const LeaderView& v) { return {v.decision, (v.pose.position() - v.follower.position()).norm()}; }
+  static Pace paceOf(const FormationEnv& sim) { return {sim.decision(), sim.pairDistance()}; }
+  bool hurrying(const Pace& p) const;
+  double slowSpeed(const Pace& p) const;
+  Command paced(const Command& c, const Pace& p) const;
 
   std::unique_ptr<Controller> leader_;
   ShieldSettings s_;
   ActionTable table_;  ///< the candidates of a leader without alternatives
-  std::unique_ptr<FormationEnv> mirror_, sim_;  ///< the world's copy, and the one predictions run in
+  std::unique_ptr<PredictionWorld> world_;  ///< where predictions run; null: no shield this episode
+  Pace now_{0, 0.0};                          ///< this decision's
   StallRecovery recovery_;
   ControllerStats stats_;
 };

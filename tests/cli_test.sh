@@ -136,6 +136,34 @@ PY
     expect_error "no parameter 'speeed'" "$bin/compare" --controllers apf-path:speeed=1 --episodes 2 --out "$work/o"
     expect_error "unknown controller or preset 'shiped'" "$bin/compare" --controllers shiped --episodes 2 --out "$work/o"
     expect_error "cannot read the preset file" "$bin/compare" --controllers "$work/none.yaml" --episodes 2 --out "$work/o" ;;
+  compare_conditions)
+    # a condition set by name or file; bad ones give one error line and write nothing
+    expect_error "no such condition set" "$bin/compare" --controllers apf --conditions nosuch --episodes 2 --out "$work/o"
+    printf 'follower:\n  delays: [2, 6]\n' >"$work/bad.yaml"
+    expect_error "unknown key follower.delays" "$bin/compare" --controllers apf --conditions "$work/bad.yaml" --episodes 2 --out "$work/o"
+    printf 'sensing:\n  lidar_dropout: 0.8\n' >"$work/bad.yaml"
+    expect_error "lidar_dropout must be in" "$bin/compare" --controllers apf --conditions "$work/bad.yaml" --episodes 2 --out "$work/o"
+    printf 'follower: [1\n' >"$work/bad.yaml"
+    expect_error "not valid YAML" "$bin/compare" --controllers apf --conditions "$work/bad.yaml" --episodes 2 --out "$work/o"
+    "$bin/compare" --controllers apf,apf:waypoints=1 --maps hard --conditions realistic --episodes 6 --out "$work/r" --quiet >"$work/t" || fail "compare --conditions realistic"
+    grep -q "hard (realistic)" "$work/t" || { cat "$work/t"; fail "the table names the condition set"; }
+    grep -q '"conditions": "realistic", "delay_drawn": true' "$work/r/summary.json" || fail "summary.json's conditions"
+    head -1 "$work/r/episodes.csv" | grep -q ',true_delay,true_kv_p,.*,true_w_max_radps$' || fail "episodes.csv's drawn follower"
+    python3 - "$work/r/episodes.csv" <<'PY' || fail "the same episode draws the same follower for every controller"
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+by = {}
+for r in rows:
+    by.setdefault(r["episode"], set()).add((r["true_delay"], r["true_kv_p"], r["true_w_max_radps"]))
+assert len(by) == 6 and all(len(v) == 1 for v in by.values()), by
+assert all(2 <= int(r["true_delay"]) <= 6 for r in rows)
+assert len({r["true_delay"] for r in rows}) > 1
+PY
+    "$bin/compare" --controllers apf --maps hard --conditions realistic --delay 8 --episodes 3 --out "$work/d" --quiet >/dev/null || fail "--delay under conditions"
+    cut -d, -f1 --complement "$work/d/episodes.csv" | tail -3 | awk -F, '{print $(NF-6)}' | sort -u | grep -qx 8 || fail "--delay fixes the true delay"
+    "$bin/compare" --controllers apf --maps hard --episodes 3 --out "$work/n" --quiet >/dev/null || fail "compare nominal"
+    head -1 "$work/n/episodes.csv" | grep -q true_delay && fail "nominal episodes.csv has the drawn follower's columns"
+    grep -q '"conditions": "nominal", "delay_drawn": false' "$work/n/summary.json" || fail "nominal summary" ;;
   compare_unknown_parameter)
     expect_error "no parameter 'speeed'" "$bin/compare" --controllers ompl:speeed=2 --episodes 2 --out "$work/o" ;;
   compare_bad_numbers)

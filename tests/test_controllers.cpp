@@ -455,7 +455,7 @@ TEST(OmplController, BehindTheShieldItsWorldCopyFollowsTheExecutedCommands) {
   int plans = 0, changed = 0;
   for (uint64_t e = 0; e < 6; ++e) {
     env.reset(suiteMap(7001 + e), e);
-    shielded.resetInWorld(env, e);
+    fb::startEpisode(shielded, env, e);
     StepResult r;
     do r = env.step(shielded.command(env.view()).command);
     while (!r.terminated && !r.truncated);
@@ -475,7 +475,7 @@ TEST(Apf, UsesTheWorldsCollisionBackend) {
     FormationEnv env(es);
     env.reset(map, 3);
     ApfController apf;
-    apf.resetInWorld(env, 3);
+    fb::startEpisode(apf, env, 3);
     EXPECT_EQ(apf.backend(), backend);
   }
 }
@@ -535,7 +535,7 @@ TEST(OmplController, PredictedFollowerTraceIsWhatHappens) {
     OmplController c(s);
     FormationEnv env;
     env.reset(map, room);
-    c.resetInWorld(env, room);
+    fb::startEpisode(c, env, room);
     const Prediction predicted = c.lastPrediction();
     const int plans_at_start = c.stats().plans;
     replaced += plans_at_start > 1;

@@ -123,7 +123,7 @@ TEST(DqnController, ShieldOverridesOnlyActionsPredictedToEndInACollision) {
     for (uint64_t ep = 0; ep < 4; ++ep) {
       FrameStack fs(3);
       fs.reset(env.reset(hard, ep));
-      shielded.resetInWorld(env, ep);
+      fb::startEpisode(shielded, env, ep);
       for (;;) {
         const Command c = shielded.command(env.view()).command;
         const int greedy = g.greedy(fs.values().data());
@@ -150,7 +150,7 @@ TEST(DqnController, ShieldOverridesOnlyActionsPredictedToEndInACollision) {
     EXPECT_GT(overrides, 0);
     EXPECT_GT(decisions, 4 * s.horizon);
   }
-  // Without the world (reset instead of resetInWorld) the shield has nothing to predict in: the
+  // Without the world (reset instead of start) the shield has nothing to predict in: the
   // greedy policy, as the plain controller.
   ShieldSettings s;
   s.on = true;
@@ -186,7 +186,7 @@ WaitCount countWaiting(const LoadedModel& m, const ShieldSettings& s, uint64_t s
   ShieldedDqn c(m, s);
   FormationEnv env;
   env.reset(buildRoom(fixedRoom("hard")), seed);
-  c.resetInWorld(env, seed);
+  fb::startEpisode(c, env, seed);
   WaitCount w;
   StepResult r;
   do {
@@ -210,8 +210,8 @@ TEST(DqnController, InterventionsAreTheDecisionsWhereTheShieldChangedTheGreedyAc
   FormationEnv env;
   const Map hard = buildRoom(fixedRoom("hard"));
   env.reset(hard, 3);
-  shielded.resetInWorld(env, 3);
-  twin.resetInWorld(env, 3);
+  fb::startEpisode(shielded, env, 3);
+  fb::startEpisode(twin, env, 3);
   int decisions = 0, changed = 0;
   StepResult r;
   do {
@@ -225,7 +225,7 @@ TEST(DqnController, InterventionsAreTheDecisionsWhereTheShieldChangedTheGreedyAc
   EXPECT_EQ(shielded.stats().interventions, changed);
   EXPECT_GT(changed, 0) << "an untrained network behind the shield is overridden somewhere";
   EXPECT_EQ(twin.stats().shielded, 0);
-  shielded.resetInWorld(env, 4);
+  fb::startEpisode(shielded, env, 4);
   EXPECT_EQ(shielded.stats().interventions, 0) << "a new episode starts the count anew";
   std::filesystem::remove_all(dir);
 }
@@ -282,7 +282,7 @@ std::vector<Decision> drive(const LoadedModel& m, const ShieldSettings& s, const
   es.guidance = m.info.guidance, es.sensing = m.info.sensing;
   FormationEnv env(es);
   env.reset(map, seed);
-  c.resetInWorld(env, seed);
+  fb::startEpisode(c, env, seed);
   std::vector<Decision> out;
   StepResult r;
   do {
@@ -422,7 +422,7 @@ int episodeSuccesses(ShieldedDqn& c, const LoadedModel& m, const std::vector<int
     const Map map = room(i);
     const uint64_t seed = episodeSeed(1, i);
     env.reset(map, seed);
-    c.resetInWorld(env, seed);
+    fb::startEpisode(c, env, seed);
     StepResult r;
     double least = env.followerClearance();
     do {

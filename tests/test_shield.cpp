@@ -26,7 +26,7 @@ Tally drive(Controller& c, const Map& map, int episodes) {
   Tally t;
   for (int e = 0; e < episodes; ++e) {
     env.reset(map, 100 + e);
-    c.resetInWorld(env, 100 + e);
+    fb::startEpisode(c, env, 100 + e);
     StepResult r;
     do {
       r = env.step(c.command(env.view()).command);

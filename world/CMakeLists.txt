@@ -7,6 +7,8 @@ add_library(fb_world
   controller.cpp
   action_table.cpp
   seeding.cpp
+  conditions.cpp
+  data_dir.cpp
   descriptors.cpp
   difficulty_norm.cpp
   suite_generator.cpp)

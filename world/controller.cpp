@@ -12,4 +12,10 @@ const char* controlStatusName(ControlStatus s) {
   return "?";
 }
 
+void startEpisode(Controller& c, const FormationEnv& env, uint64_t seed) {
+  const NominalModel model(env.settings());
+  const LeaderView view = env.view();
+  c.start({model, view, seed});
+}
+
 }  // namespace fb

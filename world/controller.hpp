@@ -32,16 +32,36 @@ struct ControllerStats {
                           ///< wrapped leader's own proposal (its greedy action)
 };
 
+/// The follower model a leader may use (SPEC section 10): the world's settings with the
+/// follower's nominal parameters and delay and no conditions, never what an episode drew. Only
+/// the evaluator (and tests) make one, from the settings a run was configured with.
+class NominalModel {
+ public:
+  explicit NominalModel(EnvSettings settings) : s_(std::move(settings)) { s_.conditions = ConditionSet{}; }
+  const EnvSettings& settings() const { return s_; }
+
+ private:
+  EnvSettings s_;
+};
+
+/// What a leader knows as an episode starts: the nominal model, its first view (the map, its
+/// pose, the perceived follower pose, its sensors) and the episode's seed.
+struct EpisodeStart {
+  const NominalModel& model;
+  const LeaderView& view;
+  uint64_t seed;
+};
+
 class Controller {
  public:
   virtual ~Controller() = default;
   /// Starts an episode: the map, the leader's start pose and the episode's seed (for any
   /// randomness of the controller, so an episode is reproducible).
   virtual void reset(const Map& map, const Pose2& leader_start, uint64_t seed) = 0;
-  /// Starts an episode in a world the controller may inspect: its settings and whole state (the
-  /// follower's pose and delay line), for controllers that predict the follower. The evaluator
-  /// calls this; by default it is reset(env.map(), env.leader(), seed).
-  virtual void resetInWorld(const FormationEnv& env, uint64_t seed) { reset(env.map(), env.leader(), seed); }
+  /// Starts an episode with all a leader may know (SPEC section 10), for controllers that predict
+  /// the follower with the nominal model. The evaluator calls this; by default it is
+  /// reset(map, pose, seed). No controller is handed the world itself.
+  virtual void start(const EpisodeStart& s) { reset(*s.view.map, s.view.pose, s.seed); }
   /// The command for this decision.
   virtual ControlOutput command(const LeaderView& view) = 0;
   virtual ControllerStats stats() const { return {}; }
@@ -63,9 +83,11 @@ class Controller {
   /// Takes in a decision's view without deciding (a copy in a prediction, while a candidate is
   /// held); by default command(), its result dropped.
   virtual void observe(const LeaderView& view) { command(view); }
-  /// The command the world executed this decision, when a shield replaced this leader's own: a
-  /// leader that keeps a copy of the world steps it with this one. By default nothing.
-  virtual void executed(const Command& command) { (void)command; }
 };
+
+/// How the evaluator starts a controller's episode on `env` after env.reset(): with the nominal
+/// model of the world's settings and the world's first view. The controller gets neither the
+/// world nor the episode's draw of conditions.
+void startEpisode(Controller& c, const FormationEnv& env, uint64_t seed);
 
 }  // namespace fb

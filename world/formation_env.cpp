@@ -35,6 +35,11 @@ bool sameBoxes(const std::vector<Box>& a, const std::vector<Box>& b) {
   return true;
 }
 
+/// Noise slots of one decision (noiseUniform/noiseNormal counters: decision * kNoiseSlots + slot).
+constexpr uint64_t kNoiseSlots = 128;
+constexpr int kSlotFollowerPose = 0, kSlotLeaderActuation = 6, kSlotFollowerActuation = 10, kSlotRayNoise = 16,
+              kSlotRayDropout = 80;
+
 /// How far the leader's progress along the path may move in one decision (it drives at most
 /// 0.1 m), and how far along the path a start may project.
 constexpr double kGuideWindow_m = 0.5, kGuideStartWindow_m = 3.0;
@@ -99,10 +104,13 @@ void validate(const EnvSettings& s) {
   const auto names = collisionBackends();
   need(std::find(names.begin(), names.end(), s.collision_backend) != names.end(),
        "collision_backend", "must be one of: bullet, fcl");
+  validate(s.conditions);
 }
 
 FormationEnv::FormationEnv(EnvSettings settings) : s_(std::move(settings)), pd_(s_.follower) {
   validate(s_);
+  cond_.follower = s_.follower;
+  noisy_ = s_.conditions.noisy();
   obs_.assign(observationSize(s_.sensing), 0.0f);
   lidar_m_.assign(s_.lidar_rays, s_.lidar_range_m);
   lidar_angles_.resize(s_.lidar_rays);
@@ -125,8 +133,9 @@ void FormationEnv::setPairCollisionDistance(double d) {
 
 void FormationEnv::setFollowerDelay(int decisions) {
   if (decisions < 0 || decisions > 1000) throw std::invalid_argument("delay must be in [0, 1000] decisions");
-  s_.follower.delay_decisions = decisions;
-  pd_ = PdFollower(s_.follower);
+  fixed_delay_ = decisions;
+  cond_.follower.delay_decisions = decisions;
+  pd_ = PdFollower(cond_.follower);
 }
 
 void FormationEnv::setMap(const Map& map) {
@@ -196,6 +205,11 @@ bool FormationEnv::followerStaysClear(const Pose2& leader, const Pose2& follower
 }
 
 Observation FormationEnv::reset(const Map& map, uint64_t seed) {
+  if (s_.conditions.active()) {
+    cond_ = drawConditions(s_.conditions, s_.follower, seed);
+    if (fixed_delay_ >= 0) cond_.follower.delay_decisions = fixed_delay_;
+    pd_ = PdFollower(cond_.follower);
+  }
   std::mt19937_64 rng(seed);
   auto [L, F] = sampleStart(map, rng);
   return reset(map, L, F);
@@ -210,7 +224,8 @@ Observation FormationEnv::reset(const Map& map, const Pose2& leader, const Pose2
   next_gate_ = 0;
   outcome_ = Outcome::kRunning;
   pd_.reset();
-  delay_line_.reset(leader_, s_.follower.delay_decisions * s_.substeps);
+  delay_line_.reset(leader_, cond_.follower.delay_decisions * s_.substeps);
+  trail_.assign(static_cast<size_t>(kTrailDecisions * s_.substeps + 1), leader_);
   leader_clear_m_ = world_->clearance({leader_.position(), s_.robot_radius_m}, s_.clearance_cap_m);
   follower_clear_m_ = world_->clearance({follower_.position(), s_.robot_radius_m}, s_.clearance_cap_m);
   buildGuide(leader_.position());
@@ -222,10 +237,15 @@ std::vector<double> FormationEnv::saveState() const {
   std::vector<double> v{leader_.x, leader_.y, leader_.theta, follower_.x, follower_.y, follower_.theta,
                         last_cmd_.v, last_cmd_.w, double(decision_), double(next_gate_), double(static_cast<int>(outcome_)),
                         follower_obs_m_, leader_clear_m_, follower_clear_m_, s_.d_collision_m,
-                        double(s_.follower.delay_decisions)};
+                        double(cond_.follower.delay_decisions)};
   for (double x : pd_.state()) v.push_back(x);
   if (s_.guidance.mode == Guidance::kPath)
     v.insert(v.end(), {guide_s_, guide_start_.x(), guide_start_.y(), s_.guidance.lookahead_m});
+  if (s_.conditions.active()) {  // the episode's draw: the true follower and the noise seed in halves
+    const FollowerSettings& f = cond_.follower;
+    v.insert(v.end(), {f.kv_p, f.kv_d, f.kw_p, f.kw_d, f.v_max_mps, f.w_max_radps,
+                       double(cond_.noise_seed >> 32), double(cond_.noise_seed & 0xFFFFFFFFull)});
+  }
   v.insert(v.end(), lidar_m_.begin(), lidar_m_.end());
   v.insert(v.end(), obs_.begin(), obs_.end());
   for (const Pose2& p : delay_line_.poses()) v.insert(v.end(), {p.x, p.y, p.theta});
@@ -234,7 +254,8 @@ std::vector<double> FormationEnv::saveState() const {
 
 void FormationEnv::restoreState(const Map& map, const std::vector<double>& v) {
   const bool path = s_.guidance.mode == Guidance::kPath;
-  const size_t kFixed = 19 + (path ? 4 : 0);
+  const bool drawn = s_.conditions.active();
+  const size_t kFixed = 19 + (path ? 4 : 0) + (drawn ? 8 : 0);
   const size_t head = kFixed + lidar_m_.size() + obs_.size();
   if (v.size() < head + 3 || (v.size() - head) % 3 != 0) throw std::invalid_argument("not a saved environment state");
   if (path && v[22] != s_.guidance.lookahead_m)
@@ -246,7 +267,20 @@ void FormationEnv::restoreState(const Map& map, const std::vector<double>& v) {
       throw std::invalid_argument(std::string("a saved environment state's ") + what + " is out of range");
     return static_cast<int>(v[i]);
   };
-  setFollowerDelay(whole(15, 0, 1000, "follower delay"));
+  const int delay = whole(15, 0, 1000, "follower delay");
+  if (drawn) {
+    const size_t c = 19 + (path ? 4 : 0);
+    for (size_t i = c; i < c + 6; ++i)
+      if (v[i] < 0) throw std::invalid_argument("a saved environment state's follower parameters are negative");
+    whole(c + 6, 0, 4294967295.0, "noise seed");
+    whole(c + 7, 0, 4294967295.0, "noise seed");
+    cond_.follower = s_.follower;
+    cond_.follower.kv_p = v[c], cond_.follower.kv_d = v[c + 1], cond_.follower.kw_p = v[c + 2];
+    cond_.follower.kw_d = v[c + 3], cond_.follower.v_max_mps = v[c + 4], cond_.follower.w_max_radps = v[c + 5];
+    cond_.noise_seed = (static_cast<uint64_t>(v[c + 6]) << 32) | static_cast<uint64_t>(v[c + 7]);
+  }
+  cond_.follower.delay_decisions = delay;
+  pd_ = PdFollower(cond_.follower);
   const int decision = whole(8, 0, 1e9, "decision count");
   const int gate = whole(9, 0, static_cast<double>(map.gates.size()), "next gate");
   const int outcome = whole(10, 0, static_cast<double>(Outcome::kTimeout), "outcome");
@@ -271,7 +305,36 @@ void FormationEnv::restoreState(const Map& map, const std::vector<double>& v) {
   for (float& x : obs_) x = static_cast<float>(v[k++]);
   std::deque<Pose2> poses;
   for (; k < v.size(); k += 3) poses.push_back({v[k], v[k + 1], v[k + 2]});
+  // The trail: the delay line's poses, the oldest repeated before them (no controller's decision
+  // depends on a restored world's trail: training checkpoints restore, controllers restart).
+  trail_.assign(static_cast<size_t>(kTrailDecisions * s_.substeps + 1), poses.front());
+  for (size_t i = 0; i < poses.size() && i < trail_.size(); ++i) trail_[trail_.size() - 1 - i] = poses[poses.size() - 1 - i];
   delay_line_.restore(std::move(poses));
+  sense();
+}
+
+void FormationEnv::restartFrom(const LeaderView& view, const LeaderView* before) {
+  if (!view.trail || view.trail->empty()) throw std::invalid_argument("restartFrom: a view without the leader's trail");
+  leader_ = view.pose;
+  follower_ = view.follower;
+  last_cmd_ = view.last_command;
+  decision_ = view.decision;
+  next_gate_ = std::clamp(view.next_gate, 0, static_cast<int>(map_.gates.size()));
+  outcome_ = Outcome::kRunning;
+  if (pathGuided()) guide_s_ = view.path_progress;
+  const std::deque<Pose2>& t = *view.trail;
+  const size_t need = static_cast<size_t>(cond_.follower.delay_decisions * s_.substeps) + 1;
+  std::deque<Pose2> line(t.end() - static_cast<std::ptrdiff_t>(std::min(need, t.size())), t.end());
+  while (line.size() < need) line.push_front(t.front());  // a trail shorter than this delay: its oldest pose
+  const size_t back = need + static_cast<size_t>(s_.substeps);  // the delayed pose the last decision's follower saw
+  const bool rate = before && before->decision + 1 == view.decision && t.size() >= back;
+  const Pose2& seen_before = rate ? t[t.size() - back] : t.front();
+  delay_line_.restore(std::move(line));
+  pd_.prime(follower_, delay_line_.delayed(), rate ? before->follower : follower_, seen_before, rate ? s_.substeps : 0);
+  trail_ = t;
+  leader_clear_m_ = world_->clearance({leader_.position(), s_.robot_radius_m}, s_.clearance_cap_m);
+  follower_clear_m_ = world_->clearance({follower_.position(), s_.robot_radius_m}, s_.clearance_cap_m);
+  observe();
 }
 
 std::unique_ptr<FormationEnv> FormationEnv::copy() const {
@@ -292,10 +355,39 @@ Vec2 FormationEnv::waypoint() const {
   return map_.goal.position;
 }
 
+double FormationEnv::noiseNormal(int slot) const {
+  return fb::noiseNormal(cond_.noise_seed, static_cast<uint64_t>(decision_) * kNoiseSlots + static_cast<uint64_t>(slot));
+}
+
+void FormationEnv::sense() {
+  perceived_ = follower_;
+  sensed_lidar_m_ = lidar_m_;
+  if (!noisy_) return;
+  const ConditionSet& c = s_.conditions;
+  perceived_.x += c.follower_position_noise_m * noiseNormal(kSlotFollowerPose);
+  perceived_.y += c.follower_position_noise_m * noiseNormal(kSlotFollowerPose + 2);
+  perceived_.theta = wrapAngle(perceived_.theta + c.follower_heading_noise_rad * noiseNormal(kSlotFollowerPose + 4));
+  for (size_t i = 0; i < sensed_lidar_m_.size(); ++i) {
+    const uint64_t at = static_cast<uint64_t>(decision_) * kNoiseSlots + kSlotRayDropout + i;
+    double& r = sensed_lidar_m_[i];
+    r = noiseUniform(cond_.noise_seed, at) < c.lidar_dropout
+            ? s_.lidar_range_m
+            : std::clamp(r + c.lidar_noise_m * noiseNormal(kSlotRayNoise + 2 * static_cast<int>(i)), 0.0, s_.lidar_range_m);
+  }
+}
+
+Command FormationEnv::actuated(const Command& c, int slot, double v_lo, double v_hi, double w_max) const {
+  if (s_.conditions.actuation_noise <= 0) return c;
+  const double a = s_.conditions.actuation_noise;
+  return {std::clamp(c.v * (1.0 + a * noiseNormal(slot)), v_lo, v_hi),
+          std::clamp(c.w * (1.0 + a * noiseNormal(slot + 2)), -w_max, w_max)};
+}
+
 Observation FormationEnv::observe() {
   world_->scan(leader_.position(), leader_.theta, lidar_angles_, s_.lidar_range_m, lidar_m_);
   follower_obs_m_ = std::min(world_->clearance({follower_.position(), 0.0}, s_.clearance_cap_m),
                              boundsDistance(follower_.position()));
+  sense();  // the features are what the leader senses; the reward's terms use the true state
 
   Observation& o = obs_;  // built in place: one copy per observation, the one returned
   std::fill(o.begin(), o.end(), 0.0f);
@@ -305,16 +397,16 @@ Observation FormationEnv::observe() {
     return Vec2{c * d.x() + sn * d.y(), -sn * d.x() + c * d.y()};
   };
   const Vec2 e = toLeader(waypoint());
-  const Vec2 f = toLeader(follower_.position());
+  const Vec2 f = toLeader(perceived_.position());
   const double ps = s_.position_scale_m;
   o[0] = static_cast<float>(e.x() / ps);
   o[1] = static_cast<float>(e.y() / ps);
   const double to_goal = pathGuided() ? guide_.length() - guide_s_ : (map_.goal.position - leader_.position()).norm();
   o[2] = static_cast<float>(to_goal / ps);
-  o[3] = static_cast<float>(pairDistance() / s_.pair_scale_m);
+  o[3] = static_cast<float>((leader_.position() - perceived_.position()).norm() / s_.pair_scale_m);
   o[4] = static_cast<float>(std::sin(leader_.theta));
   o[5] = static_cast<float>(std::cos(leader_.theta));
-  const double rel = wrapAngle(follower_.theta - leader_.theta);
+  const double rel = wrapAngle(perceived_.theta - leader_.theta);
   o[6] = static_cast<float>(std::sin(rel));
   o[7] = static_cast<float>(std::cos(rel));
   o[8] = static_cast<float>(std::atan2(e.y(), e.x()) / M_PI);
@@ -326,16 +418,31 @@ Observation FormationEnv::observe() {
   o[13] = static_cast<float>(std::sin(alpha));
   o[14] = static_cast<float>(std::cos(alpha));
   for (int i = 0; i < 21 && i < s_.lidar_rays; ++i)
-    o[15 + i] = static_cast<float>(lidar_m_[i] / s_.lidar_range_m);
+    o[15 + i] = static_cast<float>(sensed_lidar_m_[i] / s_.lidar_range_m);
   if (s_.sensing == Sensing::kFollower) observeSurroundings(o);
   return o;
 }
 
 void FormationEnv::observeSurroundings(Observation& o) {
-  world_->scan(follower_.position(), follower_.theta, follower_ray_angles_, kFollowerRayRange_m, follower_rays_m_);
+  // The follower's surroundings as the leader finds them in its map, at the perceived pose.
+  world_->scan(perceived_.position(), perceived_.theta, follower_ray_angles_, kFollowerRayRange_m, follower_rays_m_);
   world_->scan(leader_.position(), leader_.theta, rear_angles_, s_.lidar_range_m, rear_rays_m_);
+  double follower_obs = follower_obs_m_;
+  if (noisy_) {
+    follower_obs = std::min(world_->clearance({perceived_.position(), 0.0}, s_.clearance_cap_m),
+                            boundsDistance(perceived_.position()));
+    const ConditionSet& c = s_.conditions;
+    for (size_t j = 0; j < rear_rays_m_.size(); ++j) {  // the rear rays are the leader's LiDAR too
+      const size_t ray = sensed_lidar_m_.size() + j;
+      const uint64_t at = static_cast<uint64_t>(decision_) * kNoiseSlots + kSlotRayDropout + ray;
+      double& r = rear_rays_m_[j];
+      r = noiseUniform(cond_.noise_seed, at) < c.lidar_dropout
+              ? s_.lidar_range_m
+              : std::clamp(r + c.lidar_noise_m * noiseNormal(kSlotRayNoise + 2 * static_cast<int>(ray)), 0.0, s_.lidar_range_m);
+    }
+  }
   int k = kObservationSize;
-  o[k++] = static_cast<float>(std::max(0.0, follower_obs_m_) / s_.clearance_cap_m);
+  o[k++] = static_cast<float>(std::max(0.0, follower_obs) / s_.clearance_cap_m);
   for (double r : follower_rays_m_) o[k++] = static_cast<float>(r / kFollowerRayRange_m);
   for (double r : rear_rays_m_) o[k++] = static_cast<float>(r / s_.lidar_range_m);
 }
@@ -351,7 +458,7 @@ StepResult FormationEnv::step(Command cmd) {
   const Vec2 wp_before = waypoint();
   const double d_wp_before = (leader_.position() - wp_before).norm();
   const double s_before = guide_s_;
-  simulate(cmd, out.terms.gate_bonus);
+  simulate(actuated(cmd, kSlotLeaderActuation, s_.v_min_mps, s_.v_max_mps, s_.w_max_radps), out.terms.gate_bonus);
   ++decision_;
   const double prev_w = last_cmd_.w;
   last_cmd_ = cmd;
@@ -367,7 +474,9 @@ void FormationEnv::simulate(const Command& cmd, double& gate_bonus) {
   const double r = s_.robot_radius_m;
   leader_clear_m_ = follower_clear_m_ = s_.clearance_cap_m;
   for (int k = 0; k < s_.substeps && outcome_ == Outcome::kRunning; ++k) {
-    const Command fc = pd_.command(follower_, delay_line_.delayed(), s_.physics_dt_s);
+    const FollowerSettings& f = cond_.follower;
+    const Command fc = actuated(pd_.command(follower_, delay_line_.delayed(), s_.physics_dt_s), kSlotFollowerActuation,
+                                -f.v_max_mps, f.v_max_mps, f.w_max_radps);
     const Pose2 next = integrateUnicycle(leader_, cmd.v, cmd.w, s_.physics_dt_s);
     if (next_gate_ < static_cast<int>(map_.gates.size())) {
       const Gate& g = map_.gates[next_gate_];
@@ -379,6 +488,8 @@ void FormationEnv::simulate(const Command& cmd, double& gate_bonus) {
     leader_ = next;
     follower_ = integrateUnicycle(follower_, fc.v, fc.w, s_.physics_dt_s);
     delay_line_.push(leader_);
+    trail_.push_back(leader_);
+    trail_.pop_front();
 
     const double cl = world_->clearance({leader_.position(), r}, s_.clearance_cap_m);
     const double cf = world_->clearance({follower_.position(), r}, s_.clearance_cap_m);
@@ -437,8 +548,11 @@ LeaderView FormationEnv::view() const {
   LeaderView v;
   v.map = &map_;
   v.pose = leader_;
+  v.follower = perceived_;
+  v.trail = &trail_;
+  v.path_progress = guide_s_;
   v.features = obs_;
-  v.lidar_m = lidar_m_;
+  v.lidar_m = sensed_lidar_m_;
   v.lidar_angles_rad = lidar_angles_;
   v.next_gate = next_gate_;
   v.waypoint = waypoint();

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <deque>
 #include <memory>
 #include <random>
 #include <stdexcept>
@@ -13,6 +14,7 @@
 #include <vector>
 
 #include "collision/collision_world.hpp"
+#include "world/conditions.hpp"
 #include "world/map.hpp"
 #include "world/path_guide.hpp"
 #include "world/robots.hpp"
@@ -113,7 +115,8 @@ struct EnvSettings {
                                      ///< and pair distance) this long; 0 turns the check off
   GuidanceSettings guidance;
   Sensing sensing = Sensing::kPaper;
-  FollowerSettings follower;
+  FollowerSettings follower;         ///< the follower's nominal parameters
+  ConditionSet conditions;           ///< what each episode draws (SPEC section 10); nominal: nothing
   RewardSettings reward;
 };
 
@@ -142,13 +145,19 @@ struct StepResult {
   Outcome outcome = Outcome::kRunning;
 };
 
-/// What a leader controller knows at a decision (SPEC section 5): its own pose, its sensors, the
-/// map and its progress through the gates.
+/// What a leader controller knows at a decision (SPEC sections 5 and 10): its own pose and past
+/// poses, its sensors as noisy as the conditions make them, the follower's pose as it perceives
+/// it, the map and its progress through the gates. Never the follower's true state.
 struct LeaderView {
   const Map* map = nullptr;
   Pose2 pose;
+  Pose2 follower;                       ///< the follower's pose as the leader perceives it
+  /// The leader's own poses at the last physics steps, oldest first, the newest being `pose`
+  /// (FormationEnv::kTrailDecisions decisions of them): what a prediction feeds its delay line.
+  const std::deque<Pose2>* trail = nullptr;
+  double path_progress = 0.0;           ///< under path guidance: the leader's progress along the guide [m]
   Observation features{};
-  std::vector<double> lidar_m;          ///< ranges [m], one per ray
+  std::vector<double> lidar_m;          ///< ranges [m], one per ray, as sensed
   std::vector<double> lidar_angles_rad; ///< ray angles relative to the heading
   int next_gate = 0;                    ///< index of the next gate to cross (== gates.size() after the last)
   Vec2 waypoint{0, 0};                  ///< midpoint of the next gate, or the goal
@@ -169,20 +178,33 @@ inline bool isWholeIn(double x, double lo, double hi) { return x >= lo && x <= h
 
 class FormationEnv {
  public:
+  /// Decisions of the leader's own past poses a view carries (LeaderView::trail).
+  static constexpr int kTrailDecisions = 12;
   explicit FormationEnv(EnvSettings settings = {});
 
-  /// Starts an episode on `map` with starts drawn from `seed` (SPEC section 1).
+  /// Starts an episode on `map` with starts drawn from `seed` (SPEC section 1), and the episode's
+  /// conditions from the same seed (section 10).
   Observation reset(const Map& map, uint64_t seed);
-  /// Starts an episode from given poses.
+  /// Starts an episode from given poses, under the conditions last drawn (nominal at first).
   Observation reset(const Map& map, const Pose2& leader, const Pose2& follower);
+  /// A prediction world's restart (SPEC section 10): the episode as a leader senses it in `view`
+  /// (its pose, the perceived follower pose, its past poses for the delay line, its last command,
+  /// counters and progress), on the map of the last reset, with this world's own follower model.
+  /// The follower's derivative terms start from the perceived error's change since `before`, the
+  /// last decision's view (null: the error is taken as steady).
+  void restartFrom(const LeaderView& view, const LeaderView* before = nullptr);
   /// Applies one leader decision (saturated by the world). Throws on a non-finite command.
   StepResult step(Command command);
 
   const EnvSettings& settings() const { return s_; }
   /// Curriculum hook: the inter-robot collision distance (phase 1 relaxes it).
   void setPairCollisionDistance(double d_m);
-  /// Delay sweep hook: the follower's delay in decisions.
+  /// Delay sweep hook: the follower's true delay in decisions, from the next episode on (it
+  /// overrides the delay the conditions draw).
   void setFollowerDelay(int decisions);
+  /// The episode's draw: the follower as it truly is and the noise seed (for the evaluator's
+  /// records; a controller never sees it).
+  const EpisodeConditions& conditions() const { return cond_; }
 
   const Map& map() const { return map_; }
   const Pose2& leader() const { return leader_; }
@@ -228,6 +250,12 @@ class FormationEnv {
  private:
   void setMap(const Map& map);
   Observation observe();
+  /// With noisy conditions: the sensed LiDAR (noise, dropouts) and the perceived follower pose.
+  void sense();
+  /// A command as a robot executes it under actuation noise (`slot`: the first of its noise slots),
+  /// within [v_lo, v_hi] and |w| <= w_max.
+  Command actuated(const Command& c, int slot, double v_lo, double v_hi, double w_max) const;
+  double noiseNormal(int slot) const;
   /// kFollower sensing: appends the follower's clearance and the follower and rear rays to `o`.
   void observeSurroundings(Observation& o);
   bool inBounds(const Vec2& p) const;
@@ -246,6 +274,12 @@ class FormationEnv {
   double boundsDistance(const Vec2& p) const;
 
   EnvSettings s_;
+  EpisodeConditions cond_;  ///< the episode's true follower (pd_ and the delay line use it) and noise
+  int fixed_delay_ = -1;    ///< the delay sweep's true delay; -1: the conditions'
+  bool noisy_ = false;
+  Pose2 perceived_;         ///< the follower as sensed (follower_ without noise)
+  std::vector<double> sensed_lidar_m_;  ///< lidar_m_ as sensed
+  std::deque<Pose2> trail_;  ///< the leader's last poses (LeaderView::trail)
   Map map_;
   std::unique_ptr<CollisionWorld> world_;
   PdFollower pd_;

@@ -1,14 +1,42 @@
 #pragma once
-// The one prediction routine: drive a prediction world (a FormationEnv with the same settings,
-// restored to a saved state) for a horizon with a policy, and say how the pair fared. The
-// follower shield (shield/) judges its candidates with it, the follower-predicting planner
-// (`ompl:predict=1`) its plans.
+// The one prediction routine: drive a prediction world (a FormationEnv of the nominal follower
+// model, restarted from what the leader senses) for a horizon with a policy, and say how the pair
+// fared. The follower shield (shield/) judges its candidates with it, the follower-predicting
+// planner (`ompl:predict=1`) its plans. Predictions never see the true world (SPEC section 10).
 #include <algorithm>
 #include <vector>
 
+#include "world/controller.hpp"
 #include "world/formation_env.hpp"
 
 namespace fb {
+
+/// A leader's prediction world: the nominal model on the episode's map, restarted at each
+/// decision from the leader's view (its pose and past poses, the perceived follower pose).
+class PredictionWorld {
+ public:
+  PredictionWorld(const NominalModel& model, const LeaderView& first) : map_(*first.map), sim_(model.settings()) {
+    sim_.reset(map_, first.pose, first.follower);  // the map and, under path guidance, the guide from the start
+    restart(first);
+  }
+  /// Restarts the world from `now`; returns the state every prediction of this decision starts from.
+  const std::vector<double>& restart(const LeaderView& now) {
+    sim_.restartFrom(now, seen_ ? &last_ : nullptr);
+    from_ = sim_.saveState();
+    last_ = now, last_.trail = nullptr, seen_ = true;  // what the next restart compares with
+    return from_;
+  }
+  const std::vector<double>& from() const { return from_; }
+  FormationEnv& sim() { return sim_; }
+  const Map& map() const { return map_; }
+
+ private:
+  Map map_;
+  FormationEnv sim_;
+  std::vector<double> from_;
+  LeaderView last_;  ///< the last restart's view (its pose and perceived follower pose)
+  bool seen_ = false;
+};
 
 /// How a prediction went.
 struct PairPrediction {

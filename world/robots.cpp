@@ -26,7 +26,7 @@ Vec2 virtualTarget(const Pose2& leader, double d) {
   return {leader.x - d * std::cos(leader.theta), leader.y - d * std::sin(leader.theta)};
 }
 
-Command PdFollower::command(const Pose2& self, const Pose2& leader_seen, double dt) {
+std::array<double, 2> PdFollower::errors(const Pose2& self, const Pose2& leader_seen) const {
   const Vec2 e_world = virtualTarget(leader_seen, s_.d_des_m) - self.position();
   const double c = std::cos(self.theta), s = std::sin(self.theta);
   const double ex = c * e_world.x() + s * e_world.y();
@@ -37,6 +37,21 @@ Command PdFollower::command(const Pose2& self, const Pose2& leader_seen, double 
   } else if (ey != 0.0) {
     et = std::copysign(M_PI / 2, ey);
   }
+  return {ex, et};
+}
+
+void PdFollower::prime(const Pose2& self, const Pose2& leader_seen, const Pose2& self_before, const Pose2& seen_before,
+                       int steps) {
+  const auto [ex, et] = errors(self, leader_seen);
+  prev_ex_ = ex, prev_et_ = et, has_prev_ = true;
+  if (steps <= 0) return;
+  const auto [ex0, et0] = errors(self_before, seen_before);
+  prev_ex_ = ex - (ex - ex0) / steps;
+  prev_et_ = et - std::remainder(et - et0, M_PI) / steps;
+}
+
+Command PdFollower::command(const Pose2& self, const Pose2& leader_seen, double dt) {
+  const auto [ex, et] = errors(self, leader_seen);
   double dex = 0.0, det = 0.0;
   if (has_prev_) {
     dex = (ex - prev_ex_) / dt;

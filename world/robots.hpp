@@ -49,11 +49,19 @@ class PdFollower {
   /// The saturated command for the follower at `self`, tracking the target of `leader_seen`.
   Command command(const Pose2& self, const Pose2& leader_seen, double dt_s);
   const FollowerSettings& settings() const { return s_; }
+  /// Sets the derivative terms' memory for a prediction's start, where the true memory is not
+  /// known: the errors at `self` tracking `leader_seen`, moved back by one physics step along the
+  /// errors' change since `self_before` tracked `seen_before`, `steps` physics steps earlier
+  /// (without an earlier sighting, steps 0: the current errors, so the first derivatives are 0).
+  void prime(const Pose2& self, const Pose2& leader_seen, const Pose2& self_before, const Pose2& seen_before,
+             int steps);
   /// The memory of the derivative terms (has_prev, e_x, e_t), for checkpoints.
   std::array<double, 3> state() const { return {has_prev_ ? 1.0 : 0.0, prev_ex_, prev_et_}; }
   void setState(const std::array<double, 3>& st) { has_prev_ = st[0] != 0.0, prev_ex_ = st[1], prev_et_ = st[2]; }
 
  private:
+  /// e_x and the heading error e_t of `self` tracking `leader_seen`.
+  std::array<double, 2> errors(const Pose2& self, const Pose2& leader_seen) const;
   FollowerSettings s_;
   bool has_prev_ = false;
   double prev_ex_ = 0.0, prev_et_ = 0.0;
