@@ -34,6 +34,7 @@ void refuseIdleSettings(const ShieldSettings& s, const std::string& c) {
       {"recover", recovers, true, ""},
       {"recover_after", s.recovery.after != d.recovery.after, recovers, "recover=1"},
       {"recover_for", s.recovery.drive != d.recovery.drive, recovers, "recover=1"},
+      {"estimate", s.estimate, true, ""},
   };
   for (const Setting& x : settings) {
     const char* needs = !x.set ? nullptr : !s.on ? "shield=1" : !x.modifies ? x.needs : nullptr;
@@ -61,6 +62,7 @@ ShieldSettings shieldSettings(const Params& p, const std::string& c) {
   s.recovery.on = paramBool(p, c, "recover");
   s.recovery.after = static_cast<int>(paramInt(p, c, "recover_after", 1, 10000));
   s.recovery.drive = static_cast<int>(paramInt(p, c, "recover_for", 1, 10000));
+  s.estimate = paramBool(p, c, "estimate");
   refuseIdleSettings(s, c);
   validateShield(s, c);
   return s;
@@ -68,8 +70,10 @@ ShieldSettings shieldSettings(const Params& p, const std::string& c) {
 
 const std::map<std::string, ParamDoc>& shieldParamDocs() {
   static const std::map<std::string, ParamDoc> docs{
-      {"shield", {"0", "1: follower shield: drive the leader's own command first, then its alternatives (a dqn: its actions by Q; others: the action table nearest to its command first), in a copy of the world (the same delayed PD follower), and take the first after which neither robot collides within the horizon"}},
+      {"shield", {"0", "1: follower shield: drive the leader's own command first, then its alternatives (a dqn: its actions by Q; others: the action table nearest to its command first), in a prediction world of the nominal follower model, restarted from what the leader senses, and take the first after which neither robot collides within the horizon"}},
       {"horizon", {"15", "with shield=1: decisions predicted per candidate (0.2 s each)"}},
+      {"estimate", {"0", "with shield=1, 1: predict with the follower's delay estimated online from the perceived follower poses (the delay in [0, 8] whose nominal PD law best replays the last 5 decisions), instead of the nominal delay"}},
+
       {"candidates", {"40", "with shield=1: candidates tried, in the leader's order"}},
       {"hold", {"5", "with shield=1: decisions a candidate is held before the leader's own policy continues the prediction"}},
       {"rim_margin", {"0", "with shield=1: prefer candidates whose prediction keeps both robots this far from the map [m] (rim clearance), then any that avoids collisions"}},

@@ -37,7 +37,9 @@ void ShieldedController::start(const EpisodeStart& st) {
   leader_->start(st);
   stats_ = {};
   world_.reset();
+  estimator_.reset();
   if (!s_.on) return;
+  if (s_.estimate) estimator_.emplace(st.model.settings());
   world_ = std::make_unique<PredictionWorld>(st.model, st.view);
   recovery_.reset(*st.view.map, st.view.pose, s_.margin_lag_m > 0);
 }
@@ -53,7 +55,8 @@ ControlOutput ShieldedController::command(const LeaderView& view) {
   const ControlOutput own = leader_->command(view);
   if (!world_) return own;
   if (view.decision > 0) recovery_.observe(view.pose);  // the pose the last decision reached
-  world_->restart(view);
+  if (estimator_) estimator_->observe(view);
+  world_->restart(view, estimator_ ? estimator_->delay() : -1);
   now_ = paceOf(view);
   const Command c = paced(shieldedCommand(own.command, view.pose), now_);
   ++stats_.shielded;
@@ -62,12 +65,12 @@ ControlOutput ShieldedController::command(const LeaderView& view) {
 }
 
 template <class NextCommand>
-ShieldedController::Lasting ShieldedController::predict(const std::vector<double>& from, NextCommand next) {
+ShieldedController::Lasting ShieldedController::predict(NextCommand next) {
   const std::unique_ptr<Controller> policy = leader_->clone();
   const int lasting = s_.horizon + 1;
   FormationEnv& sim = world_->sim();
-  const PairPrediction p = predictPair(sim, world_->map(), from, s_.horizon, s_.margin_m,
-                                       [&](int d) { return paced(next(d, policy.get()), paceOf(sim)); });
+  const PairPrediction p = predictPair(sim, world_->map(), world_->from(), s_.horizon, s_.margin_m,
+                                       [&](int d) { return paced(next(d, policy.get(), sim), paceOf(sim)); });
   const int clear = p.below_margin < 0 ? lasting : p.below_margin;
   if (p.end.outcome == Outcome::kSuccess || p.end.truncated)
     return {lasting, clear, recovery_.pathLength(), p.follower_clear_m, p.leader_clear_m};
@@ -78,9 +81,8 @@ ShieldedController::Lasting ShieldedController::predict(const std::vector<double
   return {lasting, clear, progress, p.follower_clear_m, p.leader_clear_m};
 }
 
-ShieldedController::Lasting ShieldedController::lasts(const Command& candidate, const std::vector<double>& from) {
-  FormationEnv& sim = world_->sim();
-  return predict(from, [&](int d, Controller* policy) {
+ShieldedController::Lasting ShieldedController::lasts(const Command& candidate) {
+  return predict([&](int d, Controller* policy, FormationEnv& sim) {
     if (!policy) return candidate;
     if (d >= s_.hold) return policy->command(sim.view()).command;
     if (d > 0) policy->observe(sim.view());  // the copy sees every predicted decision
@@ -100,11 +102,9 @@ std::vector<Command> ShieldedController::candidates(const Command& proposal) con
 }
 
 Command ShieldedController::shieldedCommand(const Command& proposal, const Pose2& pose) {
-  const std::vector<double>& from = world_->from();
   if (recovery_.recovering()) {
     StallRecovery r = recovery_;  // the tracker, then the leader once the recovery would end
-    FormationEnv& sim = world_->sim();
-    const Lasting l = predict(from, [&](int d, Controller* policy) {
+    const Lasting l = predict([&](int d, Controller* policy, FormationEnv& sim) {
       if (d > 0) r.observe(sim.leader());
       if (policy && !r.recovering()) return policy->command(sim.view()).command;
       if (policy && d > 0) policy->observe(sim.view());
@@ -112,16 +112,16 @@ Command ShieldedController::shieldedCommand(const Command& proposal, const Pose2
     });
     if (l.safe > s_.horizon) return recovery_.command(pose);
   }
-  return shielded(candidates(proposal), from);
+  return shielded(candidates(proposal));
 }
 
-Command ShieldedController::shielded(std::vector<Command> order, const std::vector<double>& from) {
+Command ShieldedController::shielded(std::vector<Command> order) {
   if (const double slow = slowSpeed(now_); slow > 0 && !s_.pace)  // wait for the follower: slow ones first
     std::stable_partition(order.begin(), order.end(), [&](const Command& a) { return a.v <= slow; });
   const int tried = std::min<int>(s_.candidates, static_cast<int>(order.size()));
   std::vector<std::optional<Lasting>> seen(static_cast<size_t>(tried));  // predictions are deterministic
   const auto at = [&](int k) -> const Lasting& {
-    if (!seen[k]) seen[k] = lasts(order[k], from);
+    if (!seen[k]) seen[k] = lasts(order[k]);
     return *seen[k];
   };
   if (const int widest = widestBerth(tried, at); widest >= 0) return order[widest];

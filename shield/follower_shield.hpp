@@ -47,6 +47,7 @@ struct ShieldSettings {
                       ///< down to "slow") instead of trying slow candidates first, in the
                       ///< predictions as well
   RecoverySettings recovery;  ///< on a stall, the path tracker drives while its prediction lasts
+  bool estimate = false;  ///< predict with the follower's delay as DelayEstimator estimates it online
 };
 
 /// Throws std::invalid_argument (naming `controller`) for settings out of range.
@@ -77,17 +78,19 @@ class ShieldedController : public Controller {
     double follower_clear = 0.0;
     double leader_clear = 0.0;
   };
-  /// The prediction of holding `candidate` for `hold` decisions, then the leader's own policy.
-  Lasting lasts(const Command& candidate, const std::vector<double>& from);
-  /// The same for any policy: `next(d, policy)` gives predicted decision d's command, with
-  /// `policy` a copy of the wrapped leader (null without one) that `next` hands every predicted
-  /// view after the first, to decide on (command) or only to take in (observe).
+  /// The prediction of holding `candidate` for `hold` decisions, then the leader's own policy,
+  /// from this decision's restart.
+  Lasting lasts(const Command& candidate);
+  /// The same for any policy: `next(d, policy, sim)` gives predicted decision d's command in the
+  /// prediction world `sim`, with `policy` a copy of the wrapped leader (null without one) that
+  /// `next` hands every predicted view after the first, to decide on (command) or only to take
+  /// in (observe).
   template <class NextCommand>
-  Lasting predict(const std::vector<double>& from, NextCommand next);
+  Lasting predict(NextCommand next);
   /// This decision's candidates: the leader's command, then its alternatives or the table's.
   std::vector<Command> candidates(const Command& proposal) const;
   /// The shield's choice among the candidates, from the mirror's state `from`.
-  Command shielded(std::vector<Command> order, const std::vector<double>& from);
+  Command shielded(std::vector<Command> order);
   /// With a berth window: the index of the candidate of the widest berth among the first ones
   /// (`at(k)`: candidate k's prediction); -1: none.
   template <class At>
@@ -111,6 +114,7 @@ class ShieldedController : public Controller {
   std::unique_ptr<Controller> leader_;
   ShieldSettings s_;
   ActionTable table_;  ///< the candidates of a leader without alternatives
+  std::optional<DelayEstimator> estimator_;  ///< with estimate=1
   std::unique_ptr<PredictionWorld> world_;  ///< where predictions run; null: no shield this episode
   Pace now_{0, 0.0};                          ///< this decision's
   StallRecovery recovery_;

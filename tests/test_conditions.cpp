@@ -21,6 +21,17 @@ EnvSettings withConditions(const ConditionSet& c) {
   return s;
 }
 
+/// A 12 x 10 m room without obstacles.
+Map openRoom() {
+  Map m;
+  m.name = "open";
+  m.bounds_min = {0, 0};
+  m.bounds_max = {12, 10};
+  m.obstacles = {{{11.5, 9.5}, {0.2, 0.2}, 0.0}};
+  m.goal = {{11.0, 9.0}, 0.3};
+  return m;
+}
+
 /// Drives `env` with a fixed gentle arc for `n` decisions (or until it ends).
 void drive(FormationEnv& env, int n) {
   for (int d = 0; d < n && env.outcome() == Outcome::kRunning; ++d) env.step({0.3, 0.2 * std::sin(0.3 * d)});
@@ -190,6 +201,25 @@ TEST(Prediction, RestartsFromTheViewAndMatchesTheNominalWorld) {
     // The derivative terms' memory is estimated from the last decision's sighting: within 0.1 mm.
     if (true_delay == 4) EXPECT_LT(gap, 1e-4);
     else EXPECT_GT(gap, 0.02) << gap;
+  }
+}
+
+TEST(Prediction, TheDelayEstimatorFindsTheTrueDelayFromWhatTheLeaderPerceives) {
+  // The follower's true delay is 1, 4 or 7 decisions; the estimator sees only the views (under
+  // realistic sensing noise) and the nominal model, which says 4.
+  ConditionSet noisy = realistic();
+  noisy.delay_min = noisy.delay_max = -1, noisy.gain_spread = noisy.limit_spread = 0;
+  for (int true_delay : {1, 4, 7}) {
+    FormationEnv env(withConditions(noisy));
+    env.setFollowerDelay(true_delay);
+    env.reset(openRoom(), {2, 5, 0}, {1.1, 5, 0});
+    DelayEstimator est(env.settings());
+    for (int d = 0; d < 80 && env.outcome() == Outcome::kRunning; ++d) {
+      est.observe(env.view());
+      env.step({0.25 + 0.15 * std::sin(0.2 * d), 0.6 * std::sin(0.15 * d)});
+    }
+    ASSERT_EQ(env.outcome(), Outcome::kRunning);
+    EXPECT_EQ(est.delay(), true_delay);
   }
 }
 

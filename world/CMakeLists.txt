@@ -9,6 +9,7 @@ add_library(fb_world
   seeding.cpp
   conditions.cpp
   data_dir.cpp
+  prediction.cpp
   descriptors.cpp
   difficulty_norm.cpp
   suite_generator.cpp)

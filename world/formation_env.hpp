@@ -179,7 +179,7 @@ inline bool isWholeIn(double x, double lo, double hi) { return x >= lo && x <= h
 class FormationEnv {
  public:
   /// Decisions of the leader's own past poses a view carries (LeaderView::trail).
-  static constexpr int kTrailDecisions = 12;
+  static constexpr int kTrailDecisions = 16;
   explicit FormationEnv(EnvSettings settings = {});
 
   /// Starts an episode on `map` with starts drawn from `seed` (SPEC section 1), and the episode's

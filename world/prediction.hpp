@@ -4,6 +4,7 @@
 // fared. The follower shield (shield/) judges its candidates with it, the follower-predicting
 // planner (`ompl:predict=1`) its plans. Predictions never see the true world (SPEC section 10).
 #include <algorithm>
+#include <deque>
 #include <vector>
 
 #include "world/controller.hpp"
@@ -19,8 +20,10 @@ class PredictionWorld {
     sim_.reset(map_, first.pose, first.follower);  // the map and, under path guidance, the guide from the start
     restart(first);
   }
-  /// Restarts the world from `now`; returns the state every prediction of this decision starts from.
-  const std::vector<double>& restart(const LeaderView& now) {
+  /// Restarts the world from `now`; returns the state every prediction of this decision starts
+  /// from. `delay` >= 0: the follower's delay to assume from now on (an estimate), else the model's.
+  const std::vector<double>& restart(const LeaderView& now, int delay = -1) {
+    if (delay >= 0) sim_.setFollowerDelay(delay);
     sim_.restartFrom(now, seen_ ? &last_ : nullptr);
     from_ = sim_.saveState();
     last_ = now, last_.trail = nullptr, seen_ = true;  // what the next restart compares with
@@ -36,6 +39,29 @@ class PredictionWorld {
   std::vector<double> from_;
   LeaderView last_;  ///< the last restart's view (its pose and perceived follower pose)
   bool seen_ = false;
+};
+
+/// An online estimate of the follower's delay from what the leader perceives (SPEC section 10's
+/// estimator): every decision, for each delay in [0, max_delay], the nominal PD law replays the
+/// last `window` decisions from the follower pose perceived then, fed the leader's own trail, and
+/// its miss against the pose perceived now enters that delay's running mean square (weight
+/// `rate`). The estimate is the nominal until `window` + 5 decisions, then the delay of the least,
+/// changed only when another's is kSwitch smaller.
+class DelayEstimator {
+ public:
+  DelayEstimator(const EnvSettings& model, int max_delay = 8, int window = 8, double rate = 0.03);
+  static constexpr double kSwitch = 0.1;  ///< a delay replaces the estimate when its score is this much smaller
+  void observe(const LeaderView& view);
+  int delay() const { return estimate_; }
+
+ private:
+  FollowerSettings nominal_;
+  double dt_;
+  int substeps_, window_;
+  double rate_;
+  std::deque<Pose2> seen_;     ///< the perceived follower, the last window + 1 decisions
+  std::vector<double> score_;  ///< running mean square miss per delay
+  int observed_ = 0, estimate_;
 };
 
 /// How a prediction went.
