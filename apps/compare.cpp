@@ -308,7 +308,28 @@ fb::ErrorSeries meanErrorSeries(const fb::RunSummary& run, const std::vector<fb:
   return s;
 }
 
-/// formation_error.png/.svg and success_vs_delay*.png/.svg of a delay sweep.
+/// delay_sweep*.png/.svg: success and mean formation error against the follower's true delay,
+/// one line per controller, in two panels (leaders assume the nominal delay throughout).
+void writeDelayPanels(const Args& a, const Plan& p, const std::vector<fb::RunSummary>& runs, const fb::MapSet& set,
+                      const fs::path& stem) {
+  fb::LinePanel success{"success", "success", {}, true}, error{"formation error", "mean |d_pair - d_des| [m]", {}, false};
+  for (const auto& spec : p.specs) {
+    fb::LineSeries s{figureLabel(spec), {}, {}, {}}, e{figureLabel(spec), {}, {}, {}};
+    for (const auto& r : runs)
+      if (r.label == spec.text && r.maps == set.name) {
+        s.x.push_back(r.delay), s.y.push_back(r.rate(0));
+        e.x.push_back(r.delay), e.y.push_back(r.formation_err_m.mean);
+      }
+    success.series.push_back(std::move(s));
+    error.series.push_back(std::move(e));
+  }
+  fb::writeLineFigure({success, error},
+                      "against the follower's true delay, leaders assuming " + std::to_string(p.env.follower.delay_decisions) +
+                          " - " + set.name + " (" + std::to_string(a.episodes) + " episodes each)",
+                      "the follower's true delay (decisions of 0.2 s)", stem);
+}
+
+/// formation_error.png/.svg, success_vs_delay*.png/.svg and delay_sweep*.png/.svg of a delay sweep.
 void writeSweepFigures(const Args& a, const Plan& p, const std::vector<fb::RunSummary>& runs,
                        const std::vector<std::vector<fb::EpisodeResult>>& all, const fs::path& out) {
   std::vector<fb::ErrorPanel> ep;
@@ -340,6 +361,8 @@ void writeSweepFigures(const Args& a, const Plan& p, const std::vector<fb::RunSu
                            {"success against follower delay - " + set.name + " (" + std::to_string(a.episodes) + " episodes each)",
                             "follower delay (decisions of 0.2 s)", {}},
                            out / stem);
+    writeDelayPanels(a, p, runs, set,
+                     out / (p.map_sets.size() == 1 ? "delay_sweep" : "delay_sweep_" + fb::safeName(set.name)));
   }
 }
 
@@ -417,7 +440,7 @@ int main(int argc, char** argv) {
     }
     std::cerr << "compare: " << runs.size() << " runs in " << std::fixed << std::setprecision(1) << wall << " s; wrote " << a.out
               << "/{summary.json, episodes.csv, trajectories.png, trajectories.svg"
-              << (p.sweep ? ", formation_error.{png,svg}, success_vs_delay*.{png,svg}" : "")
+              << (p.sweep ? ", formation_error.{png,svg}, success_vs_delay*.{png,svg}, delay_sweep*.{png,svg}" : "")
               << (difficulty_stems.empty() ? "" : ", success_vs_difficulty*.{png,svg}") << "}\n";
     return 0;
   });

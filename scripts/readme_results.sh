@@ -73,6 +73,8 @@ if needs data/models/seeds/seed-{2,3}/no-{per,dueling,stacking}.pt; then
 $bin/compare --controllers dqn:model=data/models/ablations/no-per.pt,dqn:model=data/models/seeds/seed-2/no-per.pt,dqn:model=data/models/seeds/seed-3/no-per.pt,dqn:model=data/models/ablations/no-dueling.pt,dqn:model=data/models/seeds/seed-2/no-dueling.pt,dqn:model=data/models/seeds/seed-3/no-dueling.pt --maps hard,generalization --episodes 500 --out "$out/seeds-noper-nodueling"
 $bin/compare --controllers dqn:model=data/models/ablations/no-stacking.pt,dqn:model=data/models/seeds/seed-2/no-stacking.pt,dqn:model=data/models/seeds/seed-3/no-stacking.pt --maps hard,generalization --episodes 500 --out "$out/seeds-nostacking"
 fi
+# Every leader under the condition sets, and against the follower's true delay (about 30 minutes).
+BIN=$bin bash scripts/robustness.sh "$out/robustness"
 # Speed.
 $bin/bench_world --benchmark_min_time=1
 $bin/bench_learning

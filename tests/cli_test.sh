@@ -98,6 +98,10 @@ PY
     while IFS= read -r line; do
       grep -qxF -- "$line" README.md || fail "README's headline table lacks: $line"
     done <"$work/table"
+    python3 scripts/robustness_table.py >"$work/table" || fail "robustness_table.py"
+    while IFS= read -r line; do
+      grep -qxF -- "$line" docs/robustness.md || fail "docs/robustness.md's table lacks: $line"
+    done <"$work/table"
     python3 scripts/readme_blocks.py README.md "$work/rb" >"$work/cmds" || fail "readme_blocks.py"
     [ "$(wc -l <"$work/cmds")" -ge 3 ] || fail "too few README commands found: $(cat "$work/cmds")"
     while IFS= read -r cmd; do
