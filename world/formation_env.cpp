@@ -367,13 +367,14 @@ void FormationEnv::sense() {
   perceived_.x += c.follower_position_noise_m * noiseNormal(kSlotFollowerPose);
   perceived_.y += c.follower_position_noise_m * noiseNormal(kSlotFollowerPose + 2);
   perceived_.theta = wrapAngle(perceived_.theta + c.follower_heading_noise_rad * noiseNormal(kSlotFollowerPose + 4));
-  for (size_t i = 0; i < sensed_lidar_m_.size(); ++i) {
-    const uint64_t at = static_cast<uint64_t>(decision_) * kNoiseSlots + kSlotRayDropout + i;
-    double& r = sensed_lidar_m_[i];
-    r = noiseUniform(cond_.noise_seed, at) < c.lidar_dropout
-            ? s_.lidar_range_m
-            : std::clamp(r + c.lidar_noise_m * noiseNormal(kSlotRayNoise + 2 * static_cast<int>(i)), 0.0, s_.lidar_range_m);
-  }
+  for (size_t i = 0; i < sensed_lidar_m_.size(); ++i) sensed_lidar_m_[i] = sensedRange(sensed_lidar_m_[i], i);
+}
+
+double FormationEnv::sensedRange(double r, size_t ray) const {
+  const ConditionSet& c = s_.conditions;
+  const uint64_t at = static_cast<uint64_t>(decision_) * kNoiseSlots + kSlotRayDropout + ray;
+  if (noiseUniform(cond_.noise_seed, at) < c.lidar_dropout) return s_.lidar_range_m;
+  return std::clamp(r + c.lidar_noise_m * noiseNormal(kSlotRayNoise + 2 * static_cast<int>(ray)), 0.0, s_.lidar_range_m);
 }
 
 Command FormationEnv::actuated(const Command& c, int slot, double v_lo, double v_hi, double w_max) const {
@@ -431,15 +432,8 @@ void FormationEnv::observeSurroundings(Observation& o) {
   if (noisy_) {
     follower_obs = std::min(world_->clearance({perceived_.position(), 0.0}, s_.clearance_cap_m),
                             boundsDistance(perceived_.position()));
-    const ConditionSet& c = s_.conditions;
-    for (size_t j = 0; j < rear_rays_m_.size(); ++j) {  // the rear rays are the leader's LiDAR too
-      const size_t ray = sensed_lidar_m_.size() + j;
-      const uint64_t at = static_cast<uint64_t>(decision_) * kNoiseSlots + kSlotRayDropout + ray;
-      double& r = rear_rays_m_[j];
-      r = noiseUniform(cond_.noise_seed, at) < c.lidar_dropout
-              ? s_.lidar_range_m
-              : std::clamp(r + c.lidar_noise_m * noiseNormal(kSlotRayNoise + 2 * static_cast<int>(ray)), 0.0, s_.lidar_range_m);
-    }
+    for (size_t j = 0; j < rear_rays_m_.size(); ++j)  // the rear rays are the leader's LiDAR too
+      rear_rays_m_[j] = sensedRange(rear_rays_m_[j], sensed_lidar_m_.size() + j);
   }
   int k = kObservationSize;
   o[k++] = static_cast<float>(std::max(0.0, follower_obs) / s_.clearance_cap_m);

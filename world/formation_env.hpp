@@ -256,6 +256,8 @@ class FormationEnv {
   /// within [v_lo, v_hi] and |w| <= w_max.
   Command actuated(const Command& c, int slot, double v_lo, double v_hi, double w_max) const;
   double noiseNormal(int slot) const;
+  /// A range `r` of LiDAR ray `ray` (the front fan's, then the rear rays) as sensed: noise, or a dropout.
+  double sensedRange(double r, size_t ray) const;
   /// kFollower sensing: appends the follower's clearance and the follower and rear rays to `o`.
   void observeSurroundings(Observation& o);
   bool inBounds(const Vec2& p) const;
