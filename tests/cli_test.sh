@@ -112,7 +112,7 @@ PY
     # presets by name or path, with overrides, labelled by their text; from any folder; bad files
     # get one line
     "$bin/compare" --list-controllers >"$work/list" || fail "--list-controllers"
-    for n in dqn apf ompl shipped network paper apf-path ompl-predict; do grep -q "^  $n  " "$work/list" || fail "--list-controllers lacks $n"; done
+    for n in dqn apf ompl shipped shipped-robust network paper apf-path ompl-predict; do grep -q "^  $n  " "$work/list" || fail "--list-controllers lacks $n"; done
     (cd "$work" && "$bin/compare" --controllers network,apf-path:lookahead=1.0 --maps hard --episodes 2 --out "$work/p" --quiet >/dev/null 2>"$work/err") ||
       { cat "$work/err"; fail "presets from another folder"; }
     grep -q '"label": "network"' "$work/p/summary.json" || fail "the run is not labelled by the preset's name"
