@@ -65,7 +65,7 @@ ControllerRegistry builtinControllers() {
           {"lookahead", {"0.35", "pure-pursuit lookahead [m]"}},
           {"speed", {"0.4", "cruise speed [m/s]"}},
           {"replan", {"0.3", "replan when this far off the path [m]"}},
-          {"predict", {"0", "1: predict the follower: drive each plan first in a copy of the world (the same delayed PD follower) and plan again with the next seed when it ends in a collision"}},
+          {"predict", {"0", "1: predict the follower: drive each plan first in a prediction world (the nominal follower model, restarted from what the leader senses) and plan again with the next seed when it ends in a collision"}},
           {"predict_attempts", {"6", "plans tried per (re)plan when predictions fail"}}},
          [](const Params& p, const ControllerContext&) -> std::unique_ptr<Controller> {
            OmplSettings s;

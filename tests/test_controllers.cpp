@@ -440,10 +440,11 @@ TEST(ReedsShepp, KpieceGridsDrawTheSameInEveryPlan) {
   }
 }
 
-/// The follower-predicting planner behind the shield: its copy of the world follows the commands
-/// the shield executed, not its own (it used to step its copy with its own command, which ended
-/// the copy in a collision the world never had, and a replan then predicted from an ended state).
-TEST(OmplController, BehindTheShieldItsWorldCopyFollowsTheExecutedCommands) {
+/// The follower-predicting planner behind the shield: its predictions restart from what the
+/// leader senses, so a command the shield changed never leaves its prediction world in a state
+/// the world does not have (it once stepped a copy with its own command, which ended the copy in
+/// a collision the world never had, and a replan then predicted from an ended state).
+TEST(OmplController, BehindTheShieldItPredictsFromTheSensedState) {
   OmplSettings o;
   o.predict_follower = true;
   o.planner.ptc_checks = 300;
