@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "eval/registry.hpp"
-#include "world/data_dir.hpp"
 #include "eval/statistics.hpp"
+#include "world/data_dir.hpp"
 #include "world/descriptors.hpp"
 #include "world/formation_env.hpp"
 #include "world/seeding.hpp"

@@ -89,7 +89,7 @@ class ShieldedController : public Controller {
   Lasting predict(NextCommand next);
   /// This decision's candidates: the leader's command, then its alternatives or the table's.
   std::vector<Command> candidates(const Command& proposal) const;
-  /// The shield's choice among the candidates, from the mirror's state `from`.
+  /// The shield's choice among the candidates, from this decision's restart.
   Command shielded(std::vector<Command> order);
   /// With a berth window: the index of the candidate of the widest berth among the first ones
   /// (`at(k)`: candidate k's prediction); -1: none.

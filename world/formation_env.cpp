@@ -110,7 +110,6 @@ void validate(const EnvSettings& s) {
 FormationEnv::FormationEnv(EnvSettings settings) : s_(std::move(settings)), pd_(s_.follower) {
   validate(s_);
   cond_.follower = s_.follower;
-  noisy_ = s_.conditions.noisy();
   obs_.assign(observationSize(s_.sensing), 0.0f);
   lidar_m_.assign(s_.lidar_rays, s_.lidar_range_m);
   lidar_angles_.resize(s_.lidar_rays);
@@ -313,7 +312,7 @@ void FormationEnv::restoreState(const Map& map, const std::vector<double>& v) {
   sense();
 }
 
-void FormationEnv::restartFrom(const LeaderView& view, const LeaderView* before) {
+void FormationEnv::restartFrom(const LeaderView& view, const Pose2* follower_before) {
   if (!view.trail || view.trail->empty()) throw std::invalid_argument("restartFrom: a view without the leader's trail");
   leader_ = view.pose;
   follower_ = view.follower;
@@ -327,10 +326,10 @@ void FormationEnv::restartFrom(const LeaderView& view, const LeaderView* before)
   std::deque<Pose2> line(t.end() - static_cast<std::ptrdiff_t>(std::min(need, t.size())), t.end());
   while (line.size() < need) line.push_front(t.front());  // a trail shorter than this delay: its oldest pose
   const size_t back = need + static_cast<size_t>(s_.substeps);  // the delayed pose the last decision's follower saw
-  const bool rate = before && before->decision + 1 == view.decision && t.size() >= back;
+  const bool rate = follower_before && t.size() >= back;
   const Pose2& seen_before = rate ? t[t.size() - back] : t.front();
   delay_line_.restore(std::move(line));
-  pd_.prime(follower_, delay_line_.delayed(), rate ? before->follower : follower_, seen_before, rate ? s_.substeps : 0);
+  pd_.prime(follower_, delay_line_.delayed(), rate ? *follower_before : follower_, seen_before, rate ? s_.substeps : 0);
   trail_ = t;
   leader_clear_m_ = world_->clearance({leader_.position(), s_.robot_radius_m}, s_.clearance_cap_m);
   follower_clear_m_ = world_->clearance({follower_.position(), s_.robot_radius_m}, s_.clearance_cap_m);
@@ -355,14 +354,16 @@ Vec2 FormationEnv::waypoint() const {
   return map_.goal.position;
 }
 
-double FormationEnv::noiseNormal(int slot) const {
-  return fb::noiseNormal(cond_.noise_seed, static_cast<uint64_t>(decision_) * kNoiseSlots + static_cast<uint64_t>(slot));
+uint64_t FormationEnv::noiseCounter(int slot) const {
+  return static_cast<uint64_t>(decision_) * kNoiseSlots + static_cast<uint64_t>(slot);
 }
+
+double FormationEnv::noiseNormal(int slot) const { return fb::noiseNormal(cond_.noise_seed, noiseCounter(slot)); }
 
 void FormationEnv::sense() {
   perceived_ = follower_;
   sensed_lidar_m_ = lidar_m_;
-  if (!noisy_) return;
+  if (!s_.conditions.noisy()) return;
   const ConditionSet& c = s_.conditions;
   perceived_.x += c.follower_position_noise_m * noiseNormal(kSlotFollowerPose);
   perceived_.y += c.follower_position_noise_m * noiseNormal(kSlotFollowerPose + 2);
@@ -372,8 +373,8 @@ void FormationEnv::sense() {
 
 double FormationEnv::sensedRange(double r, size_t ray) const {
   const ConditionSet& c = s_.conditions;
-  const uint64_t at = static_cast<uint64_t>(decision_) * kNoiseSlots + kSlotRayDropout + ray;
-  if (noiseUniform(cond_.noise_seed, at) < c.lidar_dropout) return s_.lidar_range_m;
+  if (noiseUniform(cond_.noise_seed, noiseCounter(kSlotRayDropout + static_cast<int>(ray))) < c.lidar_dropout)
+    return s_.lidar_range_m;
   return std::clamp(r + c.lidar_noise_m * noiseNormal(kSlotRayNoise + 2 * static_cast<int>(ray)), 0.0, s_.lidar_range_m);
 }
 
@@ -429,7 +430,7 @@ void FormationEnv::observeSurroundings(Observation& o) {
   world_->scan(perceived_.position(), perceived_.theta, follower_ray_angles_, kFollowerRayRange_m, follower_rays_m_);
   world_->scan(leader_.position(), leader_.theta, rear_angles_, s_.lidar_range_m, rear_rays_m_);
   double follower_obs = follower_obs_m_;
-  if (noisy_) {
+  if (s_.conditions.noisy()) {
     follower_obs = std::min(world_->clearance({perceived_.position(), 0.0}, s_.clearance_cap_m),
                             boundsDistance(perceived_.position()));
     for (size_t j = 0; j < rear_rays_m_.size(); ++j)  // the rear rays are the leader's LiDAR too

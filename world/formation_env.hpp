@@ -190,9 +190,10 @@ class FormationEnv {
   /// A prediction world's restart (SPEC section 10): the episode as a leader senses it in `view`
   /// (its pose, the perceived follower pose, its past poses for the delay line, its last command,
   /// counters and progress), on the map of the last reset, with this world's own follower model.
-  /// The follower's derivative terms start from the perceived error's change since `before`, the
-  /// last decision's view (null: the error is taken as steady).
-  void restartFrom(const LeaderView& view, const LeaderView* before = nullptr);
+  /// The follower's derivative terms start from the perceived error's change since
+  /// `follower_before`, the follower as perceived at the decision before the view's (null: the
+  /// error is taken as steady).
+  void restartFrom(const LeaderView& view, const Pose2* follower_before = nullptr);
   /// Applies one leader decision (saturated by the world). Throws on a non-finite command.
   StepResult step(Command command);
 
@@ -255,6 +256,8 @@ class FormationEnv {
   /// A command as a robot executes it under actuation noise (`slot`: the first of its noise slots),
   /// within [v_lo, v_hi] and |w| <= w_max.
   Command actuated(const Command& c, int slot, double v_lo, double v_hi, double w_max) const;
+  /// The noise counter of this decision's `slot` (noiseUniform, noiseNormal), and its normal draw.
+  uint64_t noiseCounter(int slot) const;
   double noiseNormal(int slot) const;
   /// A range `r` of LiDAR ray `ray` (the front fan's, then the rear rays) as sensed: noise, or a dropout.
   double sensedRange(double r, size_t ray) const;
@@ -278,7 +281,6 @@ class FormationEnv {
   EnvSettings s_;
   EpisodeConditions cond_;  ///< the episode's true follower (pd_ and the delay line use it) and noise
   int fixed_delay_ = -1;    ///< the delay sweep's true delay; -1: the conditions'
-  bool noisy_ = false;
   Pose2 perceived_;         ///< the follower as sensed (follower_ without noise)
   std::vector<double> sensed_lidar_m_;  ///< lidar_m_ as sensed
   std::deque<Pose2> trail_;  ///< the leader's last poses (LeaderView::trail)

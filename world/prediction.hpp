@@ -24,9 +24,9 @@ class PredictionWorld {
   /// from. `delay` >= 0: the follower's delay to assume from now on (an estimate), else the model's.
   const std::vector<double>& restart(const LeaderView& now, int delay = -1) {
     if (delay >= 0) sim_.setFollowerDelay(delay);
-    sim_.restartFrom(now, seen_ ? &last_ : nullptr);
+    sim_.restartFrom(now, last_decision_ + 1 == now.decision ? &last_follower_ : nullptr);
     from_ = sim_.saveState();
-    last_ = now, last_.trail = nullptr, seen_ = true;  // what the next restart compares with
+    last_decision_ = now.decision, last_follower_ = now.follower;  // what the next restart compares with
     return from_;
   }
   const std::vector<double>& from() const { return from_; }
@@ -37,8 +37,8 @@ class PredictionWorld {
   Map map_;
   FormationEnv sim_;
   std::vector<double> from_;
-  LeaderView last_;  ///< the last restart's view (its pose and perceived follower pose)
-  bool seen_ = false;
+  int last_decision_ = -2;  ///< the last restart's decision (none yet: no decision follows it)
+  Pose2 last_follower_;     ///< and the follower perceived then
 };
 
 /// An online estimate of the follower's delay from what the leader perceives (SPEC section 10's
