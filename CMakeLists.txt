@@ -14,12 +14,15 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+# The layer libraries are static; the Python module links them into a shared object.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(FB_WERROR "Treat warnings as errors" ON)
 option(FB_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FB_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(FB_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FB_FUZZ "Build the libFuzzer targets (clang; implies the sanitizers and coverage)" OFF)
+option(FB_PYTHON "Build the Python module formation_bench (pybind11)" ON)
 
 if(FB_SANITIZE OR FB_FUZZ)
   # Applied to every target of the project; third-party libraries stay as Debian built them.
@@ -63,6 +66,9 @@ add_subdirectory(planners)
 add_subdirectory(shield)
 add_subdirectory(eval)
 add_subdirectory(apps)
+if(FB_PYTHON AND NOT FB_FUZZ AND NOT FB_SANITIZE)
+  add_subdirectory(python)
+endif()
 
 if(FB_FUZZ)
   add_subdirectory(fuzz)

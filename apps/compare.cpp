@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "apps/cli.hpp"
+#include "eval/comparison.hpp"
 #include "eval/difficulty.hpp"
 #include "eval/evaluator.hpp"
 #include "eval/figures.hpp"
@@ -108,64 +109,43 @@ Args parseArgs(int argc, char** argv, const fb::ControllerRegistry& registry) {
                  "               [--seed 1] [--delay 4 | --delays 0,2,4,6,8] [--model FILE] [--out DIR]\n\ncontrollers:\n" +
                      registry.describe());
   if (a.seed < 0) throw fb::cli::UsageError("--seed must be non-negative");
-  if (a.episodes < 1 || a.episodes > 1000000) throw fb::cli::UsageError("--episodes must be in [1, 1000000]");
-  if (a.delay != -1 && (a.delay < 0 || a.delay > 100)) throw fb::cli::UsageError("--delay must be in [0, 100]");
-  if (a.threads < 1 || a.threads > 256) throw fb::cli::UsageError("--threads must be in [1, 256]");
-  if (a.trajectories < 0 || a.trajectories > 20) throw fb::cli::UsageError("--trajectories must be in [0, 20]");
   return a;
 }
 
-/// Everything a run needs, validated before any episode runs.
-struct Plan {
-  uint64_t seed = 1;
-  std::vector<int> delays;
-  bool sweep = false;
-  bool fixed_delay = true;  ///< false: the conditions draw each episode's delay
-  fb::ControllerContext ctx;
-  std::vector<fb::ControllerSpec> specs;
-  std::vector<fb::Params> params;
-  std::vector<fb::ModelInfo> models;   ///< of the learned controllers (empty otherwise)
-  std::vector<fs::path> model_paths;
-  std::vector<fb::MapSet> map_sets;
-  std::vector<std::vector<std::optional<fb::MapDescriptors>>> descriptors;  ///< per map set, per episode
-  fb::EnvSettings env;
-};
+using Plan = fb::ComparePlan;
+
+/// The request of the command line, validated (as the Python module's compare() validates its own).
+fb::CompareRequest request(const Args& a) {
+  fb::CompareRequest r;
+  r.controllers = {a.controllers};
+  r.maps = splitList(a.maps);
+  r.episodes = a.episodes;
+  r.seed = static_cast<uint64_t>(a.seed);
+  r.delay = a.delay;
+  if (!a.delays_text.empty()) r.delays = parseDelays(a.delays_text);
+  r.conditions = a.conditions;
+  r.model = a.model;
+  r.backend = a.backend;
+  r.threads = a.threads;
+  r.trajectories = a.trajectories;
+  r.leader_only = a.leader_only;
+  try {
+    fb::validate(r);
+  } catch (const std::invalid_argument& e) {
+    throw fb::cli::UsageError(std::string("--") + e.what());
+  }
+  return r;
+}
 
 Plan makePlan(const Args& a, const fb::ControllerRegistry& registry, const char* argv0) {
   Plan p;
-  p.seed = static_cast<uint64_t>(a.seed);
-  p.sweep = !a.delays_text.empty();
-  const fs::path data_dir = fb::findDataDir(argv0);
   try {
-    p.env.conditions = fb::loadConditions(a.conditions, data_dir);
+    p = fb::planComparison(request(a), registry, fb::findDataDir(argv0));
+  } catch (const fb::cli::UsageError&) {
+    throw;
   } catch (const std::invalid_argument& e) {
-    throw fb::cli::UsageError(std::string("--conditions: ") + e.what());
-  }
-  // A delay given (or swept) is the true one; otherwise the conditions draw it (nominal: 4).
-  p.fixed_delay = p.sweep || a.delay >= 0 || p.env.conditions.delay_min < 0;
-  const int nominal_delay = p.env.follower.delay_decisions;
-  p.delays = p.sweep ? parseDelays(a.delays_text) : std::vector<int>{a.delay >= 0 ? a.delay : nominal_delay};
-  p.ctx.model_path = a.model.empty() ? data_dir / "models" / "leader.pt" : fs::path(a.model);
-  for (const auto& s : fb::parseControllerList(a.controllers))
-    p.specs.push_back(fb::resolvePreset(s, registry, data_dir / "controllers", data_dir.parent_path()));
-  for (const auto& s : p.specs) p.params.push_back(registry.effectiveParams(s));
-  // The model of every learned controller, loaded (and so checked) once before any episode.
-  p.models.resize(p.specs.size());
-  p.model_paths.resize(p.specs.size());
-  for (size_t c = 0; c < p.specs.size(); ++c)
-    if (p.specs[c].name == "dqn") {
-      p.model_paths[c] = fb::dqnModelPath(p.params[c], p.ctx);
-      p.models[c] = fb::loadModel(p.model_paths[c]).info;
-    }
-  for (const auto& s : p.specs) registry.create(s, p.ctx);
-  for (const auto& m : splitList(a.maps)) p.map_sets.push_back(fb::resolveMapSet(m, data_dir));
-  if (p.map_sets.empty()) throw fb::cli::UsageError("--maps is empty");
-  p.env.collision_backend = a.backend;
-  p.env.follower_collisions = !a.leader_only;
-  fb::validate(p.env);
-  for (const auto& set : p.map_sets) {
-    fb::checkStarts(set, p.env, p.seed);
-    p.descriptors.push_back(fb::describeEpisodes(set, a.episodes, p.seed, a.threads));  // refuses a map without a path
+    const std::string m = e.what();
+    throw fb::cli::UsageError(m.rfind("conditions: ", 0) == 0 ? "--" + m : m);
   }
   checkWritable(a.out);
   if (!a.ompl_log.empty()) checkWritable(a.ompl_log);
@@ -187,62 +167,6 @@ std::function<void(int, int)> progressPrinter(const std::string& what) {
                 << (tty && done < total ? "" : "\n") << std::flush;
     }
   };
-}
-
-/// The summary of one run, labelled and with the compare command that reproduces it.
-fb::RunSummary describeRun(const Args& a, const Plan& p, size_t c, const fb::MapSet& set, int d,
-                           const std::vector<fb::EpisodeResult>& res) {
-  fb::RunSummary s = fb::summarize(res);
-  s.label = p.specs[c].text;
-  s.controller = p.specs[c].name;
-  s.params = p.params[c];
-  s.maps = set.name;
-  s.seed = p.seed;
-  s.delay = d;
-  s.fixed_delay = p.fixed_delay;
-  s.conditions = p.env.conditions.name;
-  s.leader_only = a.leader_only;
-  if (p.specs[c].name == "dqn") {
-    s.learned = true;
-    s.model = p.model_paths[c].string();
-    s.model_hash = p.models[c].hash;
-    s.ablations = p.models[c].ablations;
-  }
-  std::ostringstream cmd;
-  cmd << "compare --controllers " << p.specs[c].text << " --maps " << set.name << " --episodes " << a.episodes
-      << " --seed " << p.seed;
-  if (p.fixed_delay) cmd << " --delay " << d;
-  if (a.conditions != "nominal") cmd << " --conditions " << a.conditions;
-  if (s.learned && !a.model.empty() && p.params[c].at("model").empty()) cmd << " --model " << a.model;
-  if (a.backend != "bullet") cmd << " --backend " << a.backend;
-  if (a.leader_only) cmd << " --leader-only";
-  s.command = cmd.str();
-  return s;
-}
-
-/// Every controller on every map set and delay; fills runs and their episodes.
-void runAll(const Args& a, const Plan& p, const fb::ControllerRegistry& registry, std::vector<fb::RunSummary>& runs,
-            std::vector<std::vector<fb::EpisodeResult>>& all) {
-  for (size_t m = 0; m < p.map_sets.size(); ++m) {
-    const fb::MapSet& set = p.map_sets[m];
-    for (int d : p.delays)
-      for (size_t c = 0; c < p.specs.size(); ++c) {
-        fb::EvalOptions o;
-        o.episodes = a.episodes;
-        o.seed = p.seed;
-        o.delay = d;
-        o.fixed_delay = p.fixed_delay;
-        o.threads = a.threads;
-        o.env = p.env;
-        o.record_trajectories = a.trajectories;
-        o.record_formation_series = p.sweep;
-        if (!a.quiet) o.progress = progressPrinter(p.specs[c].text + " on " + set.name + " (delay " + std::to_string(d) + ")");
-        std::vector<fb::EpisodeResult> res = fb::runEpisodes(registry, p.specs[c], p.ctx, set, o);
-        fb::attachDescriptors(res, p.descriptors[m], p.env.v_max_mps);
-        runs.push_back(describeRun(a, p, c, set, d, res));
-        all.push_back(std::move(res));
-      }
-  }
 }
 
 void printResults(const std::vector<fb::RunSummary>& runs, const std::vector<fb::PairedRecord>& paired, bool sweep) {
@@ -277,9 +201,9 @@ void writeTrajectories(const Plan& p, const std::vector<fb::RunSummary>& runs,
     panel.title = figureLabel(p.specs[0]) + " - " + runs[i].maps;
     for (const auto& spec : p.specs)
       if (spec.text == runs[i].label) panel.title = figureLabel(spec) + " - " + runs[i].maps;
-    panel.map = p.map_sets[0].map_for(0, fb::episodeSeed(p.seed, 0));
+    panel.map = p.map_sets[0].map_for(0, fb::episodeSeed(p.seed(), 0));
     for (const auto& set : p.map_sets)
-      if (set.name == runs[i].maps) panel.map = set.map_for(0, fb::episodeSeed(p.seed, 0));
+      if (set.name == runs[i].maps) panel.map = set.map_for(0, fb::episodeSeed(p.seed(), 0));
     for (const auto& e : all[i]) {
       if (e.leader_traj.empty() || e.map_name != all[i][0].map_name) continue;
       panel.leader.push_back(e.leader_traj);
@@ -415,12 +339,12 @@ int main(int argc, char** argv) {
     }
     const Plan p = makePlan(a, registry, argv[0]);  // validates everything before running anything
 
-    std::vector<fb::RunSummary> runs;
-    std::vector<std::vector<fb::EpisodeResult>> all;
     const auto t_start = std::chrono::steady_clock::now();
-    runAll(a, p, registry, runs, all);
+    const fb::Comparison cmp = fb::runComparison(p, registry, a.quiet ? fb::ProgressFactory{} : progressPrinter);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-    const std::vector<fb::PairedRecord> paired = fb::pairedRecords(runs, all);
+    const std::vector<fb::RunSummary>& runs = cmp.runs;
+    const std::vector<std::vector<fb::EpisodeResult>>& all = cmp.episodes;
+    const std::vector<fb::PairedRecord>& paired = cmp.paired;
     printResults(runs, paired, p.sweep);
 
     // Outputs: everything through temporary names and renames.

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <functional>
 #include <set>
 #include <stdexcept>
@@ -235,6 +236,51 @@ struct TrajectoryLayout {
 };
 
 }  // namespace
+
+Frame renderFrame(const Map& map, const std::vector<Pose2>& leader_path, const std::vector<Pose2>& follower_path,
+                  double robot_radius_m, double px_per_m) {
+  if (!(px_per_m >= 5 && px_per_m <= 200)) throw std::invalid_argument("pixels per metre must be in [5, 200]");
+  const PanelView v{0, 0, 10, 0, px_per_m, map.bounds_min - Vec2(0.2, 0.2), map.bounds_max + Vec2(0.2, 0.2)};
+  Frame f;
+  f.width = static_cast<int>(std::ceil((v.hi.x() - v.lo.x()) * px_per_m + 2 * v.margin));
+  f.height = static_cast<int>(std::ceil((v.hi.y() - v.lo.y()) * px_per_m + 2 * v.margin));
+  cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, f.width, f.height);
+  cairo_t* cr = cairo_create(s);
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  drawRoom(cr, map, v);
+  TrajectoryPanel p;
+  p.leader = {leader_path};
+  p.follower = {follower_path};
+  drawEpisodes(cr, p, v);
+  auto robot = [&](const Pose2& q, const double* col) {
+    cairo_set_source_rgb(cr, col[0], col[1], col[2]);
+    cairo_arc(cr, v.x(q.x), v.y(q.y), robot_radius_m * px_per_m, 0, 2 * M_PI);
+    cairo_fill(cr);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_set_line_width(cr, 1.5);
+    cairo_move_to(cr, v.x(q.x), v.y(q.y));
+    cairo_line_to(cr, v.x(q.x + robot_radius_m * std::cos(q.theta)), v.y(q.y + robot_radius_m * std::sin(q.theta)));
+    cairo_stroke(cr);
+  };
+  const double follower_col[3] = {1.0, 0.5, 0.05};
+  if (!follower_path.empty()) robot(follower_path.back(), follower_col);
+  if (!leader_path.empty()) robot(leader_path.back(), kPalette[0]);
+  cairo_destroy(cr);
+  cairo_surface_flush(s);
+  const unsigned char* data = cairo_image_surface_get_data(s);
+  const int stride = cairo_image_surface_get_stride(s);
+  f.rgb.resize(size_t(f.width) * f.height * 3);
+  for (int y = 0; y < f.height; ++y)
+    for (int x = 0; x < f.width; ++x) {
+      uint32_t px;
+      std::memcpy(&px, data + size_t(y) * stride + 4 * x, 4);  // native-endian xRGB
+      unsigned char* o = &f.rgb[(size_t(y) * f.width + x) * 3];
+      o[0] = (px >> 16) & 0xff, o[1] = (px >> 8) & 0xff, o[2] = px & 0xff;
+    }
+  cairo_surface_destroy(s);
+  return f;
+}
 
 void writeTrajectoryFigure(const std::vector<TrajectoryPanel>& panels, const std::filesystem::path& stem) {
   if (panels.empty()) return;

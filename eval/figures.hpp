@@ -66,4 +66,14 @@ struct LinePanel {
 void writeLineFigure(const std::vector<LinePanel>& panels, const std::string& title, const std::string& x_label,
                      const std::filesystem::path& stem);
 
+/// An RGB image of one moment of an episode (row-major, 3 bytes a pixel, `width` x `height`): the
+/// room as the trajectory figure draws it, the paths so far (leader solid, follower dashed) and
+/// both robots as discs with a heading tick, at `px_per_m` pixels per metre.
+struct Frame {
+  int width = 0, height = 0;
+  std::vector<unsigned char> rgb;
+};
+Frame renderFrame(const Map& map, const std::vector<Pose2>& leader_path, const std::vector<Pose2>& follower_path,
+                  double robot_radius_m, double px_per_m = 40.0);
+
 }  // namespace fb

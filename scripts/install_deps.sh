@@ -13,6 +13,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev libcairo2-dev zlib1g-dev
   python3
+  pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest python3-torch
   clang libclang-rt-14-dev
   ompl-demos sqlite3 libsqlite3-dev
   slurm-wlm munge

@@ -46,3 +46,12 @@ add_test(NAME slurm.tiny_study COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_te
          $<TARGET_FILE_DIR:compare> ${PROJECT_SOURCE_DIR})
 # Skipped (exit 77) where Slurm cannot run (not root, or no Slurm); under CI=true it must run.
 set_tests_properties(slurm.tiny_study PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77)
+
+# The Python module through pytest (Debian's python3-pytest), one test per file of python/tests.
+if(TARGET fb_python_core)
+  foreach(file test_env test_vector_env test_maps_models_bench test_example)
+    add_test(NAME python.${file} COMMAND ${FB_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
+             ${PROJECT_SOURCE_DIR}/python/tests/${file}.py WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(python.${file} PROPERTIES ENVIRONMENT "PYTHONPATH=${FB_PYTHON_DIR};PYTHONDONTWRITEBYTECODE=1")
+  endforeach()
+endif()

@@ -106,6 +106,11 @@ PY
     [ "$(wc -l <"$work/cmds")" -ge 3 ] || fail "too few README commands found: $(cat "$work/cmds")"
     while IFS= read -r cmd; do
       cmd=${cmd/#build\/bin\//$bin/}
+      # the Python module of this build (none in the sanitizer build: its commands are skipped)
+      if [[ $cmd == PYTHONPATH=build/python* ]]; then
+        [ -d "$bin/../python/formation_bench" ] || continue
+        cmd=${cmd/#PYTHONPATH=build\/python/PYTHONPATH=$bin/../python}
+      fi
       bash -c "$cmd" >"$work/out" 2>&1 || { tail -5 "$work/out"; fail "README command failed: $cmd"; }
     done <"$work/cmds" ;;
   compare_presets)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <deque>
 #include <stdexcept>
 
@@ -383,6 +384,15 @@ Command FormationEnv::actuated(const Command& c, int slot, double v_lo, double v
   const double a = s_.conditions.actuation_noise;
   return {std::clamp(c.v * (1.0 + a * noiseNormal(slot)), v_lo, v_hi),
           std::clamp(c.w * (1.0 + a * noiseNormal(slot + 2)), -w_max, w_max)};
+}
+
+ObservationBounds observationBounds(Sensing s) {
+  const float inf = std::numeric_limits<float>::infinity();
+  const size_t n = static_cast<size_t>(observationSize(s));
+  ObservationBounds b{std::vector<float>(n, 0.0f), std::vector<float>(n, 1.0f)};
+  b.low[0] = b.low[1] = -inf, b.high[0] = b.high[1] = b.high[2] = b.high[3] = inf;  // waypoint, goal, pair
+  for (int k : {4, 5, 6, 7, 8, 11, 12, 13, 14}) b.low[k] = -1.0f;  // sines, cosines, bearing, command
+  return b;
 }
 
 Observation FormationEnv::observe() {

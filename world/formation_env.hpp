@@ -85,6 +85,13 @@ inline constexpr int kFollowerRays = 12, kRearRays = 8;
 inline constexpr double kFollowerRayRange_m = 1.5;
 /// 36 for kPaper, 57 for kFollower.
 int observationSize(Sensing s);
+/// The range of each feature of the observation (observe()): the waypoint offset unbounded, the
+/// distances non-negative, sines, cosines, bearings and commands in [-1, 1], flags and ranges in
+/// [0, 1] (infinity where a feature has no bound).
+struct ObservationBounds {
+  std::vector<float> low, high;
+};
+ObservationBounds observationBounds(Sensing s);
 /// paper or follower.
 const char* sensingName(Sensing s);
 /// Throws std::invalid_argument for a name other than paper or follower.
