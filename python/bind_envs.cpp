@@ -30,7 +30,7 @@ std::optional<uint64_t> optionalSeed(py::handle h, const char* what) {
 
 EnvConfig config(py::handle maps, py::handle seed, py::handle delay, const std::string& conditions, py::handle followers,
                  const std::string& sensing, const std::string& guidance, const std::string& actions, py::handle stack,
-                 const std::string& backend, py::handle max_decisions) {
+                 const std::string& backend, py::handle max_decisions, double lookahead_m, double margin_m) {
   EnvConfig c;
   if (py::isinstance<py::str>(maps)) {
     c.maps = maps.cast<std::string>();
@@ -52,6 +52,7 @@ EnvConfig config(py::handle maps, py::handle seed, py::handle delay, const std::
   c.sensing = sensing, c.guidance = guidance, c.actions = actions, c.backend = backend;
   c.stack = static_cast<int>(integer(stack, "stack"));
   c.max_decisions = static_cast<int>(integer(max_decisions, "max_decisions"));
+  c.guidance_lookahead_m = lookahead_m, c.guidance_margin_m = margin_m;
   return c;
 }
 
@@ -105,15 +106,16 @@ py::array_t<float> stackedBounds(const EnvCore& e, bool low) {
   py::arg("maps") = "hard", py::arg("seed") = py::none(), py::arg("delay") = py::none(),                        \
   py::arg("conditions") = "nominal", py::arg("followers") = 1, py::arg("sensing") = "paper",                    \
   py::arg("guidance") = "gate", py::arg("actions") = "golden", py::arg("stack") = 1, py::arg("backend") = "bullet", \
-  py::arg("max_decisions") = 400
+  py::arg("max_decisions") = 400, py::arg("guidance_lookahead_m") = 1.5, py::arg("guidance_margin_m") = 0.1
 
 void bindEnvCore(py::module_& m) {
   py::class_<EnvCore>(m, "EnvCore", "one world (formation_bench.Env adds the spaces)")
       .def(py::init([](py::handle maps, py::handle seed, py::handle delay, const std::string& conditions, py::handle followers,
                        const std::string& sensing, const std::string& guidance, const std::string& actions,
-                       py::handle stack, const std::string& backend, py::handle max_decisions) {
+                       py::handle stack, const std::string& backend, py::handle max_decisions, double lookahead_m,
+                       double margin_m) {
              return new EnvCore(config(maps, seed, delay, conditions, followers, sensing, guidance, actions, stack, backend,
-                                       max_decisions),
+                                       max_decisions, lookahead_m, margin_m),
                                 dataDir());
            }),
            FB_ENV_ARGS)
@@ -169,11 +171,12 @@ void bindVectorCore(py::module_& m) {
       .def(py::init([](py::handle n, py::handle threads, const std::string& autoreset, py::handle maps, py::handle seed,
                        py::handle delay, const std::string& conditions, py::handle followers, const std::string& sensing,
                        const std::string& guidance, const std::string& actions, py::handle stack, const std::string& backend,
-                       py::handle max_decisions) {
+                       py::handle max_decisions, double lookahead_m, double margin_m) {
              if (autoreset != "next_step" && autoreset != "same_step")
                throw std::invalid_argument("autoreset_mode must be next_step or same_step, got '" + autoreset + "'");
              const EnvConfig c =
-                 config(maps, seed, delay, conditions, followers, sensing, guidance, actions, stack, backend, max_decisions);
+                 config(maps, seed, delay, conditions, followers, sensing, guidance, actions, stack, backend, max_decisions,
+                        lookahead_m, margin_m);
              const int64_t num = integer(n, "num_envs"), t = integer(threads, "threads");
              if (num < 1 || num > 4096) throw std::invalid_argument("num_envs must be in [1, 4096]");
              if (t < 1 || t > 256) throw std::invalid_argument("threads must be in [1, 256]");

@@ -54,6 +54,8 @@ py::dict envKwargs(const Model& m) {
   py::dict d;
   d["sensing"] = sensingName(i.sensing), d["guidance"] = guidanceName(i.guidance.mode);
   d["actions"] = i.actions.name, d["stack"] = i.stack;
+  if (i.guidance.mode == Guidance::kPath)
+    d["guidance_lookahead_m"] = i.guidance.lookahead_m, d["guidance_margin_m"] = i.guidance.margin_m;
   return d;
 }
 

@@ -49,7 +49,7 @@ class Env(_core.EnvCore):
 
     Env(maps="hard", seed=None, delay=None, conditions="nominal", followers=1, sensing="paper",
         guidance="gate", actions="golden", stack=1, backend="bullet", max_decisions=400,
-        render_mode="rgb_array")
+        guidance_lookahead_m=1.5, guidance_margin_m=0.1, render_mode="rgb_array")
 
     maps: easy, medium, hard, generalization (or paper), varied, suite, a map file or folder, a
     Map or a list of Maps. Episode k of seed S is the evaluator's episode k of seed S (its map,
@@ -57,19 +57,21 @@ class Env(_core.EnvCore):
     reset(options={"episode": k}) episode k. delay: the follower's true delay in decisions (None:
     the conditions' draw, 4 under nominal). Observations are the paper's 36 features (57 with
     sensing="follower"), `stack` of them oldest first; actions index the table (40 by default);
-    the reward is eq. 8's.
+    the reward is eq. 8's. guidance="path" points the waypoint along the map's reference path,
+    guidance_lookahead_m ahead, the path keeping guidance_margin_m beyond the robot's radius.
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 5}
 
     def __init__(self, maps="hard", seed=None, delay=None, conditions="nominal", followers=1, sensing="paper",
                  guidance="gate", actions="golden", stack=1, backend="bullet", max_decisions=400,
-                 render_mode="rgb_array"):
+                 guidance_lookahead_m=1.5, guidance_margin_m=0.1, render_mode="rgb_array"):
         if render_mode not in (None, "rgb_array"):
             raise ValueError(f"render_mode must be 'rgb_array' or None, got {render_mode!r}")
         super().__init__(maps=maps, seed=seed, delay=delay, conditions=conditions, followers=followers,
                          sensing=sensing, guidance=guidance, actions=actions, stack=stack, backend=backend,
-                         max_decisions=max_decisions)
+                         max_decisions=max_decisions, guidance_lookahead_m=guidance_lookahead_m,
+                         guidance_margin_m=guidance_margin_m)
         self.render_mode = render_mode
         self.observation_space = _observation_space(self)
         self.action_space = Discrete(self.n_actions)
@@ -113,12 +115,13 @@ class VectorEnv(_core.VectorCore):
 
     def __init__(self, num_envs, threads=None, autoreset_mode="next_step", maps="hard", seed=None, delay=None,
                  conditions="nominal", followers=1, sensing="paper", guidance="gate", actions="golden", stack=1,
-                 backend="bullet", max_decisions=400):
+                 backend="bullet", max_decisions=400, guidance_lookahead_m=1.5, guidance_margin_m=0.1):
         if threads is None:
             threads = max(1, min(os.cpu_count() or 1, 256))
         super().__init__(num_envs, threads, autoreset_mode, maps=maps, seed=seed, delay=delay, conditions=conditions,
                          followers=followers, sensing=sensing, guidance=guidance, actions=actions, stack=stack,
-                         backend=backend, max_decisions=max_decisions)
+                         backend=backend, max_decisions=max_decisions, guidance_lookahead_m=guidance_lookahead_m,
+                         guidance_margin_m=guidance_margin_m)
         self.autoreset_mode = autoreset_mode
         first = self.env(0)
         self.single_observation_space = _observation_space(first)

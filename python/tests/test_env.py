@@ -29,6 +29,12 @@ def test_stack_and_follower_sensing():
     np.testing.assert_array_equal(obs2[:114], obs[57:])
 
 
+def test_path_guidance():
+    env = fb.Env(maps="suite", guidance="path", guidance_lookahead_m=1.0)
+    obs, info = env.reset(seed=2)
+    assert info["map"].startswith("suite-") and obs.shape == (36,)
+
+
 def test_observations_stay_in_their_bounds():
     env = fb.Env(maps="generalization", seed=11)
     rng = np.random.default_rng(0)
@@ -112,6 +118,10 @@ def test_bad_arguments_raise():
         fb.Env(stack=0)
     with pytest.raises(ValueError, match="conditions"):
         fb.Env(conditions="stormy")
+    with pytest.raises(ValueError, match="guidance_lookahead_m must be in"):
+        fb.Env(guidance="path", guidance_lookahead_m=0.0)
+    with pytest.raises(ValueError, match="guidance must be"):
+        fb.Env(guidance="teleport")
     with pytest.raises(ValueError, match="render_mode"):
         fb.Env(render_mode="human")
     with pytest.raises(TypeError, match="maps must be"):
