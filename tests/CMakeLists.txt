@@ -54,4 +54,10 @@ if(TARGET fb_python_core)
              ${PROJECT_SOURCE_DIR}/python/tests/${file}.py WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     set_tests_properties(python.${file} PROPERTIES ENVIRONMENT "PYTHONPATH=${FB_PYTHON_DIR};PYTHONDONTWRITEBYTECODE=1")
   endforeach()
+  if(FB_BUILD_BENCH)  # the benchmark of Env and VectorEnv runs and prints its three figures
+    add_test(NAME python.bench_env COMMAND ${FB_PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/python_env.py
+             --seconds 0.2 --bench $<TARGET_FILE:bench_world> WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(python.bench_env PROPERTIES ENVIRONMENT "PYTHONPATH=${FB_PYTHON_DIR};PYTHONDONTWRITEBYTECODE=1"
+                         PASS_REGULAR_EXPRESSION "VectorEnv\\(16\\).*steps/s")
+  endif()
 endif()
