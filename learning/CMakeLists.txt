@@ -18,6 +18,7 @@ add_library(fb_learning
   checkpoint_io.cpp
   curriculum.cpp
   trainer.cpp
+  throughput.cpp
   training_run.cpp
   dqn_controller.cpp
   dense_kernel.cpp

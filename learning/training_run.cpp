@@ -22,6 +22,7 @@
 #include "learning/greedy_network.hpp"
 #include "learning/model_file.hpp"
 #include "learning/trainer.hpp"
+#include "learning/throughput.hpp"
 #include "learning/worker.hpp"
 #include "world/map_generator.hpp"
 #include "world/suite_generator.hpp"
@@ -198,6 +199,10 @@ class TrainingRun {
   /// --hold-at-stop: checkpoint, say so on stderr, and wait until a signal asks the run to stop.
   void holdForSignal();
   void progressLine(double now);
+  /// What throughput.csv is computed from, as of now.
+  ThroughputCounters counters() const {
+    return {prior_wall_ + seconds(), completed_, updates_, transitions_, learner_busy_s_, actor_busy_s_};
+  }
   TrainSummary finish();
 
   const TrainSettings& s_;
@@ -229,7 +234,9 @@ class TrainingRun {
   bool resumed_slots_ = false; ///< the checkpoint holds the episodes in flight of this very run
   int64_t resumed_started_ = 0;
   int64_t last_validation_ = -1;  ///< the episode count of this session's last validation
-  int64_t start_updates_ = 0, start_completed_ = 0;
+  int64_t start_updates_ = 0, start_completed_ = 0, start_transitions_ = 0;
+  double learner_busy_s_ = 0.0, actor_busy_s_ = 0.0;  ///< this session's time in the learner's jobs and the actor's steps
+  ThroughputLog throughput_;
   LearnerDiagnostics diag_;
   std::ofstream csv_, val_, diag_csv_;
   std::vector<Slot> slots_;
@@ -397,6 +404,7 @@ void TrainingRun::openLogs() {
     val_ << "episode,hard_success,generalization_success,score,best\n";
   }
   if (!diag_append) diag_csv_ << LearnerDiagnostics::kHeader << "\n";
+  throughput_.open(out_ / "throughput.csv", append, counters());
   writeSettings(out_ / "settings.yaml", s_, append);
 }
 
@@ -540,6 +548,7 @@ bool TrainingRun::learning() const {
 }
 
 void TrainingRun::learnerJob(double beta, double lr) {
+  const Clock::time_point t0 = Clock::now();
   addPending();  // the last step's transitions enter replay before this step's samples, as they always did
   agent_.setLearningRate(lr);
   for (int64_t k = 0; k < s_.updates_per_step; ++k) {
@@ -553,6 +562,7 @@ void TrainingRun::learnerJob(double beta, double lr) {
   if (s_.average_tau > 0)  // the same as one Polyak step per update of this vector step
     polyakUpdate(agent_.online(), average_, 1.0 - std::pow(1.0 - s_.average_tau, double(s_.updates_per_step)));
   actor_next_.load(agent_.online());
+  learner_busy_s_ += std::chrono::duration<double>(Clock::now() - t0).count();  // read by the main thread after wait()
 }
 
 void TrainingRun::actorStep(int i, std::vector<std::pair<int, Outcome>>& ended, int greedy) {
@@ -580,11 +590,13 @@ std::vector<std::pair<int, Outcome>> TrainingRun::vectorStep() {
   const double lr = learningRate(s_, double(completed_) / double(s_.episodes));
   if (learn) learner_.post([this, beta, lr] { learnerJob(beta, lr); });
   // Actor: one step of every environment with epsilon-greedy actions of the actor's network.
+  const Clock::time_point t0 = Clock::now();
   for (int i = 0; i < n; ++i)
     std::copy(slots_[i].stack.values().begin(), slots_[i].stack.values().end(), obs_batch_.begin() + i * in_dim);
   const std::vector<int> greedy = actor_fast_.greedy(obs_batch_.data(), n);
   std::vector<std::pair<int, Outcome>> ended;
   for (int i = 0; i < n; ++i) actorStep(i, ended, greedy[i]);
+  actor_busy_s_ += std::chrono::duration<double>(Clock::now() - t0).count();
   if (learn) learner_.wait();
   std::swap(pending_, stepping_);  // the learner has added the old pending ones: stepping_ is empty
   transitions_ += n;
@@ -622,7 +634,8 @@ void TrainingRun::progressLine(double now) {
   line << "train_leader: ep " << completed_ << "/" << s_.episodes << " phase " << slots_[0].phase << " eps " << std::fixed
        << std::setprecision(3) << epsilonForEpisode(s_, started_) << " success " << std::setprecision(1) << succ
        << "% (last " << recent_.size() << ") " << std::setprecision(0)
-       << (updates_ - start_updates_) / std::max(now, 1e-9) << " upd/s loss " << std::setprecision(3) << last_loss_
+       << (updates_ - start_updates_) / std::max(now, 1e-9) << " upd/s "
+       << (transitions_ - start_transitions_) / std::max(now, 1e-9) << " dec/s loss " << std::setprecision(3) << last_loss_
        << " Q " << std::setprecision(1) << last_q_ << " ETA " << fmtDuration(eta);
   std::cerr << (tty ? "\r" : "") << line.str() << (tty ? "   " : "\n") << std::flush;
 }
@@ -640,6 +653,7 @@ TrainSummary TrainingRun::finish() {
   if (s_.average_tau > 0) saveModel(out_ / "model_last_online.pt", agent_.online(), info_);
   if (sum_.best_score < 0) saveModel(out_ / "model_best.pt", last, info_);
   checkpoint();
+  throughput_.sample(counters(), /*force=*/true);
   sum_.wall_s = prior_wall_ + seconds();
   std::cerr << "\ntrain_leader: " << (sum_.finished ? "finished" : "stopped") << " at episode " << completed_ << " after "
             << fmtDuration(sum_.wall_s) << " of training; checkpoint and model_last.pt written to " << out_.string() << "\n";
@@ -654,7 +668,7 @@ TrainSummary TrainingRun::run() {
   if (from_checkpoint) resumeState(saved);
   else startSlots(saved);
   openLogs();
-  start_updates_ = updates_, start_completed_ = completed_;
+  start_updates_ = updates_, start_completed_ = completed_, start_transitions_ = transitions_;
   while (completed_ < s_.episodes) {
     if (g_stop || (s_.max_minutes > 0 && seconds() >= 60.0 * s_.max_minutes)) break;
     if (s_.stop_after > 0 && completed_ >= s_.stop_after) {
@@ -664,6 +678,7 @@ TrainSummary TrainingRun::run() {
     if (endEpisodes(vectorStep())) validateNow();
     const double now = seconds();
     progressLine(now);
+    throughput_.sample(counters());
     if (now - last_ckpt_ >= 60.0 * s_.checkpoint_minutes) {
       checkpoint();
       last_ckpt_ = now;

@@ -406,6 +406,24 @@ PY
     for f in training.csv validation.csv model_last.pt; do
       cmp -s "$work/ref/$f" "$work/a/$f" || fail "$f differs from the uninterrupted run"
     done ;;
+  train_leader_throughput)
+    # throughput.csv: the learner's and the actor's rates over the run, a row at the end of a
+    # session at least; the progress line gives both rates
+    args=(--maps easy --episodes 120 --envs 4 --hidden 32 --head 16 --buffer 4000 --batch 32
+          --learning-starts 64 --validate-every 0 --update-threads 1)
+    "$bin/train_leader" "${args[@]}" --out "$work/t" >/dev/null 2>"$work/err" || { cat "$work/err"; fail "run"; }
+    grep -q "upd/s [0-9.]* dec/s" "$work/err" || fail "the progress line lacks the actor's rate"
+    python3 - "$work/t/throughput.csv" <<'PY' || fail "throughput.csv"
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+assert rows, "no row"
+last = rows[-1]
+assert int(last["episode"]) == 120, last
+assert float(last["updates_per_s"]) > 0 and float(last["decisions_per_s"]) > 0, last
+assert float(last["learner_updates_per_busy_s"]) >= float(last["updates_per_s"]), last
+assert 0 < float(last["learner_busy"]) <= 1 and 0 < float(last["actor_busy"]) <= 1, last
+PY
+    ;;
   train_leader_average)
     # --average-tau: the run trains exactly as without it (training.csv), validates and saves the
     # average (at rate 1 the average is the online network: validation.csv and the final network
