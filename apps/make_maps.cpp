@@ -11,6 +11,7 @@
 #include "apps/cli.hpp"
 #include "world/descriptors.hpp"
 #include "world/map_generator.hpp"
+#include "world/clutter_generator.hpp"
 #include "world/suite_generator.hpp"
 
 namespace fs = std::filesystem;
@@ -32,7 +33,8 @@ Args parseArgs(int argc, char** argv) {
       ("count", po::value<int>(&a.count)->default_value(0), "number of maps to write")
       ("family", po::value<std::string>(&a.family)->default_value(a.family),
        "paper: generalization rooms (SPEC section 1); varied: also top-wall doors, rotated and mirrored rooms; "
-       "suite: the scenario suite (SPEC section 8), with index.csv")
+       "suite: the scenario suite (SPEC section 8), with index.csv; clutter: dense clutter grown by a cellular "
+       "automaton (docs/map-files.md#dense-clutter), with index.csv")
       ("layout", po::value<std::string>(&a.layout), "older name of --family (spec = paper, varied)")
       ("seed", po::value<int64_t>(&a.seed)->default_value(1), "seed of the first map; map i uses seed + i")
       ("fixed", po::value<std::string>(&a.fixed)->default_value(""), "also write fixed maps, e.g. easy,medium,hard")
@@ -42,11 +44,11 @@ Args parseArgs(int argc, char** argv) {
       ("describe", po::value<std::string>(&a.describe), "print the difficulty descriptors of a map FILE or of every map in a DIR")
       ("csv", po::value<std::string>(&a.csv), "with --describe: also write them to this CSV file");
   fb::cli::parse(argc, argv, desc,
-                 "usage: make_maps --count N [--seed S] [--family paper|varied|suite] [--fixed easy,medium,hard] [--scale K] --out DIR\n"
+                 "usage: make_maps --count N [--seed S] [--family paper|varied|suite|clutter] [--fixed easy,medium,hard] [--scale K] --out DIR\n"
                  "       make_maps --describe FILE|DIR [--csv FILE]");
   if (!a.layout.empty()) a.family = a.layout == "spec" ? "paper" : a.layout;
-  if (a.family != "paper" && a.family != "varied" && a.family != "suite")
-    throw fb::cli::UsageError("--family must be paper, varied or suite (got '" + a.family + "')");
+  if (a.family != "paper" && a.family != "varied" && a.family != "suite" && a.family != "clutter")
+    throw fb::cli::UsageError("--family must be paper, varied, suite or clutter (got '" + a.family + "')");
   if (a.seed < 0) throw fb::cli::UsageError("--seed must be non-negative");
   if (a.count < 0 || a.count > 1000000) throw fb::cli::UsageError("--count must be in [0, 1000000]");
   if (a.describe.empty() && a.out.empty()) throw fb::cli::UsageError("give --out DIR (or --describe PATH)");
@@ -165,6 +167,36 @@ void writeSuite(const Args& a) {
     std::cerr << "  " << std::left << std::setw(30) << name << num(100.0 * share, 1) << "%\n";
 }
 
+/// Writes the clutter worlds and index.csv (every descriptor and the draw, ordered by difficulty).
+void writeClutter(const Args& a) {
+  struct Row {
+    std::string file;
+    fb::Map map;
+    fb::ClutterParams p;
+    fb::MapDescriptors d;
+  };
+  std::vector<Row> rows;
+  for (int i = 0; i < a.count; ++i) {  // every world first: a refused scale writes nothing
+    const uint64_t s = static_cast<uint64_t>(a.seed) + static_cast<uint64_t>(i);
+    fb::Map m = scaled(a, fb::clutterMap(s));
+    rows.push_back({m.name + ".yaml", std::move(m), fb::drawClutterParams(s), {}});
+  }
+  for (Row& r : rows) {
+    fb::saveMap(r.map, fs::path(a.out) / r.file);
+    r.d = fb::describeMap(fb::loadMap(fs::path(a.out) / r.file));  // as written, as the suite's
+  }
+  std::stable_sort(rows.begin(), rows.end(), [](const Row& x, const Row& y) { return x.d.difficulty < y.d.difficulty; });
+  std::ostringstream csv;
+  csv << "rank,file,name," << descriptorHeader() << ",width_m,length_m,fill,smoothing,corridor_m,boxes\n";
+  for (size_t r = 0; r < rows.size(); ++r) {
+    const fb::ClutterParams& p = rows[r].p;
+    csv << r + 1 << "," << rows[r].file << "," << rows[r].map.name << "," << descriptorCells(rows[r].d) << ","
+        << num(p.width_m, 3) << "," << num(p.length_m, 3) << "," << num(p.fill, 3) << "," << p.smoothing << ","
+        << num(p.corridor_m, 3) << "," << rows[r].map.obstacles.size() << "\n";
+  }
+  fb::writeFileAtomically(fs::path(a.out) / "index.csv", csv.str());
+}
+
 int write(const Args& a) {
   std::vector<std::string> fixed_names;
   std::stringstream ss(a.fixed);
@@ -179,12 +211,13 @@ int write(const Args& a) {
     fb::Map m = scaled(a, fb::buildRoom(fb::fixedRoom(n)));
     maps.emplace_back(a.scale == 1.0 ? n : m.name, std::move(m));
   }
-  for (int i = 0; a.family != "suite" && i < a.count; ++i) {
+  for (int i = 0; a.family != "suite" && a.family != "clutter" && i < a.count; ++i) {
     const uint64_t s = static_cast<uint64_t>(a.seed) + static_cast<uint64_t>(i);
     fb::Map m = scaled(a, a.family == "varied" ? fb::variedMap(s) : fb::generalizationMap(s));
     maps.emplace_back(m.name, std::move(m));
   }
   if (a.family == "suite") writeSuite(a);
+  if (a.family == "clutter") writeClutter(a);
   for (const auto& [file, m] : maps) fb::saveMap(m, fs::path(a.out) / (file + ".yaml"));
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::cerr << "make_maps: wrote " << a.count + fixed_names.size() << " maps to " << a.out << " in " << num(s, 2) << " s\n";

@@ -24,8 +24,8 @@ MapSet resolveMapSet(const std::string& spec, const std::filesystem::path& data_
     auto map = std::make_shared<const Map>(fs::exists(file) ? loadMap(file) : buildRoom(fixedRoom(spec)));
     set.map_for = [map](int, uint64_t) { return *map; };
     set.fixed_maps = 1;
-  } else if (spec == "suite") {
-    set = resolveMapSet((data_dir / "maps" / "suite").string(), data_dir);
+  } else if (spec == "suite" || spec == "clutter") {
+    set = resolveMapSet((data_dir / "maps" / spec).string(), data_dir);
     set.name = spec;
   } else if (spec == "generalization" || spec == "paper") {
     set.map_for = [](int, uint64_t seed) { return generalizationMap(episodeMapSeed(seed, 0x6E6Full)); };
@@ -46,7 +46,7 @@ MapSet resolveMapSet(const std::string& spec, const std::filesystem::path& data_
     set.map_for = [map](int, uint64_t) { return *map; };
     set.fixed_maps = 1;
   } else {
-    throw MapError(spec + ": no such map (give easy, medium, hard, generalization (or paper), varied, suite, a map file or a folder of maps)");
+    throw MapError(spec + ": no such map (give easy, medium, hard, generalization (or paper), varied, suite, clutter, a map file or a folder of maps)");
   }
   return set;
 }

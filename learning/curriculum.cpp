@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "world/clutter_generator.hpp"
 #include "world/map_generator.hpp"
 #include "world/suite_generator.hpp"
 
@@ -20,13 +21,15 @@ CurriculumSettings::Family curriculumFamily(const std::string& name) {
   if (name == "paper" || name == "spec") return CurriculumSettings::Family::kPaper;
   if (name == "varied") return CurriculumSettings::Family::kVaried;
   if (name == "suite") return CurriculumSettings::Family::kSuite;
-  throw std::invalid_argument("--layouts must be paper (or spec), varied or suite (got '" + name + "')");
+  if (name == "clutter") return CurriculumSettings::Family::kClutter;
+  throw std::invalid_argument("--layouts must be paper (or spec), varied, suite or clutter (got '" + name + "')");
 }
 
 Map validationMap(CurriculumSettings::Family family, uint64_t seed) {
   switch (family) {
     case CurriculumSettings::Family::kVaried: return variedMap(seed);
     case CurriculumSettings::Family::kSuite: return suiteMap(seed | (uint64_t{1} << 63));  // never a test room
+    case CurriculumSettings::Family::kClutter: return clutterMap(seed | (uint64_t{1} << 63));
     default: return generalizationMap(seed);
   }
 }
@@ -35,6 +38,7 @@ const char* familyValidationName(CurriculumSettings::Family family) {
   switch (family) {
     case CurriculumSettings::Family::kVaried: return "varied";
     case CurriculumSettings::Family::kSuite: return "suite";
+    case CurriculumSettings::Family::kClutter: return "clutter";
     default: return "generalization";
   }
 }
@@ -73,6 +77,9 @@ EpisodeConfig curriculumEpisode(const CurriculumSettings& s, int64_t episode, in
         break;
       case CurriculumSettings::Family::kSuite:
         c.map = suiteMap(trainingSuiteSeed(rng));
+        break;
+      case CurriculumSettings::Family::kClutter:  // one episode in two: from the training half of each
+        c.map = episode % 2 ? clutterMap(trainingSuiteSeed(rng)) : suiteMap(trainingSuiteSeed(rng));
         break;
     }
   }

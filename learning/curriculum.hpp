@@ -22,7 +22,8 @@ struct CurriculumSettings {
   /// the top wall and the room takes one of its 8 symmetries (sampleVariedRoom), with the
   /// randomisation strength as the probability. kSuite: phase 2 as kVaried, phase 3 scenario-suite
   /// rooms (SPEC section 8) from the generator's training half, never a committed test room.
-  enum class Family { kPaper, kVaried, kSuite };
+  /// kClutter: the suite's curriculum whose phase 3 alternates suite rooms and clutter worlds.
+  enum class Family { kPaper, kVaried, kSuite, kClutter };
   Family family = Family::kPaper;
 };
 

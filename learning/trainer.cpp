@@ -54,7 +54,7 @@ std::vector<SettingField> settingFields(TrainSettings& s) {
       {"seed", "seed of network init, exploration, replay and starts", &s.seed},
       {"curriculum", "three-phase curriculum with domain randomisation", &s.curriculum},
       {"maps", "training map without --curriculum: easy|medium|hard|FILE", &s.maps},
-      {"layouts", "curriculum room family: paper (or spec: right-wall door, as the paper), varied (top-wall doors, rotated and mirrored rooms; validation on varied maps) or suite (phase 3 in scenario-suite rooms; validation on suite rooms)", &s.layouts},
+      {"layouts", "curriculum room family: paper (or spec: right-wall door, as the paper), varied (top-wall doors, rotated and mirrored rooms; validation on varied maps) suite (phase 3 in scenario-suite rooms; validation on suite rooms) or clutter (the suite's, phase 3 alternating suite rooms and dense-clutter worlds; validation on clutter worlds)", &s.layouts},
       {"ablation", "comma-separated Table 2 switches: no-dueling, no-per, no-stacking, no-golden-ratio, no-follower-safety", &s.ablation},
       {"backend", "collision backend of the training world: bullet|fcl", &s.backend},
       {"guidance", "where the observation's waypoint points: gate (the next gate's midpoint, the paper's) or path (a point ahead on the map's reference path; progress along it); recorded in the model", &s.guidance},
@@ -211,8 +211,9 @@ void validate(const TrainSettings& s) {
   c.phase1_end = s.phase1_end, c.phase2_end = s.phase2_end, c.phase1_pair_collision_m = s.phase1_pair_collision;
   validate(c);
   parseAblations(s.ablation);
-  need(s.layouts == "spec" || s.layouts == "paper" || s.layouts == "varied" || s.layouts == "suite",
-       "--layouts must be paper (or spec), varied or suite");
+  need(s.layouts == "spec" || s.layouts == "paper" || s.layouts == "varied" || s.layouts == "suite" ||
+           s.layouts == "clutter",
+       "--layouts must be paper (or spec), varied, suite or clutter");
   need(s.guidance == "gate" || s.guidance == "path", "--guidance must be gate or path");
   need(validGuidanceLookahead(s.guidance_lookahead), "--guidance-lookahead must be in (0, 10]");
   need(validGuidanceMargin(s.guidance_margin), "--guidance-margin must be in [0, 1]");

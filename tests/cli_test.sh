@@ -265,6 +265,25 @@ PY
     rm -rf "$work/o"
     expect_error "--family" "$bin/make_maps" --count 2 --layout diagonal --out "$work/d"
     expect_error "--family" "$bin/make_maps" --count 2 --family diagonal --out "$work/d" ;;
+  make_maps_clutter)
+    # clutter worlds: deterministic, an index ordered by difficulty with the draws; compare runs
+    # the committed set by name; train_leader takes the family
+    expect_error "--family must be paper, varied, suite or clutter" "$bin/make_maps" --family maze --count 2 --out "$work/x"
+    "$bin/make_maps" --family clutter --count 4 --seed 21 --out "$work/c1" 2>/dev/null || fail "make_maps --family clutter"
+    "$bin/make_maps" --family clutter --count 4 --seed 21 --out "$work/c2" 2>/dev/null || fail "make_maps --family clutter"
+    diff -r "$work/c1" "$work/c2" >/dev/null || fail "same seed, different clutter worlds"
+    [ "$(ls "$work/c1"/*.yaml | wc -l)" -eq 4 ] && [ "$(wc -l <"$work/c1/index.csv")" -eq 5 ] || fail "4 worlds and an index expected"
+    head -1 "$work/c1/index.csv" | grep -q "difficulty_bin,width_m,length_m,fill,smoothing,corridor_m,boxes" || fail "index header"
+    awk -F, 'NR > 2 && $13 < prev { exit 1 } NR > 1 { prev = $13 }' "$work/c1/index.csv" || fail "index not ordered by difficulty"
+    [ "$(ls data/maps/clutter/*.yaml | wc -l)" -eq 300 ] || fail "the committed clutter set has 300 worlds"
+    "$bin/compare" --controllers apf --maps clutter --episodes 2 --out "$work/o" --quiet >/dev/null 2>&1 || fail "compare --maps clutter"
+    grep -q '"maps": "clutter"' "$work/o/summary.json" || fail "the run is not labelled clutter"
+    "$bin/train_leader" --curriculum --layouts clutter --episodes 12 --envs 2 --phase1-end 0 --phase2-end 0 --hidden 16 --head 8 \
+      --buffer 500 --batch 8 --learning-starts 16 --validate-every 6 --validation-episodes 1 --out "$work/t" >/dev/null 2>&1 ||
+      fail "train_leader --layouts clutter"
+    grep -q ',clutter-' "$work/t/training.csv" || fail "no clutter world in phase 3"
+    grep -q ',suite-' "$work/t/training.csv" || fail "no suite room in phase 3"
+    ;;
   make_maps_suite)
     # suite rooms: deterministic, an index ordered by difficulty, loadable and describable
     "$bin/make_maps" --family suite --count 6 --seed 11 --out "$work/s1" 2>"$work/log" || fail "make_maps --family suite"

@@ -1,0 +1,99 @@
+format: formation-bench-map/1
+name: clutter-00006
+bounds: {min: [0, 0], max: [5.7, 10.8]}
+obstacles:
+  - {center: [1.275, 2.175], size: [0.15, 0.45], yaw: 0}
+  - {center: [2.4, 2.025], size: [0.9, 0.15], yaw: 0}
+  - {center: [1.125, 2.175], size: [0.15, 0.15], yaw: 0}
+  - {center: [1.425, 2.175], size: [0.15, 0.15], yaw: 0}
+  - {center: [2.475, 2.175], size: [0.75, 0.15], yaw: 0}
+  - {center: [2.475, 2.325], size: [0.45, 0.15], yaw: 0}
+  - {center: [4.95, 3], size: [0.6, 0.3], yaw: 0}
+  - {center: [3.975, 3.15], size: [0.15, 0.3], yaw: 0}
+  - {center: [4.575, 3.225], size: [0.15, 0.45], yaw: 0}
+  - {center: [3.825, 3.3], size: [0.15, 0.3], yaw: 0}
+  - {center: [4.8, 3.225], size: [0.3, 0.15], yaw: 0}
+  - {center: [4.725, 3.375], size: [0.15, 0.15], yaw: 0}
+  - {center: [1.05, 4.125], size: [0.9, 1.05], yaw: 0}
+  - {center: [0.525, 4.65], size: [0.15, 1.8], yaw: 0}
+  - {center: [1.575, 3.825], size: [0.15, 0.15], yaw: 0}
+  - {center: [0.375, 4.725], size: [0.15, 1.65], yaw: 0}
+  - {center: [0.225, 4.35], size: [0.15, 0.6], yaw: 0}
+  - {center: [3, 4.8], size: [0.3, 0.9], yaw: 0}
+  - {center: [0.9, 4.725], size: [0.6, 0.15], yaw: 0}
+  - {center: [3.225, 4.95], size: [0.15, 0.6], yaw: 0}
+  - {center: [4.5, 4.8], size: [0.3, 0.3], yaw: 0}
+  - {center: [0.75, 4.875], size: [0.3, 0.15], yaw: 0}
+  - {center: [3.375, 5.1], size: [0.15, 0.6], yaw: 0}
+  - {center: [0.675, 5.025], size: [0.15, 0.15], yaw: 0}
+  - {center: [2.7, 5.4], size: [0.3, 0.9], yaw: 0}
+  - {center: [3.525, 5.25], size: [0.15, 0.6], yaw: 0}
+  - {center: [5.25, 5.55], size: [0.3, 1.2], yaw: 0}
+  - {center: [3.675, 5.325], size: [0.15, 0.45], yaw: 0}
+  - {center: [5.025, 5.25], size: [0.15, 0.3], yaw: 0}
+  - {center: [5.475, 5.475], size: [0.15, 0.75], yaw: 0}
+  - {center: [3.825, 5.4], size: [0.15, 0.3], yaw: 0}
+  - {center: [2.925, 5.925], size: [0.15, 0.45], yaw: 0}
+  - {center: [2.775, 5.925], size: [0.15, 0.15], yaw: 0}
+  - {center: [5.025, 6], size: [0.15, 0.3], yaw: 0}
+  - {center: [0.825, 6.3], size: [0.15, 0.3], yaw: 0}
+  - {center: [5.175, 6.225], size: [0.15, 0.15], yaw: 0}
+  - {center: [3.75, 6.525], size: [0.3, 0.45], yaw: 0}
+  - {center: [3.525, 6.6], size: [0.15, 0.3], yaw: 0}
+  - {center: [3.975, 6.6], size: [0.15, 0.3], yaw: 0}
+  - {center: [4.2, 6.75], size: [0.3, 0.3], yaw: 0}
+  - {center: [1.875, 6.9], size: [0.15, 0.3], yaw: 0}
+  - {center: [4.425, 7.125], size: [0.15, 0.75], yaw: 0}
+  - {center: [0.9, 7.35], size: [0.3, 0.9], yaw: 0}
+  - {center: [2.025, 7.05], size: [0.15, 0.3], yaw: 0}
+  - {center: [4.275, 7.125], size: [0.15, 0.45], yaw: 0}
+  - {center: [4.65, 7.275], size: [0.3, 0.75], yaw: 0}
+  - {center: [5.25, 7.2], size: [0.3, 0.6], yaw: 0}
+  - {center: [0.525, 7.5], size: [0.45, 0.9], yaw: 0}
+  - {center: [1.125, 7.35], size: [0.15, 0.6], yaw: 0}
+  - {center: [2.175, 7.2], size: [0.15, 0.3], yaw: 0}
+  - {center: [4.125, 7.125], size: [0.15, 0.15], yaw: 0}
+  - {center: [4.95, 7.35], size: [0.3, 0.6], yaw: 0}
+  - {center: [5.475, 7.2], size: [0.15, 0.3], yaw: 0}
+  - {center: [0.225, 7.275], size: [0.15, 0.15], yaw: 0}
+  - {center: [2.325, 7.35], size: [0.15, 0.3], yaw: 0}
+  - {center: [1.275, 7.575], size: [0.15, 0.45], yaw: 0}
+  - {center: [2.475, 7.425], size: [0.15, 0.15], yaw: 0}
+  - {center: [1.425, 7.65], size: [0.15, 0.3], yaw: 0}
+  - {center: [5.175, 7.575], size: [0.15, 0.15], yaw: 0}
+  - {center: [1.65, 7.725], size: [0.3, 0.15], yaw: 0}
+  - {center: [4.725, 7.875], size: [0.15, 0.45], yaw: 0}
+  - {center: [0.825, 8.025], size: [0.15, 0.45], yaw: 0}
+  - {center: [2.025, 7.95], size: [0.75, 0.3], yaw: 0}
+  - {center: [0.6, 8.1], size: [0.3, 0.3], yaw: 0}
+  - {center: [2.475, 8.325], size: [0.15, 0.75], yaw: 0}
+  - {center: [2.1, 8.25], size: [0.6, 0.3], yaw: 0}
+  - {center: [2.625, 8.775], size: [0.15, 1.35], yaw: 0}
+  - {center: [2.775, 8.775], size: [0.15, 1.05], yaw: 0}
+  - {center: [5.175, 8.4], size: [0.45, 0.3], yaw: 0}
+  - {center: [2.175, 8.475], size: [0.45, 0.15], yaw: 0}
+  - {center: [3.525, 8.625], size: [0.15, 0.45], yaw: 0}
+  - {center: [2.325, 8.625], size: [0.15, 0.15], yaw: 0}
+  - {center: [2.925, 8.925], size: [0.15, 0.75], yaw: 0}
+  - {center: [3.375, 9], size: [0.15, 0.9], yaw: 0}
+  - {center: [5.025, 8.625], size: [0.45, 0.15], yaw: 0}
+  - {center: [3.15, 9], size: [0.3, 0.6], yaw: 0}
+  - {center: [4.875, 8.85], size: [0.15, 0.3], yaw: 0}
+  - {center: [1.65, 9.225], size: [0.3, 0.75], yaw: 0}
+  - {center: [1.425, 9.3], size: [0.15, 0.6], yaw: 0}
+  - {center: [1.875, 9.3], size: [0.15, 0.6], yaw: 0}
+  - {center: [2.4, 9.3], size: [0.3, 0.6], yaw: 0}
+  - {center: [1.2, 9.375], size: [0.3, 0.45], yaw: 0}
+  - {center: [2.1, 9.375], size: [0.3, 0.45], yaw: 0}
+  - {center: [0.975, 9.45], size: [0.15, 0.3], yaw: 0}
+  - {center: [3.225, 9.375], size: [0.15, 0.15], yaw: 0}
+  - {center: [0.825, 9.525], size: [0.15, 0.15], yaw: 0}
+  - {center: [5.25, 9.525], size: [0.3, 0.15], yaw: 0}
+gates:
+  - {name: row-1, from: [0.01, 2.5], to: [5.69, 2.5], bonus: 10}
+  - {name: row-2, from: [0.01, 5], to: [5.69, 5], bonus: 10}
+  - {name: row-3, from: [0.01, 7.5], to: [5.69, 7.5], bonus: 10}
+goal: {position: [4.435849661, 10.2], tolerance: 0.3}
+start:
+  leader: {x: [2.55, 3.15], y: [1, 1.4], yaw: [1.170796327, 1.970796327]}
+  follower_max_distance: 0.8

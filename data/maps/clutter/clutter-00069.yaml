@@ -1,0 +1,92 @@
+format: formation-bench-map/1
+name: clutter-00069
+bounds: {min: [0, 0], max: [5.85, 11.25]}
+obstacles:
+  - {center: [1.2, 2.1], size: [0.6, 0.3], yaw: 0}
+  - {center: [3.15, 2.025], size: [1.2, 0.15], yaw: 0}
+  - {center: [3.075, 2.175], size: [1.05, 0.15], yaw: 0}
+  - {center: [1.35, 2.625], size: [0.6, 0.75], yaw: 0}
+  - {center: [3, 2.325], size: [0.9, 0.15], yaw: 0}
+  - {center: [5.475, 2.325], size: [0.15, 0.15], yaw: 0}
+  - {center: [1.725, 2.775], size: [0.15, 0.75], yaw: 0}
+  - {center: [2.925, 2.475], size: [0.45, 0.15], yaw: 0}
+  - {center: [0.975, 2.7], size: [0.15, 0.3], yaw: 0}
+  - {center: [1.875, 2.925], size: [0.15, 0.75], yaw: 0}
+  - {center: [2.85, 2.625], size: [0.3, 0.15], yaw: 0}
+  - {center: [2.025, 2.925], size: [0.15, 0.45], yaw: 0}
+  - {center: [4.875, 2.925], size: [0.15, 0.45], yaw: 0}
+  - {center: [4.725, 3.15], size: [0.15, 0.6], yaw: 0}
+  - {center: [4.5, 3.3], size: [0.3, 0.6], yaw: 0}
+  - {center: [4.2, 3.6], size: [0.3, 0.9], yaw: 0}
+  - {center: [3.975, 3.75], size: [0.15, 0.9], yaw: 0}
+  - {center: [4.425, 3.75], size: [0.15, 0.3], yaw: 0}
+  - {center: [3.825, 3.975], size: [0.15, 0.45], yaw: 0}
+  - {center: [3, 3.975], size: [0.3, 0.15], yaw: 0}
+  - {center: [3.675, 3.975], size: [0.15, 0.15], yaw: 0}
+  - {center: [0.825, 4.35], size: [0.15, 0.6], yaw: 0}
+  - {center: [2.925, 4.125], size: [0.15, 0.15], yaw: 0}
+  - {center: [0.675, 4.425], size: [0.15, 0.45], yaw: 0}
+  - {center: [0.975, 4.35], size: [0.15, 0.3], yaw: 0}
+  - {center: [0.525, 4.5], size: [0.15, 0.3], yaw: 0}
+  - {center: [1.875, 5.775], size: [0.45, 0.75], yaw: 0}
+  - {center: [5.7, 5.625], size: [0.3, 0.45], yaw: 0}
+  - {center: [1.575, 6.525], size: [0.15, 1.95], yaw: 0}
+  - {center: [2.175, 5.7], size: [0.15, 0.3], yaw: 0}
+  - {center: [5.475, 5.775], size: [0.15, 0.45], yaw: 0}
+  - {center: [1.425, 5.85], size: [0.15, 0.3], yaw: 0}
+  - {center: [5.325, 5.775], size: [0.15, 0.15], yaw: 0}
+  - {center: [5.625, 5.925], size: [0.15, 0.15], yaw: 0}
+  - {center: [0.6, 6.45], size: [0.3, 0.9], yaw: 0}
+  - {center: [2.85, 6.3], size: [0.3, 0.6], yaw: 0}
+  - {center: [0.375, 6.525], size: [0.15, 0.75], yaw: 0}
+  - {center: [0.825, 6.75], size: [0.15, 1.2], yaw: 0}
+  - {center: [1.8, 6.3], size: [0.3, 0.3], yaw: 0}
+  - {center: [3.075, 6.525], size: [0.15, 0.75], yaw: 0}
+  - {center: [4.875, 6.225], size: [0.15, 0.15], yaw: 0}
+  - {center: [0.975, 6.9], size: [0.15, 1.2], yaw: 0}
+  - {center: [1.425, 6.9], size: [0.15, 1.2], yaw: 0}
+  - {center: [3.225, 6.6], size: [0.15, 0.6], yaw: 0}
+  - {center: [0.225, 6.6], size: [0.15, 0.3], yaw: 0}
+  - {center: [1.2, 6.975], size: [0.3, 1.05], yaw: 0}
+  - {center: [1.725, 6.9], size: [0.15, 0.9], yaw: 0}
+  - {center: [3.375, 6.6], size: [0.15, 0.3], yaw: 0}
+  - {center: [2.925, 6.675], size: [0.15, 0.15], yaw: 0}
+  - {center: [4.8, 6.975], size: [0.3, 0.45], yaw: 0}
+  - {center: [0.675, 6.975], size: [0.15, 0.15], yaw: 0}
+  - {center: [5.025, 7.05], size: [0.15, 0.3], yaw: 0}
+  - {center: [4.875, 7.275], size: [0.15, 0.15], yaw: 0}
+  - {center: [3.3, 7.575], size: [0.3, 0.45], yaw: 0}
+  - {center: [2.1, 8.175], size: [0.3, 0.75], yaw: 0}
+  - {center: [0.975, 8.025], size: [0.15, 0.15], yaw: 0}
+  - {center: [1.875, 8.175], size: [0.15, 0.45], yaw: 0}
+  - {center: [2.325, 8.175], size: [0.15, 0.45], yaw: 0}
+  - {center: [5.4, 8.775], size: [0.3, 0.75], yaw: 0}
+  - {center: [4.275, 8.775], size: [0.15, 0.45], yaw: 0}
+  - {center: [5.175, 8.85], size: [0.15, 0.6], yaw: 0}
+  - {center: [5.625, 8.775], size: [0.15, 0.45], yaw: 0}
+  - {center: [4.125, 8.775], size: [0.15, 0.15], yaw: 0}
+  - {center: [4.425, 8.85], size: [0.15, 0.3], yaw: 0}
+  - {center: [4.575, 9], size: [0.15, 0.3], yaw: 0}
+  - {center: [5.025, 8.925], size: [0.15, 0.15], yaw: 0}
+  - {center: [0.45, 9.45], size: [0.3, 0.6], yaw: 0}
+  - {center: [0.225, 9.45], size: [0.15, 0.3], yaw: 0}
+  - {center: [0.675, 9.525], size: [0.15, 0.45], yaw: 0}
+  - {center: [1.2, 9.525], size: [0.3, 0.45], yaw: 0}
+  - {center: [0.9, 9.6], size: [0.3, 0.3], yaw: 0}
+  - {center: [1.425, 9.525], size: [0.15, 0.15], yaw: 0}
+  - {center: [3.375, 9.75], size: [0.15, 0.6], yaw: 0}
+  - {center: [3.225, 9.825], size: [0.15, 0.45], yaw: 0}
+  - {center: [3.075, 9.9], size: [0.15, 0.3], yaw: 0}
+  - {center: [5.325, 9.9], size: [0.15, 0.3], yaw: 0}
+  - {center: [2.925, 9.975], size: [0.15, 0.15], yaw: 0}
+  - {center: [5.175, 9.975], size: [0.15, 0.15], yaw: 0}
+  - {center: [5.475, 9.975], size: [0.15, 0.15], yaw: 0}
+gates:
+  - {name: row-1, from: [0.01, 2.5], to: [5.84, 2.5], bonus: 10}
+  - {name: row-2, from: [0.01, 5], to: [5.84, 5], bonus: 10}
+  - {name: row-3, from: [0.01, 7.5], to: [5.84, 7.5], bonus: 10}
+  - {name: row-4, from: [0.01, 10], to: [5.84, 10], bonus: 10}
+goal: {position: [2.05183366, 10.65], tolerance: 0.3}
+start:
+  leader: {x: [2.625, 3.225], y: [1, 1.4], yaw: [1.170796327, 1.970796327]}
+  follower_max_distance: 0.8

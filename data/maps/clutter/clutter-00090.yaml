@@ -1,0 +1,103 @@
+format: formation-bench-map/1
+name: clutter-00090
+bounds: {min: [0, 0], max: [5.4, 10.8]}
+obstacles:
+  - {center: [0.75, 2.175], size: [0.9, 0.45], yaw: 0}
+  - {center: [4.425, 2.025], size: [0.75, 0.15], yaw: 0}
+  - {center: [4.8, 2.175], size: [0.9, 0.15], yaw: 0}
+  - {center: [0.225, 2.4], size: [0.15, 0.3], yaw: 0}
+  - {center: [2.625, 2.4], size: [0.45, 0.3], yaw: 0}
+  - {center: [4.875, 2.325], size: [0.75, 0.15], yaw: 0}
+  - {center: [0.675, 2.475], size: [0.75, 0.15], yaw: 0}
+  - {center: [3.075, 3], size: [0.45, 1.2], yaw: 0}
+  - {center: [4.8, 2.475], size: [0.6, 0.15], yaw: 0}
+  - {center: [0.6, 2.625], size: [0.6, 0.15], yaw: 0}
+  - {center: [2.7, 3.15], size: [0.3, 1.2], yaw: 0}
+  - {center: [4.725, 2.625], size: [0.45, 0.15], yaw: 0}
+  - {center: [1.2, 3.225], size: [0.3, 1.05], yaw: 0}
+  - {center: [4.65, 2.775], size: [0.3, 0.15], yaw: 0}
+  - {center: [3.375, 3.225], size: [0.15, 0.75], yaw: 0}
+  - {center: [0.975, 3.075], size: [0.15, 0.15], yaw: 0}
+  - {center: [2.475, 3.375], size: [0.15, 0.75], yaw: 0}
+  - {center: [3.525, 3.3], size: [0.15, 0.6], yaw: 0}
+  - {center: [2.325, 3.225], size: [0.15, 0.15], yaw: 0}
+  - {center: [3.675, 3.375], size: [0.15, 0.45], yaw: 0}
+  - {center: [4.125, 3.375], size: [0.15, 0.45], yaw: 0}
+  - {center: [5.025, 3.45], size: [0.15, 0.6], yaw: 0}
+  - {center: [4.35, 3.525], size: [0.3, 0.45], yaw: 0}
+  - {center: [4.875, 3.45], size: [0.15, 0.3], yaw: 0}
+  - {center: [5.175, 3.45], size: [0.15, 0.3], yaw: 0}
+  - {center: [4.65, 3.6], size: [0.3, 0.3], yaw: 0}
+  - {center: [0.525, 3.9], size: [0.15, 0.3], yaw: 0}
+  - {center: [0.75, 3.975], size: [0.3, 0.15], yaw: 0}
+  - {center: [1.275, 4.275], size: [0.45, 0.75], yaw: 0}
+  - {center: [1.65, 4.575], size: [0.3, 0.45], yaw: 0}
+  - {center: [4.65, 4.65], size: [0.3, 0.6], yaw: 0}
+  - {center: [1.875, 4.575], size: [0.15, 0.15], yaw: 0}
+  - {center: [4.425, 4.65], size: [0.15, 0.3], yaw: 0}
+  - {center: [4.875, 4.8], size: [0.15, 0.6], yaw: 0}
+  - {center: [1.35, 5.4], size: [0.3, 1.5], yaw: 0}
+  - {center: [5.025, 5.25], size: [0.15, 1.2], yaw: 0}
+  - {center: [0.375, 5.25], size: [0.15, 0.9], yaw: 0}
+  - {center: [0.9, 5.1], size: [0.6, 0.6], yaw: 0}
+  - {center: [1.575, 5.4], size: [0.15, 1.2], yaw: 0}
+  - {center: [5.175, 5.1], size: [0.15, 0.6], yaw: 0}
+  - {center: [0.225, 5.1], size: [0.15, 0.3], yaw: 0}
+  - {center: [0.525, 5.1], size: [0.15, 0.3], yaw: 0}
+  - {center: [1.725, 5.475], size: [0.15, 1.05], yaw: 0}
+  - {center: [5.325, 5.1], size: [0.15, 0.3], yaw: 0}
+  - {center: [2.025, 5.55], size: [0.45, 0.9], yaw: 0}
+  - {center: [4.875, 5.55], size: [0.15, 0.6], yaw: 0}
+  - {center: [1.05, 5.475], size: [0.3, 0.15], yaw: 0}
+  - {center: [2.325, 6], size: [0.15, 1.2], yaw: 0}
+  - {center: [4.275, 5.475], size: [0.15, 0.15], yaw: 0}
+  - {center: [4.65, 5.55], size: [0.3, 0.3], yaw: 0}
+  - {center: [1.125, 5.625], size: [0.15, 0.15], yaw: 0}
+  - {center: [2.475, 6], size: [0.15, 0.9], yaw: 0}
+  - {center: [2.625, 6], size: [0.15, 0.6], yaw: 0}
+  - {center: [4.725, 5.775], size: [0.15, 0.15], yaw: 0}
+  - {center: [1.125, 6], size: [0.15, 0.3], yaw: 0}
+  - {center: [2.85, 6], size: [0.3, 0.3], yaw: 0}
+  - {center: [2.175, 6.15], size: [0.15, 0.3], yaw: 0}
+  - {center: [3.075, 6.075], size: [0.15, 0.15], yaw: 0}
+  - {center: [2.175, 6.675], size: [0.15, 0.15], yaw: 0}
+  - {center: [0.45, 6.975], size: [0.3, 0.45], yaw: 0}
+  - {center: [4.875, 7.125], size: [0.45, 0.75], yaw: 0}
+  - {center: [0.675, 6.975], size: [0.15, 0.15], yaw: 0}
+  - {center: [1.125, 7.125], size: [0.15, 0.45], yaw: 0}
+  - {center: [3.975, 6.975], size: [0.15, 0.15], yaw: 0}
+  - {center: [0.975, 7.125], size: [0.15, 0.15], yaw: 0}
+  - {center: [1.275, 7.125], size: [0.15, 0.15], yaw: 0}
+  - {center: [5.175, 7.125], size: [0.15, 0.15], yaw: 0}
+  - {center: [4.5, 7.8], size: [0.3, 0.9], yaw: 0}
+  - {center: [0.675, 7.575], size: [0.15, 0.15], yaw: 0}
+  - {center: [2.625, 7.8], size: [0.15, 0.6], yaw: 0}
+  - {center: [4.8, 7.875], size: [0.3, 0.75], yaw: 0}
+  - {center: [2.475, 8.025], size: [0.15, 0.75], yaw: 0}
+  - {center: [3.9, 8.4], size: [0.3, 1.2], yaw: 0}
+  - {center: [3.675, 8.25], size: [0.15, 0.6], yaw: 0}
+  - {center: [2.325, 8.175], size: [0.15, 0.15], yaw: 0}
+  - {center: [3.45, 8.25], size: [0.3, 0.3], yaw: 0}
+  - {center: [4.2, 8.175], size: [0.3, 0.15], yaw: 0}
+  - {center: [0.3, 8.4], size: [0.3, 0.3], yaw: 0}
+  - {center: [2.625, 8.4], size: [0.15, 0.3], yaw: 0}
+  - {center: [4.125, 8.4], size: [0.15, 0.3], yaw: 0}
+  - {center: [4.725, 8.325], size: [0.15, 0.15], yaw: 0}
+  - {center: [0.075, 8.475], size: [0.15, 0.15], yaw: 0}
+  - {center: [2.85, 8.475], size: [0.3, 0.15], yaw: 0}
+  - {center: [2.925, 8.625], size: [0.15, 0.15], yaw: 0}
+  - {center: [4.125, 9.075], size: [0.15, 0.75], yaw: 0}
+  - {center: [4.65, 9], size: [0.3, 0.6], yaw: 0}
+  - {center: [4.35, 9.225], size: [0.3, 0.75], yaw: 0}
+  - {center: [3.975, 9.225], size: [0.15, 0.45], yaw: 0}
+  - {center: [0.9, 9.225], size: [0.3, 0.15], yaw: 0}
+  - {center: [0.975, 9.375], size: [0.15, 0.15], yaw: 0}
+  - {center: [4.575, 9.45], size: [0.15, 0.3], yaw: 0}
+gates:
+  - {name: row-1, from: [0.01, 2.5], to: [5.39, 2.5], bonus: 10}
+  - {name: row-2, from: [0.01, 5], to: [5.39, 5], bonus: 10}
+  - {name: row-3, from: [0.01, 7.5], to: [5.39, 7.5], bonus: 10}
+goal: {position: [4.068310254, 10.2], tolerance: 0.3}
+start:
+  leader: {x: [2.4, 3], y: [1, 1.4], yaw: [1.170796327, 1.970796327]}
+  follower_max_distance: 0.8

@@ -1,0 +1,101 @@
+format: formation-bench-map/1
+name: clutter-00134
+bounds: {min: [0, 0], max: [5.4, 11.4]}
+obstacles:
+  - {center: [3.15, 2.475], size: [0.6, 1.05], yaw: 0}
+  - {center: [2.7, 2.475], size: [0.3, 0.75], yaw: 0}
+  - {center: [2.475, 2.625], size: [0.15, 0.75], yaw: 0}
+  - {center: [3.9, 2.775], size: [0.3, 1.05], yaw: 0}
+  - {center: [3.675, 2.85], size: [0.15, 0.9], yaw: 0}
+  - {center: [4.125, 2.925], size: [0.15, 1.05], yaw: 0}
+  - {center: [2.325, 2.775], size: [0.15, 0.45], yaw: 0}
+  - {center: [3.525, 2.85], size: [0.15, 0.6], yaw: 0}
+  - {center: [4.425, 3], size: [0.45, 0.9], yaw: 0}
+  - {center: [0.9, 2.85], size: [0.3, 0.3], yaw: 0}
+  - {center: [4.725, 2.85], size: [0.15, 0.3], yaw: 0}
+  - {center: [0.6, 3], size: [0.3, 0.3], yaw: 0}
+  - {center: [0.825, 3.075], size: [0.15, 0.15], yaw: 0}
+  - {center: [3.375, 3.075], size: [0.15, 0.15], yaw: 0}
+  - {center: [3.975, 3.375], size: [0.15, 0.15], yaw: 0}
+  - {center: [1.275, 3.825], size: [0.15, 0.45], yaw: 0}
+  - {center: [1.05, 3.975], size: [0.3, 0.45], yaw: 0}
+  - {center: [0.75, 4.125], size: [0.3, 0.45], yaw: 0}
+  - {center: [2.625, 4.2], size: [0.15, 0.3], yaw: 0}
+  - {center: [3.6, 4.35], size: [0.6, 0.6], yaw: 0}
+  - {center: [0.975, 4.575], size: [0.15, 0.75], yaw: 0}
+  - {center: [2.775, 4.35], size: [0.15, 0.3], yaw: 0}
+  - {center: [3.975, 5.1], size: [0.15, 1.8], yaw: 0}
+  - {center: [0.825, 4.65], size: [0.15, 0.6], yaw: 0}
+  - {center: [4.125, 5.175], size: [0.15, 1.65], yaw: 0}
+  - {center: [1.2, 4.575], size: [0.3, 0.15], yaw: 0}
+  - {center: [1.575, 4.575], size: [0.15, 0.15], yaw: 0}
+  - {center: [3.225, 4.725], size: [0.15, 0.45], yaw: 0}
+  - {center: [4.275, 5.325], size: [0.15, 1.65], yaw: 0}
+  - {center: [0.675, 4.725], size: [0.15, 0.15], yaw: 0}
+  - {center: [1.125, 4.8], size: [0.15, 0.3], yaw: 0}
+  - {center: [3.075, 4.8], size: [0.15, 0.3], yaw: 0}
+  - {center: [3.45, 4.725], size: [0.3, 0.15], yaw: 0}
+  - {center: [3.825, 4.725], size: [0.15, 0.15], yaw: 0}
+  - {center: [4.425, 5.025], size: [0.15, 0.75], yaw: 0}
+  - {center: [3.375, 4.875], size: [0.15, 0.15], yaw: 0}
+  - {center: [3.825, 5.475], size: [0.15, 0.75], yaw: 0}
+  - {center: [3.675, 5.55], size: [0.15, 0.6], yaw: 0}
+  - {center: [3.525, 5.475], size: [0.15, 0.15], yaw: 0}
+  - {center: [1.8, 6.075], size: [0.6, 0.45], yaw: 0}
+  - {center: [1.35, 6.375], size: [0.3, 0.75], yaw: 0}
+  - {center: [4.65, 6.075], size: [0.6, 0.15], yaw: 0}
+  - {center: [1.125, 6.45], size: [0.15, 0.6], yaw: 0}
+  - {center: [4.8, 6.3], size: [0.6, 0.3], yaw: 0}
+  - {center: [1.725, 6.375], size: [0.45, 0.15], yaw: 0}
+  - {center: [0.975, 6.525], size: [0.15, 0.15], yaw: 0}
+  - {center: [1.575, 6.525], size: [0.15, 0.15], yaw: 0}
+  - {center: [0.6, 6.9], size: [0.3, 0.6], yaw: 0}
+  - {center: [2.475, 6.9], size: [0.45, 0.6], yaw: 0}
+  - {center: [0.375, 7.05], size: [0.15, 0.6], yaw: 0}
+  - {center: [0.825, 6.825], size: [0.15, 0.15], yaw: 0}
+  - {center: [2.025, 7.05], size: [0.45, 0.6], yaw: 0}
+  - {center: [2.775, 6.9], size: [0.15, 0.3], yaw: 0}
+  - {center: [1.725, 7.8], size: [0.15, 1.8], yaw: 0}
+  - {center: [5.025, 7.125], size: [0.15, 0.45], yaw: 0}
+  - {center: [1.575, 7.425], size: [0.15, 0.75], yaw: 0}
+  - {center: [4.2, 7.125], size: [0.3, 0.15], yaw: 0}
+  - {center: [4.875, 7.2], size: [0.15, 0.3], yaw: 0}
+  - {center: [0.525, 7.275], size: [0.15, 0.15], yaw: 0}
+  - {center: [1.425, 7.5], size: [0.15, 0.6], yaw: 0}
+  - {center: [2.4, 7.275], size: [0.3, 0.15], yaw: 0}
+  - {center: [4.35, 7.425], size: [0.3, 0.45], yaw: 0}
+  - {center: [1.95, 7.425], size: [0.3, 0.15], yaw: 0}
+  - {center: [4.65, 7.725], size: [0.3, 0.45], yaw: 0}
+  - {center: [4.425, 7.725], size: [0.15, 0.15], yaw: 0}
+  - {center: [0.3, 7.875], size: [0.3, 0.15], yaw: 0}
+  - {center: [3.225, 8.4], size: [0.15, 1.2], yaw: 0}
+  - {center: [1.35, 8.1], size: [0.6, 0.3], yaw: 0}
+  - {center: [1.875, 8.4], size: [0.15, 0.9], yaw: 0}
+  - {center: [3, 8.25], size: [0.3, 0.6], yaw: 0}
+  - {center: [3.375, 8.475], size: [0.15, 1.05], yaw: 0}
+  - {center: [1.5, 8.325], size: [0.3, 0.15], yaw: 0}
+  - {center: [0.375, 8.625], size: [0.15, 0.45], yaw: 0}
+  - {center: [1.575, 8.475], size: [0.15, 0.15], yaw: 0}
+  - {center: [2.025, 8.7], size: [0.15, 0.6], yaw: 0}
+  - {center: [0.225, 8.7], size: [0.15, 0.3], yaw: 0}
+  - {center: [2.25, 8.775], size: [0.3, 0.45], yaw: 0}
+  - {center: [3.075, 8.625], size: [0.15, 0.15], yaw: 0}
+  - {center: [5.025, 8.85], size: [0.15, 0.6], yaw: 0}
+  - {center: [4.875, 9.075], size: [0.15, 0.75], yaw: 0}
+  - {center: [5.175, 8.85], size: [0.15, 0.3], yaw: 0}
+  - {center: [4.725, 9.3], size: [0.15, 0.6], yaw: 0}
+  - {center: [1.65, 9.525], size: [0.3, 0.75], yaw: 0}
+  - {center: [1.425, 9.675], size: [0.15, 0.75], yaw: 0}
+  - {center: [1.875, 9.525], size: [0.15, 0.45], yaw: 0}
+  - {center: [4.575, 9.6], size: [0.15, 0.6], yaw: 0}
+  - {center: [4.425, 9.75], size: [0.15, 0.6], yaw: 0}
+  - {center: [1.575, 9.975], size: [0.15, 0.15], yaw: 0}
+gates:
+  - {name: row-1, from: [0.01, 2.5], to: [5.39, 2.5], bonus: 10}
+  - {name: row-2, from: [0.01, 5], to: [5.39, 5], bonus: 10}
+  - {name: row-3, from: [0.01, 7.5], to: [5.39, 7.5], bonus: 10}
+  - {name: row-4, from: [0.01, 10], to: [5.39, 10], bonus: 10}
+goal: {position: [3.918202838, 10.8], tolerance: 0.3}
+start:
+  leader: {x: [2.4, 3], y: [1, 1.4], yaw: [1.170796327, 1.970796327]}
+  follower_max_distance: 0.8

@@ -1,0 +1,93 @@
+format: formation-bench-map/1
+name: clutter-00182
+bounds: {min: [0, 0], max: [4.95, 11.1]}
+obstacles:
+  - {center: [1.725, 2.025], size: [0.15, 0.15], yaw: 0}
+  - {center: [3.675, 2.25], size: [0.15, 0.6], yaw: 0}
+  - {center: [4.575, 2.7], size: [0.45, 1.5], yaw: 0}
+  - {center: [3.525, 2.4], size: [0.15, 0.6], yaw: 0}
+  - {center: [3.225, 2.4], size: [0.45, 0.3], yaw: 0}
+  - {center: [0.825, 2.55], size: [0.15, 0.3], yaw: 0}
+  - {center: [2.925, 2.475], size: [0.15, 0.15], yaw: 0}
+  - {center: [0.675, 2.7], size: [0.15, 0.3], yaw: 0}
+  - {center: [4.275, 3.075], size: [0.15, 1.05], yaw: 0}
+  - {center: [4.875, 2.85], size: [0.15, 0.6], yaw: 0}
+  - {center: [4.125, 3], size: [0.15, 0.6], yaw: 0}
+  - {center: [3.975, 3.075], size: [0.15, 0.45], yaw: 0}
+  - {center: [3.15, 3.375], size: [0.9, 0.45], yaw: 0}
+  - {center: [0.3, 3.525], size: [0.3, 0.45], yaw: 0}
+  - {center: [3.675, 3.45], size: [0.15, 0.3], yaw: 0}
+  - {center: [0.975, 3.525], size: [0.15, 0.15], yaw: 0}
+  - {center: [4.5, 3.525], size: [0.3, 0.15], yaw: 0}
+  - {center: [3, 3.675], size: [0.6, 0.15], yaw: 0}
+  - {center: [0.825, 3.825], size: [0.15, 0.15], yaw: 0}
+  - {center: [3, 3.825], size: [0.3, 0.15], yaw: 0}
+  - {center: [0.675, 4.575], size: [0.15, 1.35], yaw: 0}
+  - {center: [0.45, 4.425], size: [0.3, 0.75], yaw: 0}
+  - {center: [0.825, 4.2], size: [0.15, 0.3], yaw: 0}
+  - {center: [3.6, 4.35], size: [0.3, 0.6], yaw: 0}
+  - {center: [3.375, 4.35], size: [0.15, 0.3], yaw: 0}
+  - {center: [0.225, 4.425], size: [0.15, 0.15], yaw: 0}
+  - {center: [2.925, 4.65], size: [0.15, 0.3], yaw: 0}
+  - {center: [1.275, 4.725], size: [0.15, 0.15], yaw: 0}
+  - {center: [3.075, 4.725], size: [0.15, 0.15], yaw: 0}
+  - {center: [0.525, 5.1], size: [0.15, 0.6], yaw: 0}
+  - {center: [1.425, 4.875], size: [0.15, 0.15], yaw: 0}
+  - {center: [4.65, 5.1], size: [0.3, 0.6], yaw: 0}
+  - {center: [4.35, 5.175], size: [0.3, 0.45], yaw: 0}
+  - {center: [0.375, 5.325], size: [0.15, 0.45], yaw: 0}
+  - {center: [1.875, 5.55], size: [0.15, 0.6], yaw: 0}
+  - {center: [0.225, 5.475], size: [0.15, 0.15], yaw: 0}
+  - {center: [2.025, 5.775], size: [0.15, 0.75], yaw: 0}
+  - {center: [4.5, 5.475], size: [0.3, 0.15], yaw: 0}
+  - {center: [2.175, 5.7], size: [0.15, 0.3], yaw: 0}
+  - {center: [1.275, 5.925], size: [0.45, 0.45], yaw: 0}
+  - {center: [4.2, 6.075], size: [0.3, 0.45], yaw: 0}
+  - {center: [1.725, 6.075], size: [0.45, 0.15], yaw: 0}
+  - {center: [1.5, 6.225], size: [0.6, 0.15], yaw: 0}
+  - {center: [3.975, 6.225], size: [0.15, 0.15], yaw: 0}
+  - {center: [1.8, 6.375], size: [0.6, 0.15], yaw: 0}
+  - {center: [2.325, 6.375], size: [0.15, 0.15], yaw: 0}
+  - {center: [4.275, 6.6], size: [0.15, 0.6], yaw: 0}
+  - {center: [4.05, 6.675], size: [0.3, 0.45], yaw: 0}
+  - {center: [4.5, 6.675], size: [0.3, 0.45], yaw: 0}
+  - {center: [1.2, 6.9], size: [0.3, 0.6], yaw: 0}
+  - {center: [1.875, 6.675], size: [0.45, 0.15], yaw: 0}
+  - {center: [0.975, 6.825], size: [0.15, 0.15], yaw: 0}
+  - {center: [1.65, 6.825], size: [0.6, 0.15], yaw: 0}
+  - {center: [3.825, 6.825], size: [0.15, 0.15], yaw: 0}
+  - {center: [1.575, 7.05], size: [0.45, 0.3], yaw: 0}
+  - {center: [1.425, 7.275], size: [0.45, 0.15], yaw: 0}
+  - {center: [4.575, 7.5], size: [0.45, 0.6], yaw: 0}
+  - {center: [4.275, 7.5], size: [0.15, 0.3], yaw: 0}
+  - {center: [0.975, 7.65], size: [0.15, 0.3], yaw: 0}
+  - {center: [3.075, 7.65], size: [0.45, 0.3], yaw: 0}
+  - {center: [2.775, 7.8], size: [0.15, 0.3], yaw: 0}
+  - {center: [3.375, 7.725], size: [0.15, 0.15], yaw: 0}
+  - {center: [2.625, 7.95], size: [0.15, 0.3], yaw: 0}
+  - {center: [3, 7.875], size: [0.3, 0.15], yaw: 0}
+  - {center: [4.65, 7.875], size: [0.3, 0.15], yaw: 0}
+  - {center: [4.8, 8.1], size: [0.3, 0.3], yaw: 0}
+  - {center: [4.2, 8.25], size: [0.3, 0.3], yaw: 0}
+  - {center: [1.125, 8.325], size: [0.45, 0.15], yaw: 0}
+  - {center: [3.975, 8.475], size: [0.15, 0.45], yaw: 0}
+  - {center: [3.825, 8.475], size: [0.15, 0.15], yaw: 0}
+  - {center: [4.125, 8.475], size: [0.15, 0.15], yaw: 0}
+  - {center: [1.65, 8.925], size: [0.3, 0.15], yaw: 0}
+  - {center: [4.8, 9], size: [0.3, 0.3], yaw: 0}
+  - {center: [1.8, 9.075], size: [0.3, 0.15], yaw: 0}
+  - {center: [4.05, 9.3], size: [0.3, 0.6], yaw: 0}
+  - {center: [3.75, 9.225], size: [0.3, 0.15], yaw: 0}
+  - {center: [4.725, 9.225], size: [0.15, 0.15], yaw: 0}
+  - {center: [0.675, 9.45], size: [0.15, 0.3], yaw: 0}
+  - {center: [3.825, 9.375], size: [0.15, 0.15], yaw: 0}
+  - {center: [0.825, 9.525], size: [0.15, 0.15], yaw: 0}
+  - {center: [4.125, 9.675], size: [0.15, 0.15], yaw: 0}
+gates:
+  - {name: row-1, from: [0.01, 2.5], to: [4.94, 2.5], bonus: 10}
+  - {name: row-2, from: [0.01, 5], to: [4.94, 5], bonus: 10}
+  - {name: row-3, from: [0.01, 7.5], to: [4.94, 7.5], bonus: 10}
+goal: {position: [3.60929004, 10.5], tolerance: 0.3}
+start:
+  leader: {x: [2.175, 2.775], y: [1, 1.4], yaw: [1.170796327, 1.970796327]}
+  follower_max_distance: 0.8

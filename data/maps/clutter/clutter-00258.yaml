@@ -1,0 +1,93 @@
+format: formation-bench-map/1
+name: clutter-00258
+bounds: {min: [0, 0], max: [4.95, 11.85]}
+obstacles:
+  - {center: [0.375, 2.4], size: [0.45, 0.9], yaw: 0}
+  - {center: [1.725, 2.025], size: [0.15, 0.15], yaw: 0}
+  - {center: [3.375, 2.925], size: [0.15, 1.65], yaw: 0}
+  - {center: [1.275, 2.475], size: [0.15, 0.45], yaw: 0}
+  - {center: [3.225, 2.4], size: [0.15, 0.3], yaw: 0}
+  - {center: [3.525, 3], size: [0.15, 1.5], yaw: 0}
+  - {center: [0.075, 2.55], size: [0.15, 0.3], yaw: 0}
+  - {center: [1.425, 2.55], size: [0.15, 0.3], yaw: 0}
+  - {center: [0.675, 2.85], size: [0.15, 0.6], yaw: 0}
+  - {center: [1.125, 2.775], size: [0.15, 0.45], yaw: 0}
+  - {center: [3.675, 3.15], size: [0.15, 1.2], yaw: 0}
+  - {center: [0.9, 2.925], size: [0.3, 0.45], yaw: 0}
+  - {center: [4.05, 3], size: [0.6, 0.6], yaw: 0}
+  - {center: [0.45, 2.925], size: [0.3, 0.15], yaw: 0}
+  - {center: [4.425, 3], size: [0.15, 0.3], yaw: 0}
+  - {center: [0.525, 3.075], size: [0.15, 0.15], yaw: 0}
+  - {center: [3.075, 3.3], size: [0.45, 0.6], yaw: 0}
+  - {center: [2.775, 3.45], size: [0.15, 0.6], yaw: 0}
+  - {center: [2.625, 3.525], size: [0.15, 0.45], yaw: 0}
+  - {center: [3.975, 3.375], size: [0.45, 0.15], yaw: 0}
+  - {center: [2.4, 3.6], size: [0.3, 0.3], yaw: 0}
+  - {center: [3.9, 3.525], size: [0.3, 0.15], yaw: 0}
+  - {center: [3.825, 3.675], size: [0.15, 0.15], yaw: 0}
+  - {center: [2.175, 3.825], size: [0.15, 0.15], yaw: 0}
+  - {center: [4.5, 4.275], size: [0.3, 0.45], yaw: 0}
+  - {center: [4.275, 4.275], size: [0.15, 0.15], yaw: 0}
+  - {center: [4.725, 4.35], size: [0.15, 0.3], yaw: 0}
+  - {center: [0.6, 5.1], size: [0.3, 0.6], yaw: 0}
+  - {center: [0.375, 5.1], size: [0.15, 0.3], yaw: 0}
+  - {center: [0.825, 5.55], size: [0.15, 1.2], yaw: 0}
+  - {center: [1.05, 5.475], size: [0.3, 0.45], yaw: 0}
+  - {center: [0.675, 5.85], size: [0.15, 0.9], yaw: 0}
+  - {center: [1.425, 5.55], size: [0.15, 0.3], yaw: 0}
+  - {center: [1.275, 5.625], size: [0.15, 0.15], yaw: 0}
+  - {center: [0.525, 6.075], size: [0.15, 0.75], yaw: 0}
+  - {center: [0.975, 5.85], size: [0.15, 0.3], yaw: 0}
+  - {center: [0.375, 6.15], size: [0.15, 0.6], yaw: 0}
+  - {center: [0.225, 6.15], size: [0.15, 0.3], yaw: 0}
+  - {center: [1.875, 6.15], size: [0.45, 0.3], yaw: 0}
+  - {center: [1.575, 6.225], size: [0.15, 0.15], yaw: 0}
+  - {center: [3.9, 6.225], size: [0.3, 0.15], yaw: 0}
+  - {center: [1.8, 6.375], size: [0.3, 0.15], yaw: 0}
+  - {center: [3.975, 6.375], size: [0.15, 0.15], yaw: 0}
+  - {center: [1.05, 7.2], size: [0.6, 0.6], yaw: 0}
+  - {center: [2.325, 7.2], size: [0.45, 0.6], yaw: 0}
+  - {center: [0.675, 7.2], size: [0.15, 0.3], yaw: 0}
+  - {center: [1.425, 7.35], size: [0.15, 0.6], yaw: 0}
+  - {center: [2.7, 7.425], size: [0.3, 0.75], yaw: 0}
+  - {center: [1.575, 7.425], size: [0.15, 0.45], yaw: 0}
+  - {center: [2.925, 7.575], size: [0.15, 0.45], yaw: 0}
+  - {center: [1.125, 7.575], size: [0.45, 0.15], yaw: 0}
+  - {center: [2.4, 7.575], size: [0.3, 0.15], yaw: 0}
+  - {center: [0.3, 8.025], size: [0.3, 0.75], yaw: 0}
+  - {center: [2.475, 7.725], size: [0.15, 0.15], yaw: 0}
+  - {center: [0.075, 8.025], size: [0.15, 0.45], yaw: 0}
+  - {center: [0.525, 8.025], size: [0.15, 0.45], yaw: 0}
+  - {center: [1.575, 8.25], size: [0.45, 0.6], yaw: 0}
+  - {center: [1.275, 8.25], size: [0.15, 0.3], yaw: 0}
+  - {center: [1.875, 8.25], size: [0.15, 0.3], yaw: 0}
+  - {center: [2.7, 8.175], size: [0.6, 0.15], yaw: 0}
+  - {center: [4.65, 8.25], size: [0.6, 0.3], yaw: 0}
+  - {center: [2.625, 8.325], size: [0.45, 0.15], yaw: 0}
+  - {center: [2.7, 8.475], size: [0.3, 0.15], yaw: 0}
+  - {center: [4.5, 8.475], size: [0.6, 0.15], yaw: 0}
+  - {center: [4.35, 8.625], size: [0.6, 0.15], yaw: 0}
+  - {center: [4.275, 8.775], size: [0.45, 0.15], yaw: 0}
+  - {center: [4.125, 9.15], size: [0.45, 0.6], yaw: 0}
+  - {center: [1.95, 9.15], size: [0.6, 0.3], yaw: 0}
+  - {center: [3.825, 9.3], size: [0.15, 0.6], yaw: 0}
+  - {center: [1.425, 9.3], size: [0.45, 0.3], yaw: 0}
+  - {center: [3.675, 9.3], size: [0.15, 0.3], yaw: 0}
+  - {center: [4.425, 9.75], size: [0.15, 1.2], yaw: 0}
+  - {center: [1.875, 9.375], size: [0.45, 0.15], yaw: 0}
+  - {center: [4.575, 9.45], size: [0.15, 0.3], yaw: 0}
+  - {center: [1.725, 9.525], size: [0.45, 0.15], yaw: 0}
+  - {center: [3.975, 9.525], size: [0.15, 0.15], yaw: 0}
+  - {center: [4.275, 9.525], size: [0.15, 0.15], yaw: 0}
+  - {center: [4.575, 10.125], size: [0.15, 0.75], yaw: 0}
+  - {center: [4.725, 10.2], size: [0.15, 0.6], yaw: 0}
+  - {center: [0.375, 10.575], size: [0.45, 0.15], yaw: 0}
+gates:
+  - {name: row-1, from: [0.01, 2.5], to: [4.94, 2.5], bonus: 10}
+  - {name: row-2, from: [0.01, 5], to: [4.94, 5], bonus: 10}
+  - {name: row-3, from: [0.01, 7.5], to: [4.94, 7.5], bonus: 10}
+  - {name: row-4, from: [0.01, 10], to: [4.94, 10], bonus: 10}
+goal: {position: [2.367861493, 11.25], tolerance: 0.3}
+start:
+  leader: {x: [2.175, 2.775], y: [1, 1.4], yaw: [1.170796327, 1.970796327]}
+  follower_max_distance: 0.8

@@ -1,0 +1,92 @@
+format: formation-bench-map/1
+name: clutter-00269
+bounds: {min: [0, 0], max: [5.4, 10.5]}
+obstacles:
+  - {center: [0.9, 2.325], size: [0.6, 0.75], yaw: 0}
+  - {center: [2.1, 2.1], size: [0.3, 0.3], yaw: 0}
+  - {center: [4.65, 2.025], size: [0.6, 0.15], yaw: 0}
+  - {center: [1.875, 2.25], size: [0.15, 0.3], yaw: 0}
+  - {center: [4.5, 2.25], size: [0.6, 0.3], yaw: 0}
+  - {center: [2.025, 2.4], size: [0.15, 0.3], yaw: 0}
+  - {center: [0.525, 2.625], size: [0.15, 0.45], yaw: 0}
+  - {center: [1.275, 2.625], size: [0.15, 0.45], yaw: 0}
+  - {center: [2.25, 2.625], size: [0.3, 0.45], yaw: 0}
+  - {center: [4.425, 2.475], size: [0.45, 0.15], yaw: 0}
+  - {center: [5.25, 2.7], size: [0.3, 0.6], yaw: 0}
+  - {center: [0.375, 2.7], size: [0.15, 0.3], yaw: 0}
+  - {center: [1.425, 2.625], size: [0.15, 0.15], yaw: 0}
+  - {center: [4.35, 2.775], size: [0.3, 0.45], yaw: 0}
+  - {center: [0.825, 2.775], size: [0.45, 0.15], yaw: 0}
+  - {center: [2.475, 2.775], size: [0.15, 0.15], yaw: 0}
+  - {center: [4.575, 2.925], size: [0.15, 0.45], yaw: 0}
+  - {center: [0.675, 2.925], size: [0.15, 0.15], yaw: 0}
+  - {center: [4.425, 3.075], size: [0.15, 0.15], yaw: 0}
+  - {center: [4.725, 3.075], size: [0.15, 0.15], yaw: 0}
+  - {center: [5.1, 3.225], size: [0.3, 0.45], yaw: 0}
+  - {center: [4.875, 3.3], size: [0.15, 0.3], yaw: 0}
+  - {center: [0.375, 3.45], size: [0.45, 0.3], yaw: 0}
+  - {center: [3.075, 3.525], size: [0.15, 0.45], yaw: 0}
+  - {center: [3.225, 3.75], size: [0.15, 0.6], yaw: 0}
+  - {center: [0.3, 3.675], size: [0.3, 0.15], yaw: 0}
+  - {center: [3.375, 3.9], size: [0.15, 0.6], yaw: 0}
+  - {center: [5.025, 4.275], size: [0.15, 0.45], yaw: 0}
+  - {center: [5.175, 4.35], size: [0.15, 0.3], yaw: 0}
+  - {center: [2.1, 4.725], size: [0.3, 0.75], yaw: 0}
+  - {center: [2.775, 4.5], size: [0.15, 0.3], yaw: 0}
+  - {center: [3.075, 4.5], size: [0.15, 0.3], yaw: 0}
+  - {center: [3.375, 4.425], size: [0.15, 0.15], yaw: 0}
+  - {center: [2.475, 4.575], size: [0.45, 0.15], yaw: 0}
+  - {center: [3.825, 4.575], size: [0.15, 0.15], yaw: 0}
+  - {center: [0.675, 4.8], size: [0.15, 0.3], yaw: 0}
+  - {center: [1.875, 4.8], size: [0.15, 0.3], yaw: 0}
+  - {center: [2.325, 4.95], size: [0.15, 0.6], yaw: 0}
+  - {center: [0.45, 4.875], size: [0.3, 0.15], yaw: 0}
+  - {center: [0.525, 5.025], size: [0.15, 0.15], yaw: 0}
+  - {center: [1.2, 5.25], size: [0.3, 0.6], yaw: 0}
+  - {center: [0.975, 5.25], size: [0.15, 0.3], yaw: 0}
+  - {center: [2.175, 5.175], size: [0.15, 0.15], yaw: 0}
+  - {center: [3.9, 5.625], size: [0.3, 0.15], yaw: 0}
+  - {center: [1.875, 5.85], size: [0.15, 0.3], yaw: 0}
+  - {center: [5.175, 6.075], size: [0.15, 0.75], yaw: 0}
+  - {center: [3.375, 6.225], size: [0.15, 0.15], yaw: 0}
+  - {center: [0.975, 6.375], size: [0.45, 0.15], yaw: 0}
+  - {center: [5.025, 6.45], size: [0.15, 0.3], yaw: 0}
+  - {center: [0.825, 6.6], size: [0.45, 0.3], yaw: 0}
+  - {center: [4.875, 6.525], size: [0.15, 0.15], yaw: 0}
+  - {center: [0.525, 6.675], size: [0.15, 0.15], yaw: 0}
+  - {center: [0.75, 6.9], size: [0.3, 0.3], yaw: 0}
+  - {center: [1.5, 7.2], size: [0.3, 0.9], yaw: 0}
+  - {center: [0.975, 6.975], size: [0.15, 0.15], yaw: 0}
+  - {center: [1.275, 7.125], size: [0.15, 0.45], yaw: 0}
+  - {center: [4.275, 7.35], size: [0.15, 0.9], yaw: 0}
+  - {center: [4.125, 7.275], size: [0.15, 0.45], yaw: 0}
+  - {center: [1.725, 7.35], size: [0.15, 0.3], yaw: 0}
+  - {center: [3.975, 7.275], size: [0.15, 0.15], yaw: 0}
+  - {center: [4.425, 7.575], size: [0.15, 0.75], yaw: 0}
+  - {center: [4.575, 7.8], size: [0.15, 0.6], yaw: 0}
+  - {center: [1.275, 7.95], size: [0.45, 0.6], yaw: 0}
+  - {center: [3.45, 7.725], size: [0.3, 0.15], yaw: 0}
+  - {center: [4.8, 7.8], size: [0.3, 0.3], yaw: 0}
+  - {center: [0.975, 8.025], size: [0.15, 0.45], yaw: 0}
+  - {center: [3.225, 7.875], size: [0.15, 0.15], yaw: 0}
+  - {center: [5.025, 7.875], size: [0.15, 0.15], yaw: 0}
+  - {center: [3, 8.025], size: [0.3, 0.15], yaw: 0}
+  - {center: [1.125, 8.325], size: [0.15, 0.15], yaw: 0}
+  - {center: [1.425, 8.4], size: [0.15, 0.3], yaw: 0}
+  - {center: [2.775, 8.7], size: [0.45, 0.6], yaw: 0}
+  - {center: [0.525, 8.7], size: [0.15, 0.3], yaw: 0}
+  - {center: [3.15, 8.925], size: [0.3, 0.75], yaw: 0}
+  - {center: [3.375, 9], size: [0.15, 0.6], yaw: 0}
+  - {center: [1.35, 8.925], size: [0.3, 0.15], yaw: 0}
+  - {center: [1.2, 9.15], size: [0.3, 0.3], yaw: 0}
+  - {center: [3.525, 9.15], size: [0.15, 0.3], yaw: 0}
+  - {center: [0.825, 9.225], size: [0.45, 0.15], yaw: 0}
+  - {center: [5.025, 9.225], size: [0.45, 0.15], yaw: 0}
+gates:
+  - {name: row-1, from: [0.01, 2.5], to: [5.39, 2.5], bonus: 10}
+  - {name: row-2, from: [0.01, 5], to: [5.39, 5], bonus: 10}
+  - {name: row-3, from: [0.01, 7.5], to: [5.39, 7.5], bonus: 10}
+goal: {position: [2.127267586, 9.9], tolerance: 0.3}
+start:
+  leader: {x: [2.4, 3], y: [1, 1.4], yaw: [1.170796327, 1.970796327]}
+  follower_max_distance: 0.8
