@@ -4,6 +4,7 @@
 #include <pybind11/stl/filesystem.h>
 
 #include "python/bindings.hpp"
+#include "world/clutter_generator.hpp"
 #include "world/descriptors.hpp"
 #include "world/map.hpp"
 #include "world/map_generator.hpp"
@@ -24,8 +25,9 @@ Map makeMap(const std::string& family, py::handle seed_h) {
   if (family == "paper" || family == "generalization") return generalizationMap(s);
   if (family == "varied") return variedMap(s);
   if (family == "suite") return suiteMap(s);
+  if (family == "clutter") return clutterMap(s);
   if (family == "easy" || family == "medium" || family == "hard") return buildRoom(fixedRoom(family));
-  throw std::invalid_argument("family must be paper (or generalization), varied, suite, easy, medium or hard, got '" +
+  throw std::invalid_argument("family must be paper (or generalization), varied, suite, clutter, easy, medium or hard, got '" +
                               family + "'");
 }
 
@@ -70,7 +72,7 @@ void bindMaps(py::module_& m) {
   m.def("parse_map", [](const std::string& text) { return parseMap(text, "map text"); }, py::arg("text"),
         "parses and validates a map file's text");
   m.def("make_map", &makeMap, py::arg("family"), py::arg("seed") = 0,
-        "the map of a family and seed, as make_maps writes it: paper, varied, suite (seed: the room's), or the fixed "
+        "the map of a family and seed, as make_maps writes it: paper, varied, suite, clutter (seed: the world's), or the fixed "
         "easy, medium, hard (seed ignored)");
   m.def("describe_map", &describe, py::arg("map"),
         "the suite's descriptors of a map (BARN's metrics along its reference path, its difficulty index and bin)");

@@ -51,7 +51,7 @@ class Env(_core.EnvCore):
         guidance="gate", actions="golden", stack=1, backend="bullet", max_decisions=400,
         guidance_lookahead_m=1.5, guidance_margin_m=0.1, render_mode="rgb_array")
 
-    maps: easy, medium, hard, generalization (or paper), varied, suite, a map file or folder, a
+    maps: easy, medium, hard, generalization (or paper), varied, suite, clutter, a map file or folder, a
     Map or a list of Maps. Episode k of seed S is the evaluator's episode k of seed S (its map,
     starts and conditions); reset(seed=S) starts from episode 0 of S, reset() takes the next, and
     reset(options={"episode": k}) episode k. delay: the follower's true delay in decisions (None:

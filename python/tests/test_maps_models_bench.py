@@ -20,6 +20,7 @@ def test_make_load_and_describe_maps(tmp_path):
     d = fb.describe_map(loaded)
     assert d["path_length_m"] > 0 and 0 <= d["difficulty"] and isinstance(d["difficulty_bin"], str)
     assert fb.make_map("hard").name
+    assert fb.make_map("clutter", 150).to_yaml() == fb.load_map("data/maps/clutter/clutter-00150.yaml").to_yaml()
     env = fb.Env(maps=[m, fb.make_map("paper", 3)])
     assert env.reset(seed=1)[1]["map"] == m.name
     assert env.reset()[1]["map"] != m.name
