@@ -129,6 +129,18 @@ fb::SuiteRoom scaled(const Args& a, fb::SuiteRoom room) {
   return room;
 }
 
+/// Writes each row's map (`map_of(row)`) into --out and describes it as written (numbers rounded
+/// by the YAML), so that the index matches what every command computes from the file; then
+/// orders the rows by difficulty.
+template <class Row, class MapOf>
+void saveDescribed(const Args& a, std::vector<Row>& rows, MapOf map_of) {
+  for (Row& r : rows) {
+    fb::saveMap(map_of(r), fs::path(a.out) / r.file);
+    r.d = fb::describeMap(fb::loadMap(fs::path(a.out) / r.file));
+  }
+  std::stable_sort(rows.begin(), rows.end(), [](const Row& x, const Row& y) { return x.d.difficulty < y.d.difficulty; });
+}
+
 /// Writes the suite rooms and index.csv (every descriptor and feature, ordered by difficulty).
 void writeSuite(const Args& a) {
   struct Row {
@@ -142,13 +154,7 @@ void writeSuite(const Args& a) {
     fb::SuiteRoom room = scaled(a, fb::suiteRoom(s));
     rows.push_back({room.map.name + ".yaml", std::move(room), {}});
   }
-  for (Row& r : rows) {
-    fb::saveMap(r.room.map, fs::path(a.out) / r.file);
-    // Described as written (numbers rounded by the YAML), so the index matches what every
-    // command computes from the file.
-    r.d = fb::describeMap(fb::loadMap(fs::path(a.out) / r.file));
-  }
-  std::stable_sort(rows.begin(), rows.end(), [](const Row& x, const Row& y) { return x.d.difficulty < y.d.difficulty; });
+  saveDescribed(a, rows, [](const Row& r) -> const fb::Map& { return r.room.map; });
   std::ostringstream csv;
   csv << "rank,file,name," << descriptorHeader()
       << ",width_m,height_m,inner_walls,tilted_walls,door_wall,door_m,narrowest_gap_m,boxes,start_room_boxes,start_heading,attempts\n";
@@ -181,11 +187,7 @@ void writeClutter(const Args& a) {
     fb::Map m = scaled(a, fb::clutterMap(s));
     rows.push_back({m.name + ".yaml", std::move(m), fb::drawClutterParams(s), {}});
   }
-  for (Row& r : rows) {
-    fb::saveMap(r.map, fs::path(a.out) / r.file);
-    r.d = fb::describeMap(fb::loadMap(fs::path(a.out) / r.file));  // as written, as the suite's
-  }
-  std::stable_sort(rows.begin(), rows.end(), [](const Row& x, const Row& y) { return x.d.difficulty < y.d.difficulty; });
+  saveDescribed(a, rows, [](const Row& r) -> const fb::Map& { return r.map; });
   std::ostringstream csv;
   csv << "rank,file,name," << descriptorHeader() << ",width_m,length_m,fill,smoothing,corridor_m,boxes\n";
   for (size_t r = 0; r < rows.size(); ++r) {

@@ -105,31 +105,29 @@ def test_render_returns_an_rgb_image():
     assert len(np.unique(img.reshape(-1, 3), axis=0)) > 3  # the room, its obstacles and the robots
 
 
-def test_bad_arguments_raise():
-    with pytest.raises(ValueError, match="no such map"):
-        fb.Env(maps="nowhere")
-    with pytest.raises(ValueError, match="delay must be in"):
-        fb.Env(delay=101)
-    with pytest.raises(ValueError, match="followers must be 1"):
-        fb.Env(followers=3)
-    with pytest.raises(ValueError, match="sensing"):
-        fb.Env(sensing="sonar")
-    with pytest.raises(ValueError, match="stack must be in"):
-        fb.Env(stack=0)
-    with pytest.raises(ValueError, match="conditions"):
-        fb.Env(conditions="stormy")
-    with pytest.raises(ValueError, match="guidance_lookahead_m must be in"):
-        fb.Env(guidance="path", guidance_lookahead_m=0.0)
-    with pytest.raises(ValueError, match="guidance must be"):
-        fb.Env(guidance="teleport")
-    with pytest.raises(ValueError, match="render_mode"):
-        fb.Env(render_mode="human")
-    with pytest.raises(TypeError, match="maps must be"):
-        fb.Env(maps=3)
-    with pytest.raises(TypeError, match="seed must be an integer"):
-        fb.Env(seed=1.5)
-    with pytest.raises(TypeError, match="delay must be an integer"):
-        fb.Env(delay="4")
+BAD_ENVS = [  # (arguments, exception, what its message says)
+    ({"maps": "nowhere"}, ValueError, "no such map"),
+    ({"delay": 101}, ValueError, "delay must be in"),
+    ({"followers": 3}, ValueError, "followers must be 1"),
+    ({"sensing": "sonar"}, ValueError, "sensing"),
+    ({"stack": 0}, ValueError, "stack must be in"),
+    ({"conditions": "stormy"}, ValueError, "conditions"),
+    ({"guidance": "path", "guidance_lookahead_m": 0.0}, ValueError, "guidance_lookahead_m must be in"),
+    ({"guidance": "teleport"}, ValueError, "guidance must be"),
+    ({"render_mode": "human"}, ValueError, "render_mode"),
+    ({"maps": 3}, TypeError, "maps must be"),
+    ({"seed": 1.5}, TypeError, "seed must be an integer"),
+    ({"delay": "4"}, TypeError, "delay must be an integer"),
+]
+
+
+@pytest.mark.parametrize("kwargs,error,message", BAD_ENVS)
+def test_bad_settings_raise(kwargs, error, message):
+    with pytest.raises(error, match=message):
+        fb.Env(**kwargs)
+
+
+def test_bad_calls_raise():
     env = fb.Env()
     with pytest.raises(RuntimeError, match="call reset"):
         env.step(0)
