@@ -163,12 +163,14 @@ void VectorCore::parallel(const std::function<void(int)>& per_env) {
 }
 
 void VectorCore::reset(std::optional<uint64_t> seed, float* obs) {
+  std::lock_guard<std::mutex> turn(call_m_);
   parallel([&](int i) {
     envs_[i]->reset(seed ? std::optional<uint64_t>(*seed + uint64_t(i)) : std::nullopt, std::nullopt, obs + size_t(i) * obs_size_);
   });
 }
 
 void VectorCore::step(const int64_t* actions, const Out& out) {
+  std::lock_guard<std::mutex> turn(call_m_);
   const int64_t n_actions = envs_[0]->actions().size();
   for (int i = 0; i < size(); ++i)
     if (actions[i] < 0 || actions[i] >= n_actions)

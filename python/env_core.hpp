@@ -109,7 +109,8 @@ class VectorCore {
     float* final_obs;        ///< kSameStep: [n, observation size], the ended worlds' last observations
     bool* has_final;         ///< kSameStep: [n]
   };
-  /// One step of every world; actions[n] are checked before any world moves.
+  /// One step of every world; actions[n] are checked before any world moves. Calls from several
+  /// threads (Python releases the GIL here) take turns.
   void step(const int64_t* actions, const Out& out);
 
  private:
@@ -128,6 +129,7 @@ class VectorCore {
   bool quit_ = false;
   std::vector<std::exception_ptr> errors_;
   int threads_;
+  std::mutex call_m_;  ///< one reset() or step() at a time
 };
 
 }  // namespace fb::pyenv

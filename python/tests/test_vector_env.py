@@ -79,3 +79,24 @@ def test_bad_arguments_raise():
         venv.step("left")
     with pytest.raises(ValueError, match="no such map"):
         fb.VectorEnv(2, maps="nowhere")
+
+
+def test_steps_from_several_threads_take_turns():
+    import threading
+    venv = fb.VectorEnv(8, maps="hard", seed=3)
+    venv.reset()
+    errors = []
+
+    def run():
+        try:
+            for _ in range(200):
+                venv.step(np.random.default_rng().integers(0, 40, 8))
+        except Exception as e:  # pragma: no cover - the test fails with it
+            errors.append(e)
+
+    threads = [threading.Thread(target=run) for _ in range(3)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert not errors
