@@ -4,7 +4,8 @@
 // against convex boxes goes through an iterative convex cast that misses grazing rays by
 // centimetres, and its triangle-mesh ray test, exact too, walks a BVH per ray at several times
 // the cost. Overlap uses contactTest; clearance asks the broadphase for the boxes whose bounds
-// come within the cap, then runs Bullet's GJK (EPA for deep penetration) per box.
+// come within the cap, then runs Bullet's GJK (EPA for deep penetration) on the boxes, nearest
+// first by their exact distance, that could still be the nearest.
 #include <btBulletCollisionCommon.h>
 #include <BulletCollision/NarrowPhaseCollision/btGjkEpaPenetrationDepthSolver.h>
 #include <BulletCollision/NarrowPhaseCollision/btGjkPairDetector.h>
@@ -79,11 +80,19 @@ class BulletWorld final : public CollisionWorld {
 
   double clearance(const Disc& disc, double cap) const override {
     boxesNear(disc.center, disc.radius_m + (std::isfinite(cap) ? std::max(cap, 0.0) : 1e6));
-
+    // The candidates nearest first by their exact distance. Bullet's GJK runs only on a box that
+    // could still be the nearest: one inside the disc, or whose exact distance comes within
+    // kPrune_m of the best so far. GJK agrees with the exact distance to far less than that
+    // (1e-6: CollisionAgreement), so a box passed over could not have lowered the minimum, and
+    // the result is the one GJK on every candidate gives, to the bit.
+    order_.clear();
+    for (int i : candidates_) order_.push_back({outsideDistance(frames_[i], disc.center) - disc.radius_m, i});
+    std::sort(order_.begin(), order_.end());
     double best = cap;
     query_sphere_.setUnscaledRadius(disc.radius_m);
     const btTransform sphere_tf = planarTransform(disc.center, 0.0);
-    for (int i : candidates_) {
+    for (const auto& [bound, i] : order_) {
+      if (bound > 0 && bound >= best + kPrune_m) break;
       btVoronoiSimplexSolver simplex;
       btGjkEpaPenetrationDepthSolver epa;
       btGjkPairDetector gjk(&query_sphere_, shapes_[i].get(), &simplex, &epa);
@@ -145,6 +154,14 @@ class BulletWorld final : public CollisionWorld {
     return best * max_range;
   }
 
+  static constexpr double kPrune_m = 1e-3;
+  /// The distance from `p` to the box when `p` lies outside it (0 inside): exact, in its frame.
+  static double outsideDistance(const BoxFrame& b, const Vec2& p) {
+    const Vec2 o = p - b.center;
+    const Vec2 local{std::abs(b.c * o.x() + b.s * o.y()), std::abs(-b.s * o.x() + b.c * o.y())};
+    return (local - b.half).cwiseMax(0.0).norm();
+  }
+
   btDefaultCollisionConfiguration config_;
   btCollisionDispatcher dispatcher_;
   btDbvtBroadphase broadphase_;
@@ -155,6 +172,7 @@ class BulletWorld final : public CollisionWorld {
   mutable btCollisionObject query_;
   std::vector<BoxFrame> frames_;  ///< each box with its yaw's sine and cosine, for rays in its frame
   mutable std::vector<int> candidates_;
+  mutable std::vector<std::pair<double, int>> order_;  ///< clearance's candidates by exact distance
 };
 
 }  // namespace

@@ -1,7 +1,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <memory>
 #include <random>
+#include <vector>
 
 #include "collision/collision_world.hpp"
 
@@ -112,6 +115,26 @@ TEST(Geometry, SegmentsIntersect) {
 TEST(Geometry, WrapAngle) {
   EXPECT_NEAR(wrapAngle(3 * M_PI), M_PI, 1e-12);
   EXPECT_NEAR(wrapAngle(-M_PI / 2 - 2 * M_PI), -M_PI / 2, 1e-12);
+}
+
+// Bullet's clearance runs GJK only on the boxes that could still be the nearest; the minimum is
+// the one GJK on every box gives, to the bit (each one-box world runs GJK on its box).
+TEST(CollisionAgreement, BulletClearancePrunesWithoutChangingTheResult) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> ux(0.0, 6.0), us(0.15, 0.6), ua(-M_PI, M_PI), ur(0.05, 0.5);
+  std::vector<Box> boxes;
+  for (int i = 0; i < 80; ++i) boxes.push_back({{ux(rng), ux(rng)}, {us(rng), us(rng)}, i % 3 ? 0.0 : ua(rng)});
+  auto all = makeCollisionWorld("bullet", boxes);
+  std::vector<std::unique_ptr<CollisionWorld>> one;
+  for (const Box& b : boxes) one.push_back(makeCollisionWorld("bullet", {b}));
+  for (int k = 0; k < 2000; ++k) {
+    const Disc disc{{ux(rng), ux(rng)}, ur(rng)};
+    for (double cap : {1.0, std::numeric_limits<double>::infinity()}) {
+      double expected = cap;
+      for (const auto& w : one) expected = std::min(expected, w->clearance(disc, cap));
+      ASSERT_EQ(all->clearance(disc, cap), expected) << "disc " << k << " cap " << cap;
+    }
+  }
 }
 
 }  // namespace
