@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The robustness results of docs/results.md#robustness (SPEC section 10): every leader on the
 # suite under the nominal, realistic and harsh condition sets (600 episodes each), and against the
-# follower's true delay with leaders assuming 4 (300 episodes per delay). About 30 minutes on 2
+# follower's true delay with leaders assuming 4 (600 episodes per delay). About 45 minutes on 2
 # cores. Run from the repository root after `make build`; writes into OUT (default results/robustness).
 set -euo pipefail
 bin=${BIN:-build/bin}
@@ -10,5 +10,5 @@ leaders=network,shipped,shipped-robust,dqn:model=data/models/leader_realistic.pt
 for c in nominal realistic harsh; do
   "$bin/compare" --controllers "$leaders" --maps suite --episodes 600 --conditions "$c" --out "$out/$c" --quiet
 done
-"$bin/compare" --controllers network,shipped,shipped-robust,apf-path,ompl-predict --maps suite --episodes 300 \
+"$bin/compare" --controllers network,shipped,shipped-robust,apf-path,ompl-predict --maps suite --episodes 600 \
   --delays 0,2,4,6,8 --out "$out/delays" --quiet
