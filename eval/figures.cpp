@@ -325,7 +325,7 @@ void titleAndAxes(cairo_t* cr, const std::vector<std::string>& title, double tit
 void writeFormationErrorFigure(const std::vector<ErrorPanel>& panels, const std::filesystem::path& stem) {
   if (panels.empty()) return;
   const int cols = std::min<int>(3, panels.size()), rows = (panels.size() + cols - 1) / cols;
-  const double pw = 420;
+  const double pw = 500, legend_w = 95;  // each panel's legend to the right of its axes, clear of the curves
   const Measure measure;
   std::vector<std::vector<std::string>> titles;
   size_t title_lines = 1;
@@ -340,7 +340,7 @@ void writeFormationErrorFigure(const std::vector<ErrorPanel>& panels, const std:
     for (size_t k = 0; k < panels.size(); ++k) {
       const ErrorPanel& p = panels[k];
       const double ox = (k % cols) * pw, oy = (k / cols) * ph;
-      const double l = ox + 55, r = ox + pw - 15, t = oy + 30 + title_h, b = oy + ph - 40;
+      const double l = ox + 55, r = ox + pw - 15 - legend_w, t = oy + 30 + title_h, b = oy + ph - 40;
       double tmax = 1.0, emax = 0.1;
       for (const auto& s : p.series) {
         if (!s.t_s.empty()) tmax = std::max(tmax, s.t_s.back());
@@ -372,10 +372,10 @@ void writeFormationErrorFigure(const std::vector<ErrorPanel>& panels, const std:
           else cairo_line_to(cr, X(se.t_s[i]), Y(se.mean[i]));
         }
         cairo_stroke(cr);
-        cairo_rectangle(cr, r - 90, t + 4 + 15 * s, 12, 3);
+        cairo_rectangle(cr, r + 12, t + 4 + 15 * s, 12, 3);
         cairo_fill(cr);
         cairo_set_source_rgb(cr, 0, 0, 0);
-        text(cr, r - 74, t + 9 + 15 * s, se.label, 10);
+        text(cr, r + 28, t + 9 + 15 * s, se.label, 10);
       }
     }
   });
