@@ -49,7 +49,8 @@ std::vector<int> parseDelays(const std::string& s) {
     } catch (...) {
       used = 0;
     }
-    if (used != t.size() || d < 0 || d > 100) throw fb::cli::UsageError("--delays takes integers in [0, 100], got '" + t + "'");
+    // the range is validate(CompareRequest)'s, which names the same value
+    if (used != t.size()) throw fb::cli::UsageError("--delays takes integers in [0, 100], got '" + t + "'");
     out.push_back(d);
   }
   if (out.empty()) throw fb::cli::UsageError("--delays is empty");

@@ -34,19 +34,19 @@ CompareRequest request(py::handle controllers, py::handle maps, py::handle episo
   CompareRequest r;
   r.controllers = names(controllers, "controllers");
   r.maps = names(maps, "maps");
-  r.episodes = static_cast<int>(integer(episodes, "episodes"));
+  r.episodes = smallInteger(episodes, "episodes");
   const int64_t s = integer(seed, "seed");
   if (s < 0) throw std::invalid_argument("seed must be non-negative");
   r.seed = static_cast<uint64_t>(s);
-  r.delay = delay.is_none() ? -1 : static_cast<int>(integer(delay, "delay"));
+  r.delay = delay.is_none() ? -1 : smallInteger(delay, "delay");
   if (!delays.is_none())
-    for (py::handle d : delays) r.delays.push_back(static_cast<int>(integer(d, "delays")));
+    for (py::handle d : delays) r.delays.push_back(smallInteger(d, "delays"));
   r.conditions = conditions;
   if (!model.is_none()) r.model = model.cast<std::string>();
-  r.threads = static_cast<int>(integer(threads, "threads"));
+  r.threads = smallInteger(threads, "threads");
   r.backend = backend;
   r.leader_only = leader_only;
-  r.trajectories = static_cast<int>(integer(trajectories, "trajectories"));
+  r.trajectories = smallInteger(trajectories, "trajectories");
   return r;
 }
 

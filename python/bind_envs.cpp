@@ -46,12 +46,12 @@ EnvConfig config(py::handle maps, py::handle seed, py::handle delay, const std::
     throw py::type_error("maps must be a map set's name, a Map or a list of Maps");
   }
   c.seed = optionalSeed(seed, "seed").value_or(0);
-  c.delay = delay.is_none() ? -1 : static_cast<int>(integer(delay, "delay"));
+  c.delay = delay.is_none() ? -1 : smallInteger(delay, "delay");
   c.conditions = conditions;
-  c.followers = static_cast<int>(integer(followers, "followers"));
+  c.followers = smallInteger(followers, "followers");
   c.sensing = sensing, c.guidance = guidance, c.actions = actions, c.backend = backend;
-  c.stack = static_cast<int>(integer(stack, "stack"));
-  c.max_decisions = static_cast<int>(integer(max_decisions, "max_decisions"));
+  c.stack = smallInteger(stack, "stack");
+  c.max_decisions = smallInteger(max_decisions, "max_decisions");
   c.guidance_lookahead_m = lookahead_m, c.guidance_margin_m = margin_m;
   return c;
 }
@@ -64,9 +64,7 @@ std::optional<int> episodeOption(py::handle options) {
   for (auto [k, v] : options.cast<py::dict>()) {
     const std::string key = py::str(k);
     if (key != "episode") throw std::invalid_argument("unknown reset option '" + key + "' (known: episode)");
-    const int64_t e = integer(v, "options['episode']");
-    if (e < 0 || e > INT32_MAX) throw std::invalid_argument("options['episode'] must be in [0, 2^31)");
-    episode = static_cast<int>(e);
+    episode = smallInteger(v, "options['episode']");
   }
   return episode;
 }
@@ -177,11 +175,9 @@ void bindVectorCore(py::module_& m) {
              const EnvConfig c =
                  config(maps, seed, delay, conditions, followers, sensing, guidance, actions, stack, backend, max_decisions,
                         lookahead_m, margin_m);
-             const int64_t num = integer(n, "num_envs"), t = integer(threads, "threads");
-             if (num < 1 || num > 4096) throw std::invalid_argument("num_envs must be in [1, 4096]");
-             if (t < 1 || t > 256) throw std::invalid_argument("threads must be in [1, 256]");
+             const int num = smallInteger(n, "num_envs"), t = smallInteger(threads, "threads");
              py::gil_scoped_release release;
-             return new VectorCore(static_cast<int>(num), c, dataDir(), static_cast<int>(t),
+             return new VectorCore(num, c, dataDir(), t,
                                    autoreset == "same_step" ? fb::pyenv::Autoreset::kSameStep : fb::pyenv::Autoreset::kNextStep);
            }),
            py::arg("num_envs"), py::arg("threads"), py::arg("autoreset_mode") = "next_step", FB_ENV_ARGS)
@@ -209,11 +205,15 @@ void bindVectorCore(py::module_& m) {
              if (!actions || actions.ndim() != 1 || actions.shape(0) != n) throw std::invalid_argument("actions must be an integer array of shape (" + std::to_string(n) + ",)");
              py::array_t<float> obs({n, d});
              py::array_t<double> reward(n);
-             py::array_t<bool> term(n), trunc(n), has_final(n);
+             py::array_t<bool> term(n), trunc(n);
              py::array_t<int8_t> outcome(n);
-             py::array_t<float> final_obs({n, d});
+             const bool same_step = v.autoreset() == fb::pyenv::Autoreset::kSameStep;
+             // the ended worlds' last observations: only where same_step hands them back
+             py::array_t<float> final_obs(same_step ? std::vector<py::ssize_t>{n, d} : std::vector<py::ssize_t>{0, d});
+             py::array_t<bool> has_final(same_step ? n : 0);
              const VectorCore::Out out{obs.mutable_data(), reward.mutable_data(), term.mutable_data(), trunc.mutable_data(),
-                                       outcome.mutable_data(), final_obs.mutable_data(), has_final.mutable_data()};
+                                       outcome.mutable_data(), same_step ? final_obs.mutable_data() : nullptr,
+                                       same_step ? has_final.mutable_data() : nullptr};
              const int64_t* a = actions.data();
              {
                py::gil_scoped_release release;
@@ -221,7 +221,7 @@ void bindVectorCore(py::module_& m) {
              }
              py::dict info;
              info["outcome"] = outcome;
-             if (v.autoreset() == fb::pyenv::Autoreset::kSameStep) info["final_obs"] = final_obs, info["_final_obs"] = has_final;
+             if (same_step) info["final_obs"] = final_obs, info["_final_obs"] = has_final;
              return py::make_tuple(obs, reward, term, trunc, info);
            }, py::arg("actions"))
       .def_property_readonly("num_envs", &VectorCore::size)

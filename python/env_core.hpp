@@ -106,8 +106,8 @@ class VectorCore {
     bool* terminated;        ///< [n]
     bool* truncated;         ///< [n]
     int8_t* outcome;         ///< [n]: 0 running, else 1 + the outcome's index in kOutcomes
-    float* final_obs;        ///< kSameStep: [n, observation size], the ended worlds' last observations
-    bool* has_final;         ///< kSameStep: [n]
+    float* final_obs;        ///< kSameStep: [n, observation size], the ended worlds' last observations (else unused)
+    bool* has_final;         ///< kSameStep: [n] (else unused)
   };
   /// One step of every world; actions[n] are checked before any world moves. Calls from several
   /// threads (Python releases the GIL here) take turns.

@@ -4,6 +4,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <cstdint>
 #include <stdexcept>
 
 #include "learning/model_file.hpp"
@@ -26,7 +27,17 @@ py::tuple pose(const Pose2& p) { return py::make_tuple(p.x, p.y, p.theta); }
 int64_t integer(py::handle h, const char* what) {
   if (PyBool_Check(h.ptr()) || !PyIndex_Check(h.ptr()))
     throw py::type_error(std::string(what) + " must be an integer, got " + std::string(py::str(h.get_type().attr("__name__"))));
-  return h.cast<int64_t>();
+  try {
+    return h.cast<int64_t>();
+  } catch (const py::cast_error&) {
+    throw py::value_error(std::string(what) + " is out of range");
+  }
+}
+
+int smallInteger(py::handle h, const char* what) {
+  const int64_t v = integer(h, what);
+  if (v < INT32_MIN || v > INT32_MAX) throw py::value_error(std::string(what) + " is out of range, got " + std::to_string(v));
+  return static_cast<int>(v);
 }
 
 }  // namespace fb::py_bind

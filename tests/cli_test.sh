@@ -179,6 +179,7 @@ PY
     expect_error "--episodes" "$bin/compare" --controllers apf --episodes -3 --out "$work/o"
     expect_error "episodes" "$bin/compare" --controllers apf --episodes abc --out "$work/o"
     expect_error "--delays" "$bin/compare" --controllers apf --delays 0,x --out "$work/o"
+    expect_error "--delays takes integers in \[0, 100\], got '101'" "$bin/compare" --controllers apf --delays 0,101 --out "$work/o"
     expect_error "--seed" "$bin/compare" --controllers apf --seed -4 --out "$work/o"
     expect_error "delay" "$bin/compare" --controllers apf --delay nan --out "$work/o"
     expect_error "time=nan" "$bin/compare" --controllers ompl:time=nan --out "$work/o"

@@ -118,6 +118,8 @@ BAD_ENVS = [  # (arguments, exception, what its message says)
     ({"maps": 3}, TypeError, "maps must be"),
     ({"seed": 1.5}, TypeError, "seed must be an integer"),
     ({"delay": "4"}, TypeError, "delay must be an integer"),
+    ({"stack": 2**32 + 1}, ValueError, "stack is out of range"),  # never wrapped to 1
+    ({"seed": 2**70}, ValueError, "seed is out of range"),
 ]
 
 

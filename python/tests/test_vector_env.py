@@ -7,6 +7,7 @@ import formation_bench as fb
 
 def test_shapes_and_dtypes():
     venv = fb.VectorEnv(4, maps="hard", seed=1, stack=3)
+    assert "final_obs" not in venv.step(np.zeros(4, dtype=np.int64))[4]  # next_step: none handed back
     assert venv.single_observation_space.shape == (108,)
     assert venv.observation_space.shape == (4, 108)
     assert venv.single_action_space.n == 40 and venv.action_space.shape == (4,)
@@ -67,6 +68,10 @@ def test_bad_arguments_raise():
         fb.VectorEnv(0)
     with pytest.raises(ValueError, match="autoreset_mode"):
         fb.VectorEnv(2, autoreset_mode="never")
+    with pytest.raises(ValueError, match="num_envs is out of range"):
+        fb.VectorEnv(2**32 + 2)
+    with pytest.raises(ValueError, match="threads must be in"):
+        fb.VectorEnv(2, threads=0)
     with pytest.raises(TypeError, match="num_envs must be an integer"):
         fb.VectorEnv("2")
     venv = fb.VectorEnv(2)
