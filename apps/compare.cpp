@@ -76,9 +76,9 @@ using fb::figureLabel;
 /// The command line as given.
 struct Args {
   std::string controllers = "dqn,apf,ompl", maps = "hard", delays_text, model, out = "results", backend = "bullet";
-  std::string ompl_log, sqlite, conditions = "nominal";
+  std::string ompl_log, sqlite, conditions = "nominal", formation = "chain";
   int episodes = 500, delay = -1, threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  int trajectories = 3;
+  int trajectories = 3, followers = 1;
   int64_t seed = 1;
   bool quiet = false, leader_only = false, list = false;
 };
@@ -102,6 +102,8 @@ Args parseArgs(int argc, char** argv, const fb::ControllerRegistry& registry) {
       ("trajectories", po::value<int>(&a.trajectories)->default_value(a.trajectories), "episodes drawn per run in trajectories.png")
       ("ompl-log", po::value<std::string>(&a.ompl_log), "also write OMPL benchmark logs (one .log per map set and delay) into this folder, for ompl_benchmark_statistics and Planner Arena")
       ("sqlite", po::value<std::string>(&a.sqlite), "also write the benchmark database (as ompl_benchmark_statistics makes it from the logs) to this file")
+      ("followers", po::value<int>(&a.followers)->default_value(a.followers), "followers in the formation, 1 to 4")
+      ("formation", po::value<std::string>(&a.formation)->default_value(a.formation), "chain (each follows the one ahead) or wedge (each holds a slot in the leader's frame)")
       ("leader-only", po::bool_switch(&a.leader_only), "score the leader by itself: follower and pair collisions do not end episodes")
       ("quiet", po::bool_switch(&a.quiet), "no progress on stderr")
       ("list-controllers", po::bool_switch(&a.list), "list every controller and preset (data/controllers/) with a one-line description");
@@ -130,6 +132,8 @@ fb::CompareRequest request(const Args& a) {
   r.threads = a.threads;
   r.trajectories = a.trajectories;
   r.leader_only = a.leader_only;
+  r.followers = a.followers;
+  r.formation = a.formation;
   try {
     fb::validate(r);
   } catch (const std::invalid_argument& e) {
@@ -209,6 +213,7 @@ void writeTrajectories(const Plan& p, const std::vector<fb::RunSummary>& runs,
       if (e.leader_traj.empty() || e.map_name != all[i][0].map_name) continue;
       panel.leader.push_back(e.leader_traj);
       panel.follower.push_back(e.follower_traj);
+      panel.other_followers.push_back(e.other_follower_trajs);
       panel.outcomes.push_back(fb::outcomeName(e.outcome));
     }
     panels.push_back(std::move(panel));

@@ -28,11 +28,13 @@ fb::ShieldSettings setting(int which) {
 }
 
 /// Arg 0: the shipped shield; 1: the former setting's structure; 2: the network alone.
+/// range(1): followers in a chain (1: the paper's pair).
 void BM_ShieldedDecision(benchmark::State& state) {
   static const fb::LoadedModel model = fb::loadModel("data/models/leader.pt");
   fb::ShieldedController c(std::make_unique<fb::DqnController>(model), setting(static_cast<int>(state.range(0))), "dqn");
   fb::EnvSettings es;
   es.sensing = model.info.sensing;
+  es.formation.followers = static_cast<int>(state.range(1));
   fb::FormationEnv env(es);
   int episode = 0;
   auto start = [&] {
@@ -53,6 +55,8 @@ void BM_ShieldedDecision(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_ShieldedDecision)->Arg(0)->Arg(1)->Arg(2)->ArgName("setting")->Unit(benchmark::kMicrosecond)->MinTime(5.0);
+BENCHMARK(BM_ShieldedDecision)
+    ->Args({0, 1})->Args({1, 1})->Args({2, 1})->Args({0, 2})->Args({0, 3})->Args({0, 4})
+    ->ArgNames({"setting", "followers"})->Unit(benchmark::kMicrosecond)->MinTime(5.0);
 
 }  // namespace

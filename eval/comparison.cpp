@@ -22,6 +22,10 @@ void validate(const CompareRequest& r) {
     if (d < 0 || d > 100) fail("delays takes integers in [0, 100], got '" + std::to_string(d) + "'");
   if (r.threads < 1 || r.threads > 256) fail("threads must be in [1, 256]");
   if (r.trajectories < 0 || r.trajectories > 20) fail("trajectories must be in [0, 20]");
+  FormationSettings f;
+  f.followers = r.followers;
+  f.shape = parseFormation(r.formation);
+  validate(f);
 }
 
 ComparePlan planComparison(const CompareRequest& r, const ControllerRegistry& registry, const fs::path& data_dir) {
@@ -56,6 +60,8 @@ ComparePlan planComparison(const CompareRequest& r, const ControllerRegistry& re
   for (const auto& m : r.maps) p.map_sets.push_back(resolveMapSet(m, data_dir));
   p.env.collision_backend = r.backend;
   p.env.follower_collisions = !r.leader_only;
+  p.env.formation.followers = r.followers;
+  p.env.formation.shape = parseFormation(r.formation);
   validate(p.env);
   for (const auto& set : p.map_sets) {
     checkStarts(set, p.env, p.seed());
@@ -79,6 +85,7 @@ RunSummary describeRun(const ComparePlan& p, size_t c, const MapSet& set, int d,
   s.fixed_delay = p.fixed_delay;
   s.conditions = p.env.conditions.name;
   s.leader_only = r.leader_only;
+  s.formation = p.env.formation;
   if (p.specs[c].name == "dqn") {
     s.learned = true;
     s.model = p.model_paths[c].string();
@@ -93,6 +100,8 @@ RunSummary describeRun(const ComparePlan& p, size_t c, const MapSet& set, int d,
   if (s.learned && !r.model.empty() && p.params[c].at("model").empty()) cmd << " --model " << r.model;
   if (r.backend != "bullet") cmd << " --backend " << r.backend;
   if (r.leader_only) cmd << " --leader-only";
+  if (p.env.formation.several())
+    cmd << " --followers " << r.followers << " --formation " << formationName(p.env.formation.shape);
   s.command = cmd.str();
   return s;
 }

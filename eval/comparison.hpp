@@ -27,6 +27,8 @@ struct CompareRequest {
   int threads = 2;
   int trajectories = 3;             ///< episodes whose trajectories are kept per run
   bool leader_only = false;
+  int followers = 1;                ///< 1 to 4 (SPEC section 11)
+  std::string formation = "chain";  ///< chain or wedge
 };
 
 /// Throws std::invalid_argument naming the first field out of range.

@@ -59,7 +59,41 @@ void checkStarts(const MapSet& set, const EnvSettings& settings, uint64_t seed) 
   }
 }
 
+std::string robotName(int robot) {
+  if (robot < 0) return "map";
+  return robot == 0 ? "leader" : "follower" + std::to_string(robot);
+}
+
 namespace {
+
+/// Every follower's figures after a decision (or at the start, `decision_s` 0).
+void trackFollowers(const FormationEnv& env, std::vector<FollowerRecord>& fs, std::vector<double>& err_sum,
+                    double decision_s) {
+  for (int k = 0; k < env.followerCount(); ++k) {
+    FollowerRecord& f = fs[static_cast<size_t>(k)];
+    f.min_clear_m = std::min(f.min_clear_m, env.followerClearance(k));
+    if (decision_s <= 0) continue;
+    const double err = env.formationError(k);
+    err_sum[static_cast<size_t>(k)] += err;
+    f.formation_err_max_m = std::max(f.formation_err_max_m, err);
+    if (env.followerObstacleDistance(k) < env.settings().reward.follower_buffer_m) f.buffer_s += decision_s;
+  }
+}
+
+/// The episode's follower columns from each follower's: the least clearance, the worst formation
+/// error and buffer time; per follower too when there are several.
+void settleFollowers(EpisodeResult& r, std::vector<FollowerRecord>& fs, const std::vector<double>& err_sum) {
+  r.formation_err_mean_m = r.formation_err_max_m = r.follower_buffer_s = 0.0;
+  r.follower_min_clear_m = fs[0].min_clear_m;
+  for (size_t k = 0; k < fs.size(); ++k) {
+    fs[k].formation_err_mean_m = err_sum[k] / r.decisions;
+    r.formation_err_mean_m = std::max(r.formation_err_mean_m, fs[k].formation_err_mean_m);
+    r.formation_err_max_m = std::max(r.formation_err_max_m, fs[k].formation_err_max_m);
+    r.follower_min_clear_m = std::min(r.follower_min_clear_m, fs[k].min_clear_m);
+    r.follower_buffer_s = std::max(r.follower_buffer_s, fs[k].buffer_s);
+  }
+  if (fs.size() > 1) r.followers = fs;
+}
 
 EpisodeResult runOne(Controller& ctrl, FormationEnv& env, const Map& map, int index, uint64_t seed,
                      const EvalOptions& o) {
@@ -72,12 +106,20 @@ EpisodeResult runOne(Controller& ctrl, FormationEnv& env, const Map& map, int in
   if (o.env.conditions.active()) r.true_follower = env.conditions().follower;
   const bool record = index < o.record_trajectories;
   startEpisode(ctrl, env, seed);
-  const double d_des = env.settings().follower.d_des_m;
   const double decision_s = env.settings().substeps * env.settings().physics_dt_s;
-  double err_sum = 0.0, us_sum = 0.0;
+  const size_t n = static_cast<size_t>(env.followerCount());
+  std::vector<FollowerRecord> fs(n, FollowerRecord{env.settings().clearance_cap_m});
+  std::vector<double> err_sum(n, 0.0);
+  double us_sum = 0.0;
   r.leader_min_clear_m = env.leaderClearance();
-  r.follower_min_clear_m = env.followerClearance();
-  if (record) r.leader_traj.push_back(env.leader()), r.follower_traj.push_back(env.follower());
+  trackFollowers(env, fs, err_sum, 0.0);
+  r.other_follower_trajs.resize(record ? n - 1 : 0);
+  auto remember = [&] {
+    if (!record) return;
+    r.leader_traj.push_back(env.leader()), r.follower_traj.push_back(env.follower());
+    for (size_t k = 1; k < n; ++k) r.other_follower_trajs[k - 1].push_back(env.follower(static_cast<int>(k)));
+  };
+  remember();
   StepResult step;
   do {
     const LeaderView view = env.view();
@@ -87,24 +129,29 @@ EpisodeResult runOne(Controller& ctrl, FormationEnv& env, const Map& map, int in
     us_sum += us;
     r.decision_us_max = std::max(r.decision_us_max, us);
     if (out.status != ControlStatus::kOk && r.failure.empty()) r.failure = controlStatusName(out.status);
-    const Vec2 lp = env.leader().position(), fp = env.follower().position();
+    const Vec2 lp = env.leader().position();
+    std::vector<Vec2> fp(n);
+    for (size_t k = 0; k < n; ++k) fp[k] = env.follower(static_cast<int>(k)).position();
     step = env.step(out.command);
     ++r.decisions;
     r.leader_path_m += (env.leader().position() - lp).norm();
-    r.follower_path_m += (env.follower().position() - fp).norm();
-    const double err = std::abs(env.pairDistance() - d_des);
-    err_sum += err;
-    r.formation_err_max_m = std::max(r.formation_err_max_m, err);
+    for (size_t k = 0; k < n; ++k) fs[k].path_m += (env.follower(static_cast<int>(k)).position() - fp[k]).norm();
     r.leader_min_clear_m = std::min(r.leader_min_clear_m, env.leaderClearance());
-    r.follower_min_clear_m = std::min(r.follower_min_clear_m, env.followerClearance());
-    if (env.followerObstacleDistance() < env.settings().reward.follower_buffer_m) r.follower_buffer_s += decision_s;
-    if (record) r.leader_traj.push_back(env.leader()), r.follower_traj.push_back(env.follower());
-    if (o.record_formation_series) r.formation_err_series.push_back(static_cast<float>(err));
+    trackFollowers(env, fs, err_sum, decision_s);
+    remember();
+    if (o.record_formation_series) {
+      double worst = 0.0;
+      for (size_t k = 0; k < n; ++k) worst = std::max(worst, env.formationError(static_cast<int>(k)));
+      r.formation_err_series.push_back(static_cast<float>(worst));
+    }
   } while (!step.terminated && !step.truncated);
   r.outcome = step.outcome;
   r.time_s = r.decisions * decision_s;
   r.final_dist_m = (env.leader().position() - map.goal.position).norm();
-  r.formation_err_mean_m = err_sum / r.decisions;
+  r.follower_path_m = fs[0].path_m;
+  settleFollowers(r, fs, err_sum);
+  if (n > 1 && env.collision().first >= 0)
+    r.collision = robotName(env.collision().first) + "-" + robotName(env.collision().second);
   r.decision_us_mean = us_sum / r.decisions;
   const ControllerStats st = ctrl.stats();
   r.planning_s = st.planning_time_s;
@@ -155,6 +202,27 @@ std::vector<EpisodeResult> runEpisodes(const ControllerRegistry& registry, const
   return results;
 }
 
+namespace {
+
+/// With several followers: each follower's means over the episodes, and the collisions by robots.
+void summarizeFollowers(const std::vector<EpisodeResult>& results, RunSummary& s) {
+  std::map<std::string, int> collisions;
+  for (const auto& r : results) {
+    if (!r.collision.empty()) ++collisions[r.collision];
+    if (s.followers.size() < r.followers.size()) s.followers.resize(r.followers.size());
+    for (size_t k = 0; k < r.followers.size(); ++k) {
+      FollowerRecord& f = s.followers[k];
+      const FollowerRecord& e = r.followers[k];
+      f.min_clear_m += e.min_clear_m / results.size(), f.buffer_s += e.buffer_s / results.size();
+      f.formation_err_mean_m += e.formation_err_mean_m / results.size();
+      f.formation_err_max_m += e.formation_err_max_m / results.size(), f.path_m += e.path_m / results.size();
+    }
+  }
+  s.collisions.assign(collisions.begin(), collisions.end());
+}
+
+}  // namespace
+
 RunSummary summarize(const std::vector<EpisodeResult>& results) {
   RunSummary s;
   s.episodes = static_cast<int>(results.size());
@@ -181,6 +249,7 @@ RunSummary summarize(const std::vector<EpisodeResult>& results) {
     if (std::isfinite(r.score)) score.push_back(r.score);
   }
   if (!score.empty()) s.score_mean = meanStd(score).mean;
+  summarizeFollowers(results, s);
   s.by_difficulty = byDifficulty(results);
   for (int k = 0; k < 5; ++k) s.intervals[k] = wilsonInterval(s.counts[k], s.episodes);
   s.time_s = meanStd(time);

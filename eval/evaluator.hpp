@@ -37,6 +37,17 @@ MapSet resolveMapSet(const std::string& spec, const std::filesystem::path& data_
 /// start of the first episode on each map of a file or folder set, and of episode 0 otherwise.
 void checkStarts(const MapSet& set, const EnvSettings& env, uint64_t seed);
 
+/// One follower's figures over an episode (with several followers; SPEC section 11).
+struct FollowerRecord {
+  double min_clear_m = 0.0;          ///< least rim clearance to the map
+  double buffer_s = 0.0;             ///< time its centre spent within the follower buffer
+  double formation_err_mean_m = 0.0, formation_err_max_m = 0.0;  ///< FormationEnv::formationError
+  double path_m = 0.0;
+};
+
+/// "leader", "follower1" ... for robot numbers 0, 1, ... (FormationEnv::collision); "map" for -1.
+std::string robotName(int robot);
+
 struct EpisodeResult {
   int index = 0;
   uint64_t seed = 0;
@@ -47,15 +58,19 @@ struct EpisodeResult {
   double time_s = 0.0;            ///< simulated time of the episode
   double final_dist_m = 0.0;      ///< leader to goal at the end
   double leader_path_m = 0.0, follower_path_m = 0.0;
-  double formation_err_mean_m = 0.0, formation_err_max_m = 0.0;  ///< |d_pair - d_des|
-  double leader_min_clear_m = 0.0, follower_min_clear_m = 0.0;
-  double follower_buffer_s = 0.0;  ///< time the follower's centre spends within the 0.40 m buffer
+  /// |d_pair - d_des|; with several followers, the worst follower's (the largest mean, the largest)
+  double formation_err_mean_m = 0.0, formation_err_max_m = 0.0;
+  double leader_min_clear_m = 0.0, follower_min_clear_m = 0.0;  ///< of the followers, the least
+  double follower_buffer_s = 0.0;  ///< time the follower's centre spends within the 0.40 m buffer (the worst's)
+  std::vector<FollowerRecord> followers;  ///< per follower, with several
+  std::string collision;           ///< with several followers: "robot-partner" of a collision (follower2-map)
   double decision_us_mean = 0.0, decision_us_max = 0.0;
   double planning_s = 0.0;
   int plans = 0;
   int shielded = 0, interventions = 0;  ///< decisions a shield vetted, and those it changed
   std::optional<FollowerSettings> true_follower;  ///< the follower the conditions drew (not under nominal)
   std::vector<Pose2> leader_traj, follower_traj;  ///< when recorded
+  std::vector<std::vector<Pose2>> other_follower_trajs;  ///< followers 2.. when recorded
   std::vector<float> formation_err_series;        ///< per decision, when recorded
   std::optional<MapDescriptors> map_descriptors;  ///< of the episode's map, when described
   double score = std::nan("");                    ///< BARN-style score, when described
@@ -100,6 +115,9 @@ struct RunSummary {
   bool fixed_delay = true;      ///< false: the delays were the conditions' draws (delay: the nominal)
   std::string conditions = "nominal";  ///< the condition set's name
   bool leader_only = false;     ///< follower and pair collisions did not end episodes
+  FormationSettings formation;  ///< the followers' count and shape
+  std::vector<FollowerRecord> followers;  ///< with several: per follower, the means over episodes
+  std::vector<std::pair<std::string, int>> collisions;  ///< with several: "robot-partner" -> episodes
   std::array<int, 5> counts{};  ///< by kOutcomes order
   std::array<Interval, 5> intervals{};
   MeanStd time_s, final_dist_m, formation_err_m, formation_err_max_m, leader_path_m, follower_path_m,

@@ -193,6 +193,14 @@ void drawEpisodes(cairo_t* cr, const TrajectoryPanel& p, const PanelView& v) {
     cairo_set_source_rgba(cr, col[0], col[1], col[2], 0.75);
     cairo_set_line_width(cr, 1.4);
     polyline(p.follower[e]);
+    if (e < p.other_followers.size()) {  // the followers after the first, each dotted more finely
+      cairo_set_line_width(cr, 1.1);
+      for (size_t k = 0; k < p.other_followers[e].size(); ++k) {
+        const double dots[] = {1.5 + 0.5 * k, 2.5};
+        cairo_set_dash(cr, dots, 2, 0);
+        polyline(p.other_followers[e][k]);
+      }
+    }
     cairo_set_dash(cr, nullptr, 0, 0);
     if (!p.leader[e].empty()) {
       cairo_set_source_rgb(cr, col[0], col[1], col[2]);
@@ -224,8 +232,13 @@ struct TrajectoryLayout {
     title_h = 16.0 * title_lines + 8;
     ph = title_h + extent.y() * px_per_m + 2 * margin + 10;
     cols = std::min<int>(pw > 400 ? 3 : 4, panels.size()), rows = (panels.size() + cols - 1) / cols;
+    bool several = false;
+    for (const auto& p : panels)
+      for (const auto& o : p.other_followers) several = several || !o.empty();
     const std::string legend_text =
-        "leader solid, follower dashed, dot = start; green circle = goal, dashed green = gates; "
+        std::string(several ? "leader solid, first follower dashed, the others dotted (finer to coarser), dot = start; "
+                            : "leader solid, follower dashed, dot = start; ") +
+        "green circle = goal, dashed green = gates; "
         "outcomes: S success, T timeout, L / F / P leader / follower / pair collision";
     legend = measure.wrap(legend_text, 11, false, cols * pw - 20);
   }

@@ -15,6 +15,7 @@ struct TrajectoryPanel {
   std::string title;
   Map map;
   std::vector<std::vector<Pose2>> leader, follower;  ///< one polyline per episode
+  std::vector<std::vector<std::vector<Pose2>>> other_followers;  ///< per episode, followers 2.. (dotted)
   std::vector<std::string> outcomes;                 ///< per episode
 };
 

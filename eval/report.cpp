@@ -100,6 +100,24 @@ void runIdentityJson(std::ostream& os, const RunSummary& r) {
   os << ",\n   \"maps\": " << jsonString(r.maps) << ", \"episodes\": " << r.episodes << ", \"seed\": " << r.seed
      << ", \"delay\": " << r.delay << ", \"leader_only\": " << (r.leader_only ? "true" : "false")
      << ", \"conditions\": " << jsonString(r.conditions) << ", \"delay_drawn\": " << (r.fixed_delay ? "false" : "true");
+  if (r.formation.several())
+    os << ", \"followers\": " << r.formation.followers << ", \"formation\": " << jsonString(formationName(r.formation.shape));
+}
+
+/// With several followers: each follower's means, and which robots collided with what.
+void followersJson(std::ostream& os, const RunSummary& r) {
+  if (!r.formation.several()) return;
+  os << ",\n   \"per_follower\": [";
+  for (size_t k = 0; k < r.followers.size(); ++k) {
+    const FollowerRecord& f = r.followers[k];
+    os << (k ? ", " : "") << "{\"follower\": " << k + 1 << ", \"min_clearance_mean_m\": " << num(f.min_clear_m)
+       << ", \"buffer_time_mean_s\": " << num(f.buffer_s) << ", \"formation_error_mean_m\": " << num(f.formation_err_mean_m)
+       << ", \"formation_error_max_mean_m\": " << num(f.formation_err_max_m) << ", \"path_mean_m\": " << num(f.path_m) << "}";
+  }
+  os << "],\n   \"collisions\": {";
+  for (size_t k = 0; k < r.collisions.size(); ++k)
+    os << (k ? ", " : "") << jsonString(r.collisions[k].first) << ": " << r.collisions[k].second;
+  os << "}";
 }
 
 /// The outcome rates with their 95% intervals, then the episode metrics' means.
@@ -164,6 +182,7 @@ std::string summaryJson(const std::vector<RunSummary>& runs, const std::vector<P
     os << (i ? ",\n  " : "\n  ");
     runIdentityJson(os, runs[i]);
     runMetricsJson(os, runs[i]);
+    followersJson(os, runs[i]);
     runBreakdownJson(os, runs[i]);
   }
   os << "\n ],\n \"paired\": [";
@@ -186,6 +205,13 @@ std::string episodesCsv(const std::vector<RunSummary>& runs, const std::vector<s
   for (const auto& res : results)
     for (const auto& e : res) drawn = drawn || e.true_follower.has_value();
   if (drawn) os << ",true_delay,true_kv_p,true_kv_d,true_kw_p,true_kw_d,true_v_max_mps,true_w_max_radps";
+  size_t several = 0;  // with several followers: the collision's robots, and each follower's columns
+  for (const auto& res : results)
+    for (const auto& e : res) several = std::max(several, e.followers.size());
+  if (several) os << ",collision";
+  for (size_t k = 1; k <= several; ++k)
+    os << ",f" << k << "_min_clear_m,f" << k << "_buffer_s,f" << k << "_formation_err_mean_m,f" << k
+       << "_formation_err_max_m,f" << k << "_path_m";
   os << "\n";
   auto quote = [](const std::string& s) {
     if (s.find_first_of(",\"") == std::string::npos) return s;
@@ -215,6 +241,16 @@ std::string episodesCsv(const std::vector<RunSummary>& runs, const std::vector<s
            << num(f.kw_d) << "," << num(f.v_max_mps) << "," << num(f.w_max_radps);
       } else if (drawn) {
         os << ",,,,,,,";
+      }
+      if (several) os << "," << e.collision;
+      for (size_t k = 0; k < several; ++k) {
+        if (k >= e.followers.size()) {
+          os << ",,,,,";
+          continue;
+        }
+        const FollowerRecord& f = e.followers[k];
+        os << "," << num(f.min_clear_m) << "," << num(f.buffer_s) << "," << num(f.formation_err_mean_m) << ","
+           << num(f.formation_err_max_m) << "," << num(f.path_m);
       }
       os << "\n";
     }

@@ -29,7 +29,7 @@ std::optional<uint64_t> optionalSeed(py::handle h, const char* what) {
 }
 
 EnvConfig config(py::handle maps, py::handle seed, py::handle delay, const std::string& conditions, py::handle followers,
-                 const std::string& sensing, const std::string& guidance, const std::string& actions, py::handle stack,
+                 const std::string& formation, const std::string& sensing, const std::string& guidance, const std::string& actions, py::handle stack,
                  const std::string& backend, py::handle max_decisions, double lookahead_m, double margin_m) {
   EnvConfig c;
   if (py::isinstance<py::str>(maps)) {
@@ -49,6 +49,7 @@ EnvConfig config(py::handle maps, py::handle seed, py::handle delay, const std::
   c.delay = delay.is_none() ? -1 : smallInteger(delay, "delay");
   c.conditions = conditions;
   c.followers = smallInteger(followers, "followers");
+  c.formation = formation;
   c.sensing = sensing, c.guidance = guidance, c.actions = actions, c.backend = backend;
   c.stack = smallInteger(stack, "stack");
   c.max_decisions = smallInteger(max_decisions, "max_decisions");
@@ -102,17 +103,19 @@ py::array_t<float> stackedBounds(const EnvCore& e, bool low) {
 
 #define FB_ENV_ARGS                                                                                              \
   py::arg("maps") = "hard", py::arg("seed") = py::none(), py::arg("delay") = py::none(),                        \
-  py::arg("conditions") = "nominal", py::arg("followers") = 1, py::arg("sensing") = "paper",                    \
+  py::arg("conditions") = "nominal", py::arg("followers") = 1, py::arg("formation") = "chain",                 \
+  py::arg("sensing") = "paper",                                                                                  \
   py::arg("guidance") = "gate", py::arg("actions") = "golden", py::arg("stack") = 1, py::arg("backend") = "bullet", \
   py::arg("max_decisions") = 400, py::arg("guidance_lookahead_m") = 1.5, py::arg("guidance_margin_m") = 0.1
 
 void bindEnvCore(py::module_& m) {
   py::class_<EnvCore>(m, "EnvCore", "one world (formation_bench.Env adds the spaces)")
       .def(py::init([](py::handle maps, py::handle seed, py::handle delay, const std::string& conditions, py::handle followers,
-                       const std::string& sensing, const std::string& guidance, const std::string& actions,
+                       const std::string& formation, const std::string& sensing, const std::string& guidance,
+                       const std::string& actions,
                        py::handle stack, const std::string& backend, py::handle max_decisions, double lookahead_m,
                        double margin_m) {
-             return new EnvCore(config(maps, seed, delay, conditions, followers, sensing, guidance, actions, stack, backend,
+             return new EnvCore(config(maps, seed, delay, conditions, followers, formation, sensing, guidance, actions, stack, backend,
                                        max_decisions, lookahead_m, margin_m),
                                 dataDir());
            }),
@@ -167,13 +170,13 @@ void bindEnvCore(py::module_& m) {
 void bindVectorCore(py::module_& m) {
   py::class_<VectorCore>(m, "VectorCore", "n worlds stepped in C++ threads (formation_bench.VectorEnv adds the spaces)")
       .def(py::init([](py::handle n, py::handle threads, const std::string& autoreset, py::handle maps, py::handle seed,
-                       py::handle delay, const std::string& conditions, py::handle followers, const std::string& sensing,
-                       const std::string& guidance, const std::string& actions, py::handle stack, const std::string& backend,
+                       py::handle delay, const std::string& conditions, py::handle followers, const std::string& formation,
+                       const std::string& sensing, const std::string& guidance, const std::string& actions, py::handle stack, const std::string& backend,
                        py::handle max_decisions, double lookahead_m, double margin_m) {
              if (autoreset != "next_step" && autoreset != "same_step")
                throw std::invalid_argument("autoreset_mode must be next_step or same_step, got '" + autoreset + "'");
              const EnvConfig c =
-                 config(maps, seed, delay, conditions, followers, sensing, guidance, actions, stack, backend, max_decisions,
+                 config(maps, seed, delay, conditions, followers, formation, sensing, guidance, actions, stack, backend, max_decisions,
                         lookahead_m, margin_m);
              const int num = smallInteger(n, "num_envs"), t = smallInteger(threads, "threads");
              py::gil_scoped_release release;

@@ -12,7 +12,6 @@ namespace fs = std::filesystem;
 
 EnvSettings envSettings(const EnvConfig& c, const fs::path& data_dir) {
   auto fail = [](const std::string& m) { throw std::invalid_argument(m); };
-  if (c.followers != 1) fail("followers must be 1 (the world carries one follower), got " + std::to_string(c.followers));
   if (c.delay != -1 && (c.delay < 0 || c.delay > 100)) fail("delay must be in [0, 100] or None");
   if (c.stack < 1 || c.stack > 16) fail("stack must be in [1, 16], got " + std::to_string(c.stack));
   if (c.max_decisions < 1 || c.max_decisions > 100000) fail("max_decisions must be in [1, 100000]");
@@ -25,6 +24,8 @@ EnvSettings envSettings(const EnvConfig& c, const fs::path& data_dir) {
   if (!validGuidanceLookahead(c.guidance_lookahead_m)) fail("guidance_lookahead_m must be in (0, 10]");
   if (!validGuidanceMargin(c.guidance_margin_m)) fail("guidance_margin_m must be in [0, 1]");
   s.conditions = loadConditions(c.conditions, data_dir);
+  s.formation.followers = c.followers;
+  s.formation.shape = parseFormation(c.formation);
   validate(s);
   return s;
 }

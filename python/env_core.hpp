@@ -30,7 +30,8 @@ struct EnvConfig {
   uint64_t seed = 0;            ///< base seed of the episodes
   int delay = -1;               ///< the follower's true delay; -1: the conditions' draw (nominal: 4)
   std::string conditions = "nominal";
-  int followers = 1;
+  int followers = 1;             ///< 1 to 4 (SPEC section 11); the observation shows the first
+  std::string formation = "chain";  ///< chain or wedge
   std::string sensing = "paper", guidance = "gate", actions = "golden";
   double guidance_lookahead_m = 1.5, guidance_margin_m = 0.1;  ///< under path guidance
   int stack = 1;                ///< observations stacked, oldest first (a DQN of the paper: 3)

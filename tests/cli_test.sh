@@ -145,6 +145,20 @@ PY
     expect_error "no parameter 'speeed'" "$bin/compare" --controllers apf-path:speeed=1 --episodes 2 --out "$work/o"
     expect_error "unknown controller or preset 'shiped'" "$bin/compare" --controllers shiped --episodes 2 --out "$work/o"
     expect_error "cannot read the preset file" "$bin/compare" --controllers "$work/none.yaml" --episodes 2 --out "$work/o" ;;
+  compare_followers)
+    # several followers: flags checked first, per-follower columns and summary, one line on error
+    expect_error "followers must be in \[1, 4\]" "$bin/compare" --controllers apf --followers 5 --episodes 2 --out "$work/o"
+    expect_error "followers must be in \[1, 4\]" "$bin/compare" --controllers apf --followers 0 --episodes 2 --out "$work/o"
+    expect_error "formation must be chain or wedge" "$bin/compare" --controllers apf --formation circle --episodes 2 --out "$work/o"
+    "$bin/compare" --controllers apf --maps hard --episodes 4 --followers 3 --formation wedge --out "$work/w" --quiet >/dev/null || fail "compare --followers 3"
+    grep -q '"followers": 3, "formation": "wedge"' "$work/w/summary.json" || fail "summary.json names the formation"
+    grep -q '"per_follower": \[{"follower": 1,' "$work/w/summary.json" || fail "summary.json's per-follower figures"
+    grep -q -- '--followers 3 --formation wedge' "$work/w/summary.json" || fail "the recorded command has the formation"
+    head -1 "$work/w/episodes.csv" | grep -q ',collision,f1_min_clear_m,.*,f3_path_m$' || fail "episodes.csv's per-follower columns"
+    "$bin/compare" --controllers apf --maps hard --episodes 4 --out "$work/one" --quiet >/dev/null || fail "compare with one follower"
+    if head -1 "$work/one/episodes.csv" | grep -q collision; then fail "one follower: no per-follower columns"; fi
+    if grep -q '"formation"' "$work/one/summary.json"; then fail "one follower: the summary as before"; fi
+    ;;
   compare_conditions)
     # a condition set by name or file; bad ones give one error line and write nothing
     expect_error "no such condition set" "$bin/compare" --controllers apf --conditions nosuch --episodes 2 --out "$work/o"

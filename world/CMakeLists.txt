@@ -13,6 +13,7 @@ add_library(fb_world
   descriptors.cpp
   difficulty_norm.cpp
   suite_generator.cpp
-  clutter_generator.cpp)
+  clutter_generator.cpp
+  formation.cpp)
 target_include_directories(fb_world PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fb_world PUBLIC fb_collision yaml-cpp PRIVATE fb_warnings)

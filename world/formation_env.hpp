@@ -15,6 +15,7 @@
 
 #include "collision/collision_world.hpp"
 #include "world/conditions.hpp"
+#include "world/formation.hpp"
 #include "world/map.hpp"
 #include "world/path_guide.hpp"
 #include "world/robots.hpp"
@@ -122,7 +123,8 @@ struct EnvSettings {
                                      ///< and pair distance) this long; 0 turns the check off
   GuidanceSettings guidance;
   Sensing sensing = Sensing::kPaper;
-  FollowerSettings follower;         ///< the follower's nominal parameters
+  FollowerSettings follower;         ///< the follower's nominal parameters (every follower's)
+  FormationSettings formation;       ///< how many followers, in what shape (SPEC section 11)
   ConditionSet conditions;           ///< what each episode draws (SPEC section 10); nominal: nothing
   RewardSettings reward;
 };
@@ -158,7 +160,11 @@ struct StepResult {
 struct LeaderView {
   const Map* map = nullptr;
   Pose2 pose;
-  Pose2 follower;                       ///< the follower's pose as the leader perceives it
+  Pose2 follower;                       ///< the (first) follower's pose as the leader perceives it
+  std::vector<Pose2> followers;         ///< every follower as perceived (followers[0] == follower)
+  /// Per follower, its perceived poses at the last FormationEnv::kTrailDecisions decisions, oldest
+  /// first, the newest being followers[k]: what a prediction feeds a chain's delay lines.
+  const std::vector<std::deque<Pose2>>* follower_trails = nullptr;
   /// The leader's own poses at the last physics steps, oldest first, the newest being `pose`
   /// (FormationEnv::kTrailDecisions decisions of them): what a prediction feeds its delay line.
   const std::deque<Pose2>* trail = nullptr;
@@ -192,7 +198,8 @@ class FormationEnv {
   /// Starts an episode on `map` with starts drawn from `seed` (SPEC section 1), and the episode's
   /// conditions from the same seed (section 10).
   Observation reset(const Map& map, uint64_t seed);
-  /// Starts an episode from given poses, under the conditions last drawn (nominal at first).
+  /// Starts an episode from given poses, under the conditions last drawn (nominal at first); the
+  /// followers after the first take their places behind it (formationStart).
   Observation reset(const Map& map, const Pose2& leader, const Pose2& follower);
   /// A prediction world's restart (SPEC section 10): the episode as a leader senses it in `view`
   /// (its pose, the perceived follower pose, its past poses for the delay line, its last command,
@@ -216,7 +223,9 @@ class FormationEnv {
 
   const Map& map() const { return map_; }
   const Pose2& leader() const { return leader_; }
-  const Pose2& follower() const { return follower_; }
+  /// The first follower; follower(k): follower k of followerCount().
+  const Pose2& follower(int k = 0) const { return followers_[static_cast<size_t>(k)].pose; }
+  int followerCount() const { return static_cast<int>(followers_.size()); }
   int decision() const { return decision_; }
   int nextGate() const { return next_gate_; }
   Vec2 waypoint() const;
@@ -224,13 +233,25 @@ class FormationEnv {
   /// from the leader's start) and the leader's progress along it [m]; otherwise an inactive guide.
   const PathGuide& pathGuide() const { return guide_; }
   double pathProgress() const { return guide_s_; }
-  double pairDistance() const { return (leader_.position() - follower_.position()).norm(); }
-  /// Centre distance of the follower to the map (obstacles and the edge of the bounds, which
+  /// The leader's distance to the first follower.
+  double pairDistance() const { return (leader_.position() - followers_[0].pose.position()).norm(); }
+  /// The least centre distance between any two robots (pairDistance() with one follower).
+  double minPairDistance() const;
+  /// Follower k's formation error [m]: for the first follower and a chain's, |distance to what it
+  /// follows - d_des|; for a wedge's slot k >= 1, its distance to its slot at the leader's pose now.
+  double formationError(int k) const;
+  /// Centre distance of follower k to the map (obstacles and the edge of the bounds, which
   /// end an episode as walls do), capped at clearance_cap_m.
-  double followerObstacleDistance() const { return follower_obs_m_; }
-  /// Smallest rim clearance of each robot over the decision just taken (capped).
+  double followerObstacleDistance(int k = 0) const { return followers_[static_cast<size_t>(k)].obs_m; }
+  /// Smallest rim clearance of each robot over the decision just taken (capped); of the followers,
+  /// the least (followerClearance(k): follower k's).
   double leaderClearance() const { return leader_clear_m_; }
-  double followerClearance() const { return follower_clear_m_; }
+  double followerClearance() const;
+  double followerClearance(int k) const { return followers_[static_cast<size_t>(k)].clear_m; }
+  /// Which robot ended the episode in a collision, and with what: robots are numbered 0 (the
+  /// leader) and k + 1 (follower k); the partner is another robot's number or -1 (the map or its
+  /// bounds). {-1, -1} while no collision ended it.
+  std::pair<int, int> collision() const { return {hit_robot_, hit_partner_}; }
   const std::vector<double>& lidar() const { return lidar_m_; }
   const std::vector<double>& lidarAngles() const { return lidar_angles_; }
   LeaderView view() const;
@@ -254,6 +275,12 @@ class FormationEnv {
   /// Whether the follower stays clear of the map, the bounds and the leader for fair_start_s
   /// while the leader stands still at `leader` (the same PD law and delay line as step()).
   bool fairStart(const Map& map, const Pose2& leader, const Pose2& follower);
+  /// Where the followers after the first start, given the leader and the first follower: each on
+  /// the target of what it tracks (a chain's: d_des behind the one ahead; a wedge's: its slot, as
+  /// squeezed at the leader's start), facing as that does; where that spot is not clear of the map
+  /// and d_safe from the leader and the others, the target of that pose turned by the first of
+  /// +-0.5, +-1, ..., +-2.5, pi rad that is. Empty with one follower.
+  std::vector<Pose2> formationStart(const Pose2& leader, const Pose2& follower) const;
 
  private:
   void setMap(const Map& map);
@@ -262,10 +289,11 @@ class FormationEnv {
   void sense();
   /// A command as a robot executes it under actuation noise (`slot`: the first of its noise slots),
   /// within [v_lo, v_hi] and |w| <= w_max.
-  Command actuated(const Command& c, int slot, double v_lo, double v_hi, double w_max) const;
+  Command actuated(const Command& c, int slot, double v_lo, double v_hi, double w_max, int robot = 0) const;
   /// The noise counter of this decision's `slot` (noiseUniform, noiseNormal), and its normal draw.
-  uint64_t noiseCounter(int slot) const;
-  double noiseNormal(int slot) const;
+  /// `robot`: 0 for the leader and the first follower, k for follower k (its own counters).
+  uint64_t noiseCounter(int slot, int robot = 0) const;
+  double noiseNormal(int slot, int robot = 0) const;
   /// A range `r` of LiDAR ray `ray` (the front fan's, then the rear rays) as sensed: noise, or a dropout.
   double sensedRange(double r, size_t ray) const;
   /// kFollower sensing: appends the follower's clearance and the follower and rear rays to `o`.
@@ -274,33 +302,66 @@ class FormationEnv {
   /// step()'s physics: the decision's substeps of both robots under `cmd` until the episode
   /// ends; adds the bonus of each gate the leader crosses to `gate_bonus`.
   void simulate(const Command& cmd, double& gate_bonus);
-  /// The outcome after a substep: a collision, out of bounds, the goal after every gate, or running.
-  Outcome substepOutcome(double leader_clearance, double follower_clearance) const;
+  /// The outcome after a substep: a collision (which robots: hit_robot_, hit_partner_), out of
+  /// bounds, the goal after every gate, or running.
+  Outcome substepOutcome(double leader_clearance);
   /// The shaping terms of the decision just simulated (paper eq. 1-3), but for the gate bonus.
   void shapeReward(const Command& cmd, double prev_w, double gained, RewardTerms& t) const;
   /// The terminal term and flags of `out` once the outcome is known; a timeout ends the episode.
   void settleOutcome(StepResult& out);
   /// fairStart() on the current map (sampleStart has set it once for all its candidates).
   bool followerStaysClear(const Pose2& leader, const Pose2& follower) const;
+  /// One of the world's followers: its pose, as perceived, its PD law and delay line, fed the
+  /// leader's pose (the first follower, a wedge's) or its predecessor's (a chain's).
+  struct Trailer {
+    Pose2 pose, perceived;
+    PdFollower pd;
+    PoseDelayLine line;
+    PoseDelayLine behind;           ///< a wedge's follower k >= 1: its predecessor's poses (the column it closes to)
+    double obs_m = 0, clear_m = 0;  ///< centre distance to the map; least rim clearance of the decision
+    double step_clear_m = 0;        ///< rim clearance at the last physics step
+  };
+  /// The followers' physics step, the leader being at `leader` after its own: each computes its
+  /// command from its delay line as it was (actuated under noise when `actuate`), moves, and its
+  /// line takes in its source's new pose. `squeeze`: the wedge's opening, set from the delayed leader.
+  void stepFollowers(std::vector<Trailer>& fs, const Pose2& leader, double& squeeze, bool actuate) const;
+  /// The pose follower k's PD law tracks: its delay line's pose; a wedge's slot k >= 1, the leader's
+  /// shifted to the slot, blended by `squeeze` with its predecessor's (0: tracks it as in a chain).
+  Pose2 seenBy(const std::vector<Trailer>& fs, int k, double squeeze) const;
+  /// What a wedge's follower k >= 1 tracks, from the leader's pose and that of the follower ahead.
+  Pose2 wedgeSeen(const Pose2& leader, const Pose2& ahead, double d_des_m, int k, double squeeze) const;
+  /// The wedge's opening for a leader pose (1 for a chain or one follower).
+  double squeezeAt(const Pose2& leader) const;
+  /// New followers of `model` at `leader` and the given follower poses, their lines full of their sources.
+  std::vector<Trailer> makeTrailers(const FollowerSettings& model, const Pose2& leader,
+                                    const std::vector<Pose2>& poses) const;
+  /// A delay line of `need` poses from the end of the leader's trail (its oldest repeated before it).
+  static std::deque<Pose2> lineFromTrail(const std::deque<Pose2>& trail, size_t need);
+  /// A chain follower k's delay line in a restart, from its predecessor's perceived poses in `view`.
+  std::deque<Pose2> predecessorLine(const LeaderView& view, size_t k, size_t need) const;
+  /// Whether a follower at `p` is in bounds and clear of the map.
+  bool clearSpot(const Vec2& p) const;
   /// Distance of a point to the edge of the map's bounds (negative outside).
   double boundsDistance(const Vec2& p) const;
 
   EnvSettings s_;
-  EpisodeConditions cond_;  ///< the episode's true follower (pd_ and the delay line use it) and noise
+  EpisodeConditions cond_;  ///< the episode's true follower (every follower's PD law and delay line) and noise
   int fixed_delay_ = -1;    ///< the delay sweep's true delay; -1: the conditions'
-  Pose2 perceived_;         ///< the follower as sensed (follower_ without noise)
   std::vector<double> sensed_lidar_m_;  ///< lidar_m_ as sensed
   std::deque<Pose2> trail_;  ///< the leader's last poses (LeaderView::trail)
   Map map_;
   std::unique_ptr<CollisionWorld> world_;
-  PdFollower pd_;
-  PoseDelayLine delay_line_;
-  Pose2 leader_, follower_;
+  std::vector<Trailer> followers_;  ///< 1 to 4; the true follower model (cond_.follower) drives each
+  double squeeze_ = 1.0;            ///< the wedge's opening at the last physics step
+  int hit_robot_ = -1, hit_partner_ = -1;
+  std::vector<std::deque<Pose2>> seen_;  ///< per follower, as perceived at the last decisions (LeaderView::follower_trails)
+  void rememberSeen(bool restart);       ///< seen_: each follower's perceived pose appended, or (restart) filling it
+  Pose2 leader_;
   Command last_cmd_;
   Observation obs_{};
   int decision_ = 0, next_gate_ = 0;
   Outcome outcome_ = Outcome::kRunning;
-  double follower_obs_m_ = 0, leader_clear_m_ = 0, follower_clear_m_ = 0;
+  double leader_clear_m_ = 0;
   std::vector<double> lidar_m_, lidar_angles_;
   std::vector<double> follower_ray_angles_, follower_rays_m_, rear_angles_, rear_rays_m_;
   bool pathGuided() const { return s_.guidance.mode == Guidance::kPath && guide_.active(); }

@@ -47,8 +47,8 @@ def _observation_space(core):
 class Env(_core.EnvCore):
     """One leader-follower world with Gymnasium's API.
 
-    Env(maps="hard", seed=None, delay=None, conditions="nominal", followers=1, sensing="paper",
-        guidance="gate", actions="golden", stack=1, backend="bullet", max_decisions=400,
+    Env(maps="hard", seed=None, delay=None, conditions="nominal", followers=1, formation="chain",
+        sensing="paper", guidance="gate", actions="golden", stack=1, backend="bullet", max_decisions=400,
         guidance_lookahead_m=1.5, guidance_margin_m=0.1, render_mode="rgb_array")
 
     maps: easy, medium, hard, generalization (or paper), varied, suite, clutter, a map file or folder, a
@@ -59,17 +59,20 @@ class Env(_core.EnvCore):
     sensing="follower"), `stack` of them oldest first; actions index the table (40 by default);
     the reward is eq. 8's. guidance="path" points the waypoint along the map's reference path,
     guidance_lookahead_m ahead, the path keeping guidance_margin_m beyond the robot's radius.
+    followers: 1 to 4 in a formation="chain" or "wedge" (docs/formations.md); the observation shows
+    the first follower, as the paper's does.
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 5}
 
-    def __init__(self, maps="hard", seed=None, delay=None, conditions="nominal", followers=1, sensing="paper",
+    def __init__(self, maps="hard", seed=None, delay=None, conditions="nominal", followers=1, formation="chain",
+                 sensing="paper",
                  guidance="gate", actions="golden", stack=1, backend="bullet", max_decisions=400,
                  guidance_lookahead_m=1.5, guidance_margin_m=0.1, render_mode="rgb_array"):
         if render_mode not in (None, "rgb_array"):
             raise ValueError(f"render_mode must be 'rgb_array' or None, got {render_mode!r}")
         super().__init__(maps=maps, seed=seed, delay=delay, conditions=conditions, followers=followers,
-                         sensing=sensing, guidance=guidance, actions=actions, stack=stack, backend=backend,
+                         formation=formation, sensing=sensing, guidance=guidance, actions=actions, stack=stack, backend=backend,
                          max_decisions=max_decisions, guidance_lookahead_m=guidance_lookahead_m,
                          guidance_margin_m=guidance_margin_m)
         self.render_mode = render_mode
@@ -114,12 +117,13 @@ class VectorEnv(_core.VectorCore):
     metadata = {"render_modes": ["rgb_array"], "autoreset_mode": "next_step"}
 
     def __init__(self, num_envs, threads=None, autoreset_mode="next_step", maps="hard", seed=None, delay=None,
-                 conditions="nominal", followers=1, sensing="paper", guidance="gate", actions="golden", stack=1,
+                 conditions="nominal", followers=1, formation="chain",
+                 sensing="paper", guidance="gate", actions="golden", stack=1,
                  backend="bullet", max_decisions=400, guidance_lookahead_m=1.5, guidance_margin_m=0.1):
         if threads is None:
             threads = max(1, min(os.cpu_count() or 1, 256))
         super().__init__(num_envs, threads, autoreset_mode, maps=maps, seed=seed, delay=delay, conditions=conditions,
-                         followers=followers, sensing=sensing, guidance=guidance, actions=actions, stack=stack,
+                         followers=followers, formation=formation, sensing=sensing, guidance=guidance, actions=actions, stack=stack,
                          backend=backend, max_decisions=max_decisions, guidance_lookahead_m=guidance_lookahead_m,
                          guidance_margin_m=guidance_margin_m)
         self.autoreset_mode = autoreset_mode

@@ -108,7 +108,9 @@ def test_render_returns_an_rgb_image():
 BAD_ENVS = [  # (arguments, exception, what its message says)
     ({"maps": "nowhere"}, ValueError, "no such map"),
     ({"delay": 101}, ValueError, "delay must be in"),
-    ({"followers": 3}, ValueError, "followers must be 1"),
+    ({"followers": 5}, ValueError, r"followers must be in \[1, 4\]"),
+    ({"followers": 0}, ValueError, r"followers must be in \[1, 4\]"),
+    ({"formation": "circle"}, ValueError, "formation must be chain or wedge"),
     ({"sensing": "sonar"}, ValueError, "sensing"),
     ({"stack": 0}, ValueError, "stack must be in"),
     ({"conditions": "stormy"}, ValueError, "conditions"),
@@ -147,3 +149,16 @@ def test_bad_calls_raise():
     with pytest.raises(ValueError, match="seed must be a non-negative"):
         env.reset(seed=-1)
     env.step(np.int64(3))  # numpy integers are integers
+
+
+def test_several_followers_step_and_render():
+    for formation in ("chain", "wedge"):
+        env = fb.Env(maps="suite", seed=3, followers=3, formation=formation)
+        obs, info = env.reset()
+        assert obs.shape == env.observation_space.shape  # the paper's observation: the first follower
+        for _ in range(20):
+            obs, reward, terminated, truncated, info = env.step(4)
+            if terminated or truncated:
+                break
+        assert np.isfinite(reward)
+        assert env.render().ndim == 3
