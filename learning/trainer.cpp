@@ -61,6 +61,8 @@ std::vector<SettingField> settingFields(TrainSettings& s) {
       {"guidance-lookahead", "path guidance: how far ahead of the leader's progress the waypoint lies [m]", &s.guidance_lookahead},
       {"sensing", "what the leader observes: paper (its 36 features) or follower (adds the follower's clearance, 12 rays around the follower and 8 leader rays behind the LiDAR's fan); recorded in the model", &s.sensing},
       {"conditions", "condition set each training and validation episode draws its follower and noise from (domain randomisation): nominal|realistic|harsh (data/conditions/NAME.yaml) or a .yaml file", &s.conditions},
+      {"followers", "followers of the leader in every training and validation episode, 1 to 4 (the observation shows the first); recorded in the model", &s.followers},
+      {"formation", "their shape: chain (each follows the one ahead) or wedge (slots in the leader's frame, closing to a column in passages)", &s.formation},
       {"formation-weight", "what the formation term charges per metre of |d_pair - d_des| each decision (the paper's: 0.3); more makes a leader that outruns its follower pay for it", &s.formation_weight},
       {"formation-cap", "the formation term's cap on |d_pair - d_des| [m]; the paper's 1 m stops charging a leader that outruns its follower", &s.formation_cap},
       {"max-speed", "the leader's top linear speed [m/s]: faster actions of the table are lowered to it, recorded in the model (the paper's table: 0.5; the follower is capped at 0.45)", &s.max_speed},
@@ -223,6 +225,8 @@ void validate(const TrainSettings& s) {
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(std::string("--conditions: ") + e.what());
   }
+  need(s.followers >= 1 && s.followers <= kMaxFollowers, "--followers must be in [1, 4]");
+  need(s.formation == "chain" || s.formation == "wedge", "--formation must be chain or wedge");
   need(s.formation_weight >= 0 && s.formation_weight <= 10, "--formation-weight must be in [0, 10]");
   need(s.formation_cap > 0 && s.formation_cap <= 20, "--formation-cap must be in (0, 20]");
   const double top = std::max(topSpeed(goldenRatioActions()), topSpeed(evenlySpacedActions()));
@@ -268,6 +272,8 @@ EnvSettings envSettingsFor(const TrainSettings& s, const AgentDesign& d) {
   es.guidance = {parseGuidance(s.guidance), s.guidance_lookahead, s.guidance_margin};
   es.sensing = parseSensing(s.sensing);
   es.conditions = loadConditions(s.conditions, findDataDir());
+  es.formation.followers = static_cast<int>(s.followers);
+  es.formation.shape = parseFormation(s.formation);
   return es;
 }
 

@@ -52,6 +52,8 @@ struct TrainSettings {
   std::string sensing = "paper";   ///< what the leader senses: paper (36 features) or follower (57)
   std::string conditions = "nominal";  ///< the condition set every training and validation episode
                                        ///< draws from (SPEC section 10): a name or a .yaml file
+  int64_t followers = 1;           ///< followers in every training and validation episode (SPEC section 11)
+  std::string formation = "chain"; ///< their shape: chain or wedge
   double formation_weight = 0.3;   ///< r_form's weight per metre of |d_pair - d_des| (paper: 0.3)
   double formation_cap = 1.0;      ///< r_form's cap on |d_pair - d_des| [m] (paper: 1 m, where a
                                    ///< leader that outruns its follower stops paying for it)

@@ -32,7 +32,7 @@ fb_torch_test(test_eval fb_eval)
 # Command-line behaviour: bad input, outputs, determinism, map generation.
 foreach(case compare_unknown_controller compare_followers compare_conditions compare_presets readme_blocks compare_controller_text atomic_writes_sync train_leader_damaged_checkpoint compare_unknown_parameter compare_bad_numbers compare_missing_map
         compare_malformed_map compare_bad_model compare_unwritable_out compare_writes_outputs
-        compare_delay_sweep compare_ompl_log compare_unknown_maps compare_suite compare_models_side_by_side make_maps_deterministic make_maps_suite make_maps_clutter make_maps_scale train_leader_bad_input train_leader_kill_resume train_leader_average train_leader_throughput train_leader_preset train_leader_nstep_resume train_leader_learner train_leader_gemm train_leader_resume_path study_merge paired_script plot_runs plot_training stability_script selection_script docs_links tree_size help)
+        compare_delay_sweep compare_ompl_log compare_unknown_maps compare_suite compare_models_side_by_side make_maps_deterministic make_maps_suite make_maps_clutter make_maps_scale train_leader_bad_input train_leader_kill_resume train_leader_average train_leader_throughput train_leader_preset train_leader_nstep_resume train_leader_learner train_leader_gemm train_leader_followers train_leader_resume_path study_merge paired_script plot_runs plot_training stability_script selection_script docs_links tree_size help)
   add_test(NAME cli.${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh ${case}
            $<TARGET_FILE_DIR:compare> ${PROJECT_SOURCE_DIR})
 endforeach()

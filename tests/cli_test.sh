@@ -417,7 +417,9 @@ PY
     expect_error "--formation-weight must be in" "$bin/train_leader" --formation-weight -0.1 --out "$work/t"
     expect_error "--max-speed must be in (0, 0.5]" "$bin/train_leader" --max-speed 0.6 --out "$work/t"
     expect_error "--max-speed must be a finite number" "$bin/train_leader" --max-speed nan --out "$work/t"
-    expect_error "--sensing must be paper or follower" "$bin/train_leader" --sensing sonar --out "$work/t" ;;
+    expect_error "--sensing must be paper or follower" "$bin/train_leader" --sensing sonar --out "$work/t"
+    expect_error "--followers must be in \[1, 4\]" "$bin/train_leader" --followers 5 --out "$work/t"
+    expect_error "--formation must be chain or wedge" "$bin/train_leader" --formation ring --out "$work/t" ;;
   train_leader_resume_path)
     # A path-guided run with follower sensing in suite rooms stopped by --max-minutes and resumed
     # gives the bytes of the uninterrupted run: the guide's progress and route and the 57-feature
@@ -437,6 +439,21 @@ PY
     "$bin/train_leader" "${args[@]}" --out "$work/a" --stop-after 60 --update-threads 2 >/dev/null 2>&1 || fail "stopped run"
     [ "$(wc -l <"$work/a/training.csv")" -lt "$(wc -l <"$work/ref/training.csv")" ] || fail "the run was not interrupted"
     "$bin/train_leader" "${args[@]}" --out "$work/a" --resume --update-threads 2 >/dev/null 2>&1 || fail "resume"
+    for f in training.csv validation.csv model_last.pt; do
+      cmp -s "$work/ref/$f" "$work/a/$f" || fail "$f differs from the uninterrupted run"
+    done ;;
+  train_leader_followers)
+    # A curriculum with a wedge of three stopped and resumed gives the bytes of the uninterrupted
+    # run (every follower's state is in the saved environments), and the model records its formation.
+    args=(--curriculum --layouts suite --followers 3 --formation wedge --phase1-end 0.05 --phase2-end 0.15
+          --episodes 120 --envs 4 --hidden 32 --head 16 --buffer 4000 --batch 32 --learning-starts 64
+          --validate-every 60 --validation-episodes 3)
+    "$bin/train_leader" "${args[@]}" --out "$work/ref" --update-threads 1 >/dev/null 2>&1 || fail "uninterrupted run"
+    grep -aq 'followers: 3' "$work/ref/model_last.pt" && grep -aq 'formation: wedge' "$work/ref/model_last.pt" ||
+      fail "model_last.pt does not record its formation"
+    "$bin/train_leader" "${args[@]}" --out "$work/a" --stop-after 50 --update-threads 1 >/dev/null 2>&1 || fail "stopped run"
+    [ "$(wc -l <"$work/a/training.csv")" -lt "$(wc -l <"$work/ref/training.csv")" ] || fail "the run was not interrupted"
+    "$bin/train_leader" "${args[@]}" --out "$work/a" --resume --update-threads 1 >/dev/null 2>&1 || fail "resume"
     for f in training.csv validation.csv model_last.pt; do
       cmp -s "$work/ref/$f" "$work/a/$f" || fail "$f differs from the uninterrupted run"
     done ;;

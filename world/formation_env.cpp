@@ -167,6 +167,11 @@ std::pair<Pose2, Pose2> FormationEnv::sampleStart(const Map& map, std::mt19937_6
     Pose2 L{u(map.start.x[0], map.start.x[1]), u(map.start.y[0], map.start.y[1]),
             u(map.start.yaw[0], map.start.yaw[1])};
     if (!inBounds(L.position()) || world_->clearance({L.position(), r}, 0.1) <= 0.0) continue;
+    if (s_.formation.several()) {  // a formation starts on its targets, at rest, where it fits
+      const Vec2 t = virtualTarget(L, s_.follower.d_des_m);
+      const Pose2 F{t.x(), t.y(), L.theta};
+      if (clearSpot(F.position()) && followerStaysClear(L, F)) return {L, F};
+    }
     for (int k = 0; k < 50; ++k) {
       const double dmax = std::max(map.start.follower_max_distance_m, s_.d_safe_m);
       const double d = u(std::min(s_.d_safe_m, dmax), dmax);

@@ -270,7 +270,10 @@ class FormationEnv {
   std::unique_ptr<FormationEnv> copy() const;
 
   /// Draws a fair start (leader in the map's start region, follower behind it, both clear of the
-  /// map, and fairStart() holds). Throws StartError when the start region admits none.
+  /// map, and fairStart() holds). With several followers, the first stands on its target d_des
+  /// behind the drawn leader, facing as it does, where that start is fair (else it is drawn as the
+  /// one follower is), and the others on theirs (formationStart): the formation starts at rest.
+  /// Throws StartError when the start region admits none.
   std::pair<Pose2, Pose2> sampleStart(const Map& map, std::mt19937_64& rng);
   /// Whether the follower stays clear of the map, the bounds and the leader for fair_start_s
   /// while the leader stands still at `leader` (the same PD law and delay line as step()).
