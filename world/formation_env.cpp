@@ -239,7 +239,9 @@ bool FormationEnv::followerStaysClear(const Pose2& leader, const Pose2& follower
   std::vector<Trailer> fs = makeTrailers(s_.follower, leader, poses);
   Pose2 L = leader;
   double squeeze = 1.0;
-  const int steps = static_cast<int>(std::ceil(s_.fair_start_s / s_.physics_dt_s - 1e-9));
+  // Each follower reacts a delay after the one ahead: the window grows by half for each one more.
+  const double window_s = s_.fair_start_s * (1.0 + 0.5 * static_cast<double>(fs.size() - 1));
+  const int steps = static_cast<int>(std::ceil(window_s / s_.physics_dt_s - 1e-9));
   for (int k = 0; k < steps; ++k) {
     L = integrateUnicycle(L, 0.0, 0.0, s_.physics_dt_s);
     stepFollowers(fs, L, squeeze, false);
@@ -261,8 +263,9 @@ std::vector<FormationEnv::Trailer> FormationEnv::makeTrailers(const FollowerSett
     fs[k].pose = fs[k].perceived = poses[k];
     fs[k].pd = PdFollower(model);
     const bool chained = k > 0 && s_.formation.shape == FormationShape::kChain;
-    fs[k].line.reset(chained ? poses[k - 1] : leader, model.delay_decisions * s_.substeps);
-    if (k > 0 && !chained) fs[k].behind.reset(poses[k - 1], model.delay_decisions * s_.substeps);
+    const int delay = model.delay_decisions * s_.substeps;
+    fs[k].line.reset(chained ? poses[k - 1] : leader, delay + (chained ? kTrailSteps : 0));
+    if (k > 0 && !chained) fs[k].behind.reset(poses[k - 1], delay + kTrailSteps);
   }
   return fs;
 }
@@ -278,8 +281,27 @@ double FormationEnv::squeezeAt(const Pose2& leader) const {
 
 Pose2 FormationEnv::seenBy(const std::vector<Trailer>& fs, int k, double squeeze) const {
   const Trailer& f = fs[static_cast<size_t>(k)];
-  if (k == 0 || s_.formation.shape == FormationShape::kChain) return f.line.delayed();
-  return wedgeSeen(f.line.delayed(), f.behind.delayed(), f.pd.settings().d_des_m, k, squeeze);
+  if (k == 0) return f.line.delayed();
+  const double d = f.pd.settings().d_des_m;
+  if (s_.formation.shape == FormationShape::kChain) return trailPose(f.line, d);
+  return wedgeSeen(f.line.delayed(), trailPose(f.behind, d), d, k, squeeze);
+}
+
+Pose2 FormationEnv::trailPose(const PoseDelayLine& trail, double d) const {
+  // The newest pose received is kTrailSteps from the oldest (the delay's poses are still on the way).
+  const std::deque<Pose2>& p = trail.poses();
+  size_t i = std::min(static_cast<size_t>(kTrailSteps), p.size() - 1);
+  double left = d;
+  for (; i > 0; --i) {
+    const double step = (p[i].position() - p[i - 1].position()).norm();
+    if (step >= left) {
+      const Vec2 at = p[i].position() + (left / step) * (p[i - 1].position() - p[i].position());
+      return {at.x() + d, at.y(), 0.0};  // its virtual target d_des behind is `at`
+    }
+    left -= step;
+  }
+  const Vec2 at = virtualTarget(p[0], left);  // a trail shorter than d_des: on behind its oldest pose
+  return {at.x() + d, at.y(), 0.0};
 }
 
 Pose2 FormationEnv::wedgeSeen(const Pose2& leader, const Pose2& ahead, double d, int k, double squeeze) const {
@@ -401,8 +423,13 @@ void FormationEnv::restoreState(const Map& map, const std::vector<double>& v) {
   const size_t kExtras = 19 + (path ? 4 : 0) + (drawn ? 8 : 0), kTrailerState = 8;
   const size_t kFixed = kExtras + kTrailerState * (n - 1);
   const size_t head = kFixed + lidar_m_.size() + obs_.size();
-  const size_t lines = s_.formation.shape == FormationShape::kWedge ? 2 * n - 1 : n;  // a wedge's followers: two each
-  if (v.size() < head + 3 * lines || (v.size() - head) % (3 * lines) != 0)
+  // Every follower's delay line, a wedge's followers after the first with the trail of the one
+  // ahead beside it; a trail holds kTrailSteps poses more than a delay line.
+  const bool wedge = s_.formation.shape == FormationShape::kWedge;
+  const size_t trails = n - 1, lines = n + (wedge ? n - 1 : 0);
+  const size_t tail = v.size() >= head ? (v.size() - head) : 0;
+  const size_t trail_extra = 3 * trails * static_cast<size_t>(kTrailSteps);
+  if (tail < 3 * lines + trail_extra || (tail - trail_extra) % (3 * lines) != 0)
     throw std::invalid_argument("not a saved environment state");
   if (path && v[22] != s_.guidance.lookahead_m)
     throw std::invalid_argument("not a saved environment state of these guidance settings");
@@ -459,15 +486,15 @@ void FormationEnv::restoreState(const Map& map, const std::vector<double>& v) {
   size_t k = kFixed;
   for (double& x : lidar_m_) x = v[k++];
   for (float& x : obs_) x = static_cast<float>(v[k++]);
-  const size_t per_line = (v.size() - head) / (3 * lines);
-  auto readLine = [&] {
+  const size_t per_line = (tail - trail_extra) / (3 * lines);
+  auto readLine = [&](bool trail) {
     std::deque<Pose2> line;
-    for (size_t i = 0; i < per_line; ++i, k += 3) line.push_back({v[k], v[k + 1], v[k + 2]});
+    for (size_t i = 0; i < per_line + (trail ? kTrailSteps : 0); ++i, k += 3) line.push_back({v[k], v[k + 1], v[k + 2]});
     return line;
   };
   for (size_t f = 0; f < n; ++f) {
-    std::deque<Pose2> line = readLine();
-    if (f > 0 && s_.formation.shape == FormationShape::kWedge) followers_[f].behind.restore(readLine());
+    std::deque<Pose2> line = readLine(f > 0 && !wedge);
+    if (f > 0 && wedge) followers_[f].behind.restore(readLine(true));
     if (f == 0) {
       // The trail: the delay line's poses, the oldest repeated before them (no controller's decision
       // depends on a restored world's trail: training checkpoints restore, controllers restart).
@@ -499,8 +526,9 @@ void FormationEnv::restartFrom(const LeaderView& view, const Pose2* follower_bef
     Trailer& f = followers_[k];
     f.pose = k == 0 || k >= view.followers.size() ? view.follower : view.followers[k];
     const bool chained = k > 0 && s_.formation.shape == FormationShape::kChain;
-    f.line.restore(chained ? predecessorLine(view, k, need) : lineFromTrail(t, need));
-    if (k > 0 && !chained) f.behind.restore(predecessorLine(view, k, need));
+    const size_t trail = need + static_cast<size_t>(kTrailSteps);
+    f.line.restore(chained ? predecessorLine(view, k, trail) : lineFromTrail(t, need));
+    if (k > 0 && !chained) f.behind.restore(predecessorLine(view, k, trail));
     if (k == 0) {
       f.pd.prime(f.pose, f.line.delayed(), rate ? *follower_before : f.pose, seen_before, rate ? s_.substeps : 0);
     } else {  // the others' derivative terms start from their errors now

@@ -319,8 +319,8 @@ class FormationEnv {
   struct Trailer {
     Pose2 pose, perceived;
     PdFollower pd;
-    PoseDelayLine line;
-    PoseDelayLine behind;           ///< a wedge's follower k >= 1: its predecessor's poses (the column it closes to)
+    PoseDelayLine line;             ///< a chain's follower k >= 1: the trail of the one ahead
+    PoseDelayLine behind;           ///< a wedge's follower k >= 1: the trail of the one ahead (its column)
     double obs_m = 0, clear_m = 0;  ///< centre distance to the map; least rim clearance of the decision
     double step_clear_m = 0;        ///< rim clearance at the last physics step
   };
@@ -328,11 +328,20 @@ class FormationEnv {
   /// command from its delay line as it was (actuated under noise when `actuate`), moves, and its
   /// line takes in its source's new pose. `squeeze`: the wedge's opening, set from the delayed leader.
   void stepFollowers(std::vector<Trailer>& fs, const Pose2& leader, double& squeeze, bool actuate) const;
-  /// The pose follower k's PD law tracks: its delay line's pose; a wedge's slot k >= 1, the leader's
-  /// shifted to the slot, blended by `squeeze` with its predecessor's (0: tracks it as in a chain).
+  /// The pose follower k's PD law tracks: the first follower's, its delay line's pose; a chain's
+  /// k >= 1, trailPose of the one ahead; a wedge's k >= 1, the leader's shifted to the slot,
+  /// blended by `squeeze` with that trail pose (0: it follows as in a chain).
   Pose2 seenBy(const std::vector<Trailer>& fs, int k, double squeeze) const;
   /// What a wedge's follower k >= 1 tracks, from the leader's pose and that of the follower ahead.
   Pose2 wedgeSeen(const Pose2& leader, const Pose2& ahead, double d_des_m, int k, double squeeze) const;
+  /// Physics steps of the trail of the one ahead that a following follower keeps beyond its delay
+  /// (3 s: at least d_des of travel at 0.3 m/s).
+  static constexpr int kTrailSteps = 60;
+  /// A pose whose virtual target lies d_des back along the trail of the one ahead, as received
+  /// (the poses of its trail, but for the delay's newest): the follower follows the path the one
+  /// ahead drove, not a point behind its heading (which swings and cuts corners down a chain).
+  /// Where the trail is shorter than d_des, the target continues behind its oldest pose.
+  Pose2 trailPose(const PoseDelayLine& trail, double d_des_m) const;
   /// The wedge's opening for a leader pose (1 for a chain or one follower).
   double squeezeAt(const Pose2& leader) const;
   /// New followers of `model` at `leader` and the given follower poses, their lines full of their sources.
