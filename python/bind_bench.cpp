@@ -30,7 +30,8 @@ std::vector<std::string> names(py::handle h, const char* what) {
 
 CompareRequest request(py::handle controllers, py::handle maps, py::handle episodes, py::handle seed, py::handle delay,
                        py::handle delays, const std::string& conditions, py::handle model, py::handle threads,
-                       const std::string& backend, bool leader_only, py::handle trajectories) {
+                       const std::string& backend, bool leader_only, py::handle followers, const std::string& formation,
+                       py::handle trajectories) {
   CompareRequest r;
   r.controllers = names(controllers, "controllers");
   r.maps = names(maps, "maps");
@@ -46,6 +47,8 @@ CompareRequest request(py::handle controllers, py::handle maps, py::handle episo
   r.threads = smallInteger(threads, "threads");
   r.backend = backend;
   r.leader_only = leader_only;
+  r.followers = smallInteger(followers, "followers");
+  r.formation = formation;
   r.trajectories = smallInteger(trajectories, "trajectories");
   return r;
 }
@@ -81,25 +84,28 @@ py::dict episodeDict(const EpisodeResult& e) {
 #define FB_BENCH_ARGS                                                                                          \
   py::arg("maps") = "hard", py::arg("episodes") = 500, py::arg("seed") = 1, py::arg("delay") = py::none(),    \
   py::arg("delays") = py::none(), py::arg("conditions") = "nominal", py::arg("model") = py::none(),           \
-  py::arg("threads") = 2, py::arg("backend") = "bullet", py::arg("leader_only") = false
+  py::arg("threads") = 2, py::arg("backend") = "bullet", py::arg("leader_only") = false, py::arg("followers") = 1, \
+  py::arg("formation") = "chain"
 
 void bindBench(py::module_& m) {
   m.def("compare_json", [](py::handle controllers, py::handle maps, py::handle episodes, py::handle seed, py::handle delay,
                            py::handle delays, const std::string& conditions, py::handle model, py::handle threads,
-                           const std::string& backend, bool leader_only) {
+                           const std::string& backend, bool leader_only, py::handle followers,
+                           const std::string& formation) {
           const Comparison c = run(request(controllers, maps, episodes, seed, delay, delays, conditions, model, threads,
-                                           backend, leader_only, py::int_(0)));
+                                           backend, leader_only, followers, formation, py::int_(0)));
           return summaryJson(c.runs, c.paired);
         },
         py::arg("controllers"), FB_BENCH_ARGS, "compare's summary.json text");
   m.def("episodes", [](py::handle controller, py::handle maps, py::handle episodes, py::handle seed, py::handle delay,
                        py::handle delays, const std::string& conditions, py::handle model, py::handle threads,
-                       const std::string& backend, bool leader_only, py::handle trajectories) {
+                       const std::string& backend, bool leader_only, py::handle followers, const std::string& formation,
+                       py::handle trajectories) {
           if (!py::isinstance<py::str>(controller)) throw py::type_error("controller must be a string");
           if (!py::isinstance<py::str>(maps)) throw py::type_error("maps must be a string");
           if (!delays.is_none()) throw std::invalid_argument("episodes() takes one delay, not delays");
           const Comparison c = run(request(controller, maps, episodes, seed, delay, delays, conditions, model, threads,
-                                           backend, leader_only, trajectories));
+                                           backend, leader_only, followers, formation, trajectories));
           if (c.runs.size() != 1) throw std::invalid_argument("episodes() takes one controller");
           py::list out;
           for (const EpisodeResult& e : c.episodes[0]) out.append(episodeDict(e));

@@ -765,6 +765,12 @@ PY
     cmp -s "$work/one.svg" "$work/named.svg" && fail "plot_runs --name: the legend did not change"
     [ -s "$work/fig.png" ] && [ -s "$work/fig.svg" ] || fail "figure files"
     expect_error "no such file" "$bin/plot_runs" --out "$work/x" "$work/none"
+    # success against the number of followers: a point per run at its followers
+    "$bin/compare" --controllers apf --maps suite --episodes 10 --followers 3 --out "$work/f3" --quiet >/dev/null || fail "compare f3"
+    "$bin/plot_runs" --against followers --out "$work/nf" "$work/b" "$work/f3" 2>"$work/err" || { cat "$work/err"; fail "plot_runs --against followers"; }
+    grep -q "1 leaders" "$work/err" && [ -s "$work/nf.png" ] || fail "one leader at 1 and 3 followers"
+    expect_error "a second run of 'apf' with 3 followers" "$bin/plot_runs" --against followers --out "$work/x" "$work/f3" "$work/f3/summary.json"
+    expect_error "--against must be difficulty or followers" "$bin/plot_runs" --against delay --out "$work/x" "$work/b"
     printf 'runs: [' >"$work/bad.json"
     expect_error "not a readable summary.json" "$bin/plot_runs" --out "$work/x" "$work/bad.json"
     expect_error "no run with difficulty bins on hard" "$bin/plot_runs" --maps hard --out "$work/x" "$work/a"

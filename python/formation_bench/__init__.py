@@ -144,20 +144,22 @@ class VectorEnv(_core.VectorCore):
 
 
 def compare(controllers, maps="hard", episodes=500, seed=1, delay=None, delays=None, conditions="nominal",
-            model=None, threads=2, backend="bullet", leader_only=False):
+            model=None, threads=2, backend="bullet", leader_only=False, followers=1, formation="chain"):
     """Runs controllers over the same episodes as `compare` does and returns its summary.json as
     plain dicts: {"format", "runs": [...], "paired": [...]}. controllers and maps: a name or a
-    list (presets, NAME:key=value specs; map sets, files, folders)."""
+    list (presets, NAME:key=value specs; map sets, files, folders). followers: 1 to 4 in a
+    formation="chain" or "wedge"."""
     return json.loads(_core.compare_json(controllers, maps=maps, episodes=episodes, seed=seed, delay=delay,
                                          delays=delays, conditions=conditions, model=model, threads=threads,
-                                         backend=backend, leader_only=leader_only))
+                                         backend=backend, leader_only=leader_only, followers=followers,
+                                         formation=formation))
 
 
 def episodes(controller, maps="hard", episodes=10, seed=1, delay=None, conditions="nominal", model=None, threads=2,
-             backend="bullet", leader_only=False, trajectories=0):
+             backend="bullet", leader_only=False, followers=1, formation="chain", trajectories=0):
     """One controller's episodes as the evaluator scores them: a dict per episode (outcome,
     decisions, clearances, formation error, ...), the first `trajectories` (at most 20) with their
     poses per decision as arrays (decisions + 1, 3) under "leader_traj" and "follower_traj"."""
     return _core.episodes(controller, maps=maps, episodes=episodes, seed=seed, delay=delay, conditions=conditions,
                           model=model, threads=threads, backend=backend, leader_only=leader_only,
-                          trajectories=trajectories)
+                          followers=followers, formation=formation, trajectories=trajectories)

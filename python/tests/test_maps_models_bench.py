@@ -114,3 +114,12 @@ def test_readme_python_blocks_run():
     for b in blocks:
         with contextlib.redirect_stdout(io.StringIO()):
             exec(compile(b, "README.md", "exec"), {})
+
+
+def test_compare_with_several_followers():
+    s = fb.compare("apf", maps="hard", episodes=3, followers=2, formation="wedge")
+    run = s["runs"][0]
+    assert run["followers"] == 2 and run["formation"] == "wedge"
+    assert len(run["per_follower"]) == 2
+    with pytest.raises(ValueError, match="followers must be in"):
+        fb.compare("apf", maps="hard", episodes=2, followers=7)
