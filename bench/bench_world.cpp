@@ -12,9 +12,9 @@
 
 namespace {
 
-void BM_EnvStep(benchmark::State& state, const char* backend) {
-  fb::EnvSettings s;
-  s.collision_backend = backend;
+/// Leader decisions of a world of settings `s` on the hard map, a random turn each, a new episode
+/// after each end.
+void stepHard(benchmark::State& state, const fb::EnvSettings& s) {
   fb::FormationEnv env(s);
   const fb::Map hard = fb::buildRoom(fb::fixedRoom("hard"));
   uint64_t seed = 1;
@@ -28,27 +28,22 @@ void BM_EnvStep(benchmark::State& state, const char* backend) {
   }
   state.SetItemsProcessed(state.iterations());
 }
+
+void BM_EnvStep(benchmark::State& state, const char* backend) {
+  fb::EnvSettings s;
+  s.collision_backend = backend;
+  stepHard(state, s);
+}
 BENCHMARK_CAPTURE(BM_EnvStep, bullet, "bullet");
 BENCHMARK_CAPTURE(BM_EnvStep, fcl, "fcl");
 
-/// One decision with range(0) followers in a chain (range(1) 0) or a wedge (1), on the open
-/// generalization-style hard map: the cost a formation adds (SPEC section 11).
+/// One decision with range(0) followers in a chain (range(1) 0) or a wedge (1): the cost a
+/// formation adds (SPEC section 11).
 void BM_EnvStepFollowers(benchmark::State& state) {
   fb::EnvSettings s;
   s.formation.followers = static_cast<int>(state.range(0));
   s.formation.shape = state.range(1) ? fb::FormationShape::kWedge : fb::FormationShape::kChain;
-  fb::FormationEnv env(s);
-  const fb::Map hard = fb::buildRoom(fb::fixedRoom("hard"));
-  uint64_t seed = 1;
-  env.reset(hard, seed);
-  std::mt19937_64 rng(3);
-  std::uniform_real_distribution<double> w(-1.0, 1.0);
-  for (auto _ : state) {
-    const fb::StepResult r = env.step({0.3, w(rng)});
-    benchmark::DoNotOptimize(r.reward);
-    if (r.terminated || r.truncated) env.reset(hard, ++seed);
-  }
-  state.SetItemsProcessed(state.iterations());
+  stepHard(state, s);
 }
 BENCHMARK(BM_EnvStepFollowers)->ArgsProduct({{1, 2, 3, 4}, {0, 1}})->ArgNames({"followers", "wedge"});
 
