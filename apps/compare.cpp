@@ -296,6 +296,11 @@ void writeSweepFigures(const Args& a, const Plan& p, const std::vector<fb::RunSu
   }
 }
 
+/// ", chain of 3" with several followers, else nothing: what a figure's title adds.
+std::string formationTitle(const fb::FormationSettings& f) {
+  return f.several() ? std::string(", ") + fb::formationName(f.shape) + " of " + std::to_string(f.followers) : "";
+}
+
 /// success_vs_difficulty*.png/.svg for each map set whose episodes span several difficulty bins
 /// (the first delay of a sweep). Returns the stems written.
 std::vector<std::string> writeDifficultyFigures(const Args& a, const Plan& p, const std::vector<fb::RunSummary>& runs,
@@ -323,8 +328,8 @@ std::vector<std::string> writeDifficultyFigures(const Args& a, const Plan& p, co
     const std::string stem =
         p.map_sets.size() == 1 ? "success_vs_difficulty" : "success_vs_difficulty_" + fb::safeName(set.name);
     fb::writeSuccessFigure(curves,
-                           {"success by map difficulty - " + set.name + " (" + std::to_string(a.episodes) +
-                                " episodes each, delay " + std::to_string(p.delays.front()) + ")",
+                           {"success by map difficulty - " + set.name + formationTitle(p.env.formation) + " (" +
+                                std::to_string(a.episodes) + " episodes each, delay " + std::to_string(p.delays.front()) + ")",
                             "difficulty bin (quintiles of the suite's difficulty index)", ticks},
                            out / stem);
     stems.push_back(stem);

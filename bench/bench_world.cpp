@@ -13,8 +13,8 @@
 namespace {
 
 /// Leader decisions of a world of settings `s` on the hard map, a random turn each, a new episode
-/// after each end.
-void stepHard(benchmark::State& state, const fb::EnvSettings& s) {
+/// after each end (timed with the decisions unless `untimed_resets`).
+void stepHard(benchmark::State& state, const fb::EnvSettings& s, bool untimed_resets = false) {
   fb::FormationEnv env(s);
   const fb::Map hard = fb::buildRoom(fb::fixedRoom("hard"));
   uint64_t seed = 1;
@@ -24,7 +24,10 @@ void stepHard(benchmark::State& state, const fb::EnvSettings& s) {
   for (auto _ : state) {
     const fb::StepResult r = env.step({0.3, w(rng)});
     benchmark::DoNotOptimize(r.reward);
-    if (r.terminated || r.truncated) env.reset(hard, ++seed);
+    if (!r.terminated && !r.truncated) continue;
+    if (untimed_resets) state.PauseTiming();
+    env.reset(hard, ++seed);
+    if (untimed_resets) state.ResumeTiming();
   }
   state.SetItemsProcessed(state.iterations());
 }
@@ -38,12 +41,14 @@ BENCHMARK_CAPTURE(BM_EnvStep, bullet, "bullet");
 BENCHMARK_CAPTURE(BM_EnvStep, fcl, "fcl");
 
 /// One decision with range(0) followers in a chain (range(1) 0) or a wedge (1): the cost a
-/// formation adds (SPEC section 11).
+/// formation adds to a step (SPEC section 11). Resets are not timed: with more followers and
+/// random turns episodes end within a few decisions, and a fair start of four followers
+/// simulates the whole formation for each candidate start.
 void BM_EnvStepFollowers(benchmark::State& state) {
   fb::EnvSettings s;
   s.formation.followers = static_cast<int>(state.range(0));
   s.formation.shape = state.range(1) ? fb::FormationShape::kWedge : fb::FormationShape::kChain;
-  stepHard(state, s);
+  stepHard(state, s, true);
 }
 BENCHMARK(BM_EnvStepFollowers)->ArgsProduct({{1, 2, 3, 4}, {0, 1}})->ArgNames({"followers", "wedge"});
 

@@ -12,5 +12,6 @@ for n in 2 3 4; do
     --out "$out/chain-$n" --quiet
 done
 "$bin/plot_runs" --against followers --maps suite --out "$out/success_vs_followers" \
+  --title "success against followers in a chain - suite (1: 600 episodes, 2-4: 300)" \
   --only network --only shipped --only apf-path --only apf-path:shield=1,recover=1 --only ompl-predict \
   data/results/shield-every-leader "$out"/chain-2 "$out"/chain-3 "$out"/chain-4
