@@ -238,13 +238,12 @@ bool FormationEnv::followerStaysClear(const Pose2& leader, const Pose2& follower
   if (s_.fair_start_s <= 0.0) return true;
   std::vector<Trailer> fs = makeTrailers(s_.follower, leader, poses);
   Pose2 L = leader;
-  double squeeze = 1.0;
   // Each follower reacts a delay after the one ahead: the window grows by half for each one more.
   const double window_s = s_.fair_start_s * (1.0 + 0.5 * static_cast<double>(fs.size() - 1));
   const int steps = static_cast<int>(std::ceil(window_s / s_.physics_dt_s - 1e-9));
   for (int k = 0; k < steps; ++k) {
     L = integrateUnicycle(L, 0.0, 0.0, s_.physics_dt_s);
-    stepFollowers(fs, L, squeeze, false);
+    stepFollowers(fs, L, false);
     for (size_t i = 0; i < fs.size(); ++i) {
       const Vec2 p = fs[i].pose.position();
       if (!inBounds(p) || world_->clearance({p, s_.robot_radius_m}, 0.1) <= 0.0) return false;
@@ -314,8 +313,8 @@ Pose2 FormationEnv::wedgeSeen(const Pose2& leader, const Pose2& ahead, double d,
           wrapAngle(ahead.theta + squeeze * wrapAngle(slot.theta - ahead.theta))};
 }
 
-void FormationEnv::stepFollowers(std::vector<Trailer>& fs, const Pose2& leader, double& squeeze, bool actuate) const {
-  if (fs.size() > 1) squeeze = squeezeAt(fs[0].line.delayed());
+void FormationEnv::stepFollowers(std::vector<Trailer>& fs, const Pose2& leader, bool actuate) const {
+  const double squeeze = fs.size() > 1 ? squeezeAt(fs[0].line.delayed()) : 1.0;
   Command cmd[kMaxFollowers];
   for (size_t k = 0; k < fs.size(); ++k) {
     const FollowerSettings& f = fs[k].pd.settings();
@@ -372,7 +371,6 @@ Observation FormationEnv::reset(const Map& map, const Pose2& leader, const Pose2
   std::vector<Pose2> poses{follower};
   for (const Pose2& p : formationStart(leader, follower)) poses.push_back(p);
   followers_ = makeTrailers(cond_.follower, leader_, poses);
-  squeeze_ = squeezeAt(leader_);
   last_cmd_ = {};
   decision_ = 0;
   next_gate_ = 0;
@@ -503,7 +501,6 @@ void FormationEnv::restoreState(const Map& map, const std::vector<double>& v) {
     }
     followers_[f].line.restore(std::move(line));
   }
-  squeeze_ = squeezeAt(followers_[0].line.delayed());
   sense();
   rememberSeen(true);
 }
@@ -749,7 +746,7 @@ void FormationEnv::simulate(const Command& cmd, double& gate_bonus) {
       }
     }
     leader_ = next;
-    stepFollowers(followers_, leader_, squeeze_, true);
+    stepFollowers(followers_, leader_, true);
     trail_.push_back(leader_);
     trail_.pop_front();
 

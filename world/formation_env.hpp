@@ -326,8 +326,8 @@ class FormationEnv {
   };
   /// The followers' physics step, the leader being at `leader` after its own: each computes its
   /// command from its delay line as it was (actuated under noise when `actuate`), moves, and its
-  /// line takes in its source's new pose. `squeeze`: the wedge's opening, set from the delayed leader.
-  void stepFollowers(std::vector<Trailer>& fs, const Pose2& leader, double& squeeze, bool actuate) const;
+  /// line takes in its source's new pose. A wedge opens as the delayed leader's clearance allows.
+  void stepFollowers(std::vector<Trailer>& fs, const Pose2& leader, bool actuate) const;
   /// The pose follower k's PD law tracks: the first follower's, its delay line's pose; a chain's
   /// k >= 1, trailPose of the one ahead; a wedge's k >= 1, the leader's shifted to the slot,
   /// blended by `squeeze` with that trail pose (0: it follows as in a chain).
@@ -364,7 +364,6 @@ class FormationEnv {
   Map map_;
   std::unique_ptr<CollisionWorld> world_;
   std::vector<Trailer> followers_;  ///< 1 to 4; the true follower model (cond_.follower) drives each
-  double squeeze_ = 1.0;            ///< the wedge's opening at the last physics step
   int hit_robot_ = -1, hit_partner_ = -1;
   std::vector<std::deque<Pose2>> seen_;  ///< per follower, as perceived at the last decisions (LeaderView::follower_trails)
   void rememberSeen(bool restart);       ///< seen_: each follower's perceived pose appended, or (restart) filling it
